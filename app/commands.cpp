@@ -99,13 +99,13 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   inspect->callback([&cl] { cl.command = "inspect"; });
   auto* decompose = app.add_subcommand("decompose", "decompose into hex-meshable cells and solve the meshing recipe");
   add_model_options(decompose, cl, true);
-  decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable)");
+  decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   decompose->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
   decompose->callback([&cl] { cl.command = "decompose"; });
   auto* mesh = app.add_subcommand("mesh", "decompose and mesh the model all-hex; write the run folder");
   add_model_options(mesh, cl, true);
   mesh->add_option("-o", cl.run, "the run folder (written whole, or left as it was)")->required();
-  mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable)");
+  mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   mesh->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
   mesh->callback([&cl] { cl.command = "mesh"; });
 }

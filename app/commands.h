@@ -21,7 +21,7 @@ struct CommandLine {
   bool json = false;
   bool timings = false;             // stage times on stderr (for scripts/bench)
   std::string cds;                  // inspect/decompose --cds FILE: also write the CDS there
-  std::string reasoners;            // decompose --reasoners thin-sheet,sweepable
+  std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
 };

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,24 @@ std::string face_label(const kernel::Model& m, const vt::AnalysisTopology& t, vt
   const vt::Host h = t.design_host(2, f.value());
   const std::string base = h.design && h.dim == 2 ? m.face(kernel::FaceId(h.id)).name : "parasite face";
   return fmt::format("{} [{}]", base, f.value());
+}
+
+/// A residual cell as a reader can find it: its face count and bounding box.
+struct CellExtent {
+  std::size_t faces = 0;
+  kernel::Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+};
+CellExtent extent_of(const vt::AnalysisTopology& t, vt::ABodyId b) {
+  CellExtent e;
+  e.faces = t.body(b).faces.size();
+  for (const vt::AOrientedFace& of : t.body(b).faces)
+    for (const vt::ALoop& l : t.face(of.face).loops)
+      for (const vt::AOrientedEdge& oe : l.edges)
+        for (const kernel::Vec3& q : t.edge(oe.edge).polyline) {
+          e.lo = {std::min(e.lo.x, q.x), std::min(e.lo.y, q.y), std::min(e.lo.z, q.z)};
+          e.hi = {std::max(e.hi.x, q.x), std::max(e.hi.y, q.y), std::max(e.hi.z, q.z)};
+        }
+  return e;
 }
 
 }  // namespace
@@ -49,7 +68,11 @@ int run_decompose(const CommandLine& cl) {
                             {"walls", walls}, {"direction", {s.direction.x + 0.0, s.direction.y + 0.0, s.direction.z + 0.0}},
                             {"length", s.length}});
     }
-    for (vt::ABodyId b : d.residual) j["cells"].push_back({{"id", b.value()}, {"strategy", "residual"}});
+    for (vt::ABodyId b : d.residual) {
+      const CellExtent e = extent_of(t, b);
+      j["cells"].push_back({{"id", b.value()}, {"strategy", "residual"}, {"faces", e.faces},
+                            {"box", {{e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0}, {e.hi.x + 0.0, e.hi.y + 0.0, e.hi.z + 0.0}}}});
+    }
     j["notes"] = d.notes;
     j["recipe"] = {{"size", r.size}, {"variables", r.problem.vars.size()}, {"equalities", r.problem.equalities.size()},
                    {"even_sums", r.problem.even_sums.size()}, {"status", r.solution.solver_status},
@@ -63,7 +86,12 @@ int run_decompose(const CommandLine& cl) {
     std::cout << fmt::format("  cell {:3}  sweep ({:<10})  {:>8.4g} along ({:+.3g}, {:+.3g}, {:+.3g})  from {}  to {}  {} walls\n",
                              s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,
                              s.direction.z + 0.0, face_label(m, t, s.source), face_label(m, t, s.target), s.walls.size());
-  for (vt::ABodyId b : d.residual) std::cout << fmt::format("  cell {:3}  residual\n", b.value());
+  for (vt::ABodyId b : d.residual) {
+    const CellExtent e = extent_of(t, b);
+    std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",
+                             b.value(), e.faces, e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0, e.hi.x + 0.0, e.hi.y + 0.0,
+                             e.hi.z + 0.0);
+  }
   for (const std::string& n : d.notes) std::cout << "  note: " << n << "\n";
   std::cout << fmt::format("recipe: size {:.4g}, {} variables, {} equalities, {} even sums: {} (objective {:.4g}, {:.3f} s)\n",
                            r.size, r.problem.vars.size(), r.problem.equalities.size(), r.problem.even_sums.size(),

@@ -28,7 +28,7 @@ struct Pipeline {
   double brep_s = 0, decompose_s = 0, recipe_s = 0;
 };
 
-/// "thin-sheet,sweepable" -> {"thin-sheet", "sweepable"}.
+/// "thin-sheet,sweepable,prism" -> {"thin-sheet", "sweepable", "prism"}.
 std::vector<std::string> split_list(const std::string& s);
 
 /// Throws InputError naming the model for a recipe that cannot be solved.

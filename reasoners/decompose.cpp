@@ -34,7 +34,7 @@ std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan p
 
 }  // namespace
 
-std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable"}; }
+std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism"}; }
 
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options) {
   const auto known = available_reasoners();
@@ -48,6 +48,7 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
   for (const std::string& r : options.sequence) {
     if (r == "thin-sheet") run_thin_sheet(design, t, out, options.thin_sheet);
     if (r == "sweepable") run_sweepable(design, t, out);
+    if (r == "prism") run_prism(design, t, out);
   }
   // Later operators may have split faces of a claimed cell (not the cell itself): read its
   // source, target and walls again from the cell's alive faces.

@@ -27,7 +27,9 @@ class Builder {
   }
 
   Expected<Recipe> run() {
+    plan_levels();
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
+    tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
     Recipe r;
     r.size = size_;
@@ -69,8 +71,124 @@ class Builder {
     return kernel::dot(p - tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start), s.direction);
   }
 
-  /// The band heights of a cell: every height at which a wall vertex sits.
-  std::vector<double> levels(const SweepPlan& s) const {
+  /// The band heights of a cell: planned by plan_levels().
+  const std::vector<double>& levels(const SweepPlan& s) const { return levels_.at(s.cell); }
+
+  /// A cell's heights measured along one axis shared by every cell swept parallel to it:
+  /// position = base + sign * height.
+  struct Axis {
+    Vec3 canonical;   // the direction with its first non-zero coordinate positive
+    double base = 0;  // position of the source plane
+    double sign = 1;  // +1: the cell's direction is canonical
+  };
+  Axis axis_of(const SweepPlan& s) const {
+    Vec3 c = s.direction;
+    const double first = std::abs(c.x) > 1e-9 ? c.x : std::abs(c.y) > 1e-9 ? c.y : c.z;
+    if (first < 0) c = -c;
+    return {c, kernel::dot(tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start), c),
+            kernel::dot(s.direction, c) > 0 ? 1.0 : -1.0};
+  }
+
+  /// Two cells swept along one axis that share a wall, and the wall's extent along it.
+  struct SharedWall {
+    std::size_t a, b;  // indices into d_.sweeps
+    vt::AFaceId wall;
+    double lo, hi;     // positions along the axis
+  };
+
+  /// Levels of every cell: the heights of its walls' vertices; then, where two cells swept
+  /// along one axis share a wall, each takes the other's levels within that wall, until
+  /// nothing changes. Both then divide the wall into the same bands, and tie_shared_bands()
+  /// gives those bands the same layers, so that the sweeps' layer nodes meet on the wall
+  /// (a floor cell stepped by a pocket beside a strip that is not).
+  void plan_levels() {
+    std::map<vt::AFaceId, std::vector<std::size_t>> cells_of_wall;
+    std::vector<std::vector<double>> pos(d_.sweeps.size());  // positions along the axis
+    for (std::size_t i = 0; i < d_.sweeps.size(); ++i) {
+      const SweepPlan& s = d_.sweeps[i];
+      const Axis ax = axis_of(s);
+      for (double h : wall_levels(s)) pos[i].push_back(ax.base + ax.sign * h);
+      for (vt::AFaceId w : s.walls) cells_of_wall[w].push_back(i);
+    }
+    for (const auto& [w, cs] : cells_of_wall)
+      for (std::size_t x = 0; x < cs.size(); ++x)
+        for (std::size_t y = x + 1; y < cs.size(); ++y) {
+          const Axis a = axis_of(d_.sweeps[cs[x]]), b = axis_of(d_.sweeps[cs[y]]);
+          if (kernel::norm(a.canonical - b.canonical) > 1e-9) continue;
+          double lo = 1e300, hi = -1e300;
+          for (const vt::ALoop& l : t_.face(w).loops)
+            for (const vt::AOrientedEdge& oe : l.edges) {
+              const double q = kernel::dot(tr_.point(t_.edge(oe.edge).start), a.canonical);
+              lo = std::min(lo, q), hi = std::max(hi, q);
+            }
+          shared_.push_back({cs[x], cs[y], w, lo, hi});
+        }
+    auto take = [&](std::vector<double>& into, const std::vector<double>& from, double lo, double hi) {
+      bool changed = false;
+      for (double q : from) {
+        if (q < lo - tol_ || q > hi + tol_) continue;
+        if (std::any_of(into.begin(), into.end(), [&](double r) { return std::abs(r - q) <= tol_; })) continue;
+        into.push_back(q);
+        changed = true;
+      }
+      return changed;
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const SharedWall& sw : shared_) {
+        changed = take(pos[sw.b], pos[sw.a], sw.lo, sw.hi) || changed;
+        changed = take(pos[sw.a], pos[sw.b], sw.lo, sw.hi) || changed;
+      }
+    }
+    for (std::size_t i = 0; i < d_.sweeps.size(); ++i) {
+      const SweepPlan& s = d_.sweeps[i];
+      const Axis ax = axis_of(s);
+      std::vector<double> hs;
+      for (double q : pos[i]) hs.push_back(std::clamp(ax.sign * (q - ax.base), 0.0, s.length));
+      std::sort(hs.begin(), hs.end());
+      std::vector<double> out;
+      for (double h : hs)
+        if (out.empty() || h - out.back() > tol_) out.push_back(h);
+      out.front() = 0;
+      out.back() = s.length;
+      levels_[s.cell] = out;
+    }
+  }
+
+  /// The band of a cell between two positions along its axis, or -1.
+  int band_at(const SweepPlan& s, double q0, double q1) const {
+    const Axis ax = axis_of(s);
+    double h0 = ax.sign * (q0 - ax.base), h1 = ax.sign * (q1 - ax.base);
+    if (h0 > h1) std::swap(h0, h1);
+    for (const auto& [key, var] : band_var_)
+      if (key.first == s.cell && std::abs(key.second.first - h0) <= tol_ && std::abs(key.second.second - h1) <= tol_)
+        return var;
+    return -1;
+  }
+
+  /// Bands of two cells within the wall they share: equal layers.
+  void tie_shared_bands() {
+    for (const SharedWall& sw : shared_) {
+      const SweepPlan &a = d_.sweeps[sw.a], &b = d_.sweeps[sw.b];
+      const Axis ax = axis_of(a);
+      std::vector<double> qs;
+      for (double h : levels(a)) {
+        const double q = ax.base + ax.sign * h;
+        if (q >= sw.lo - tol_ && q <= sw.hi + tol_) qs.push_back(q);
+      }
+      std::sort(qs.begin(), qs.end());
+      for (std::size_t j = 1; j < qs.size(); ++j) {
+        const int va = band_at(a, qs[j - 1], qs[j]), vb = band_at(b, qs[j - 1], qs[j]);
+        if (va >= 0 && vb >= 0 && va != vb)
+          p_.equalities.push_back({{va}, {vb}, "wall face " + std::to_string(sw.wall.value()) + " shared by cells " +
+                                                   std::to_string(a.cell.value()) + " and " + std::to_string(b.cell.value()) +
+                                                   ": same layers"});
+      }
+    }
+  }
+
+  /// Every height at which a vertex of one of the cell's walls sits.
+  std::vector<double> wall_levels(const SweepPlan& s) const {
     std::vector<double> hs;
     for (vt::AFaceId w : s.walls)
       for (const vt::ALoop& l : t_.face(w).loops)
@@ -102,7 +220,9 @@ class Builder {
       const double h = lv[j] - lv[j - 1];
       IntervalVariable v{"cell " + std::to_string(s.cell.value()) + " band " + std::to_string(j), h,
                          std::max(h / size_, 1e-3), {}, 1, 1 << 20};
-      if (sheet) v.fixed = std::max(opt_.min_layers, static_cast<int>(std::lround(h / size_)));
+      // At least that many layers, more only where a neighbour's layers force them (a sheet
+      // meeting two thinner ones, stacked, along one climbing edge).
+      if (sheet) v.min = std::max(opt_.min_layers, static_cast<int>(std::lround(h / size_)));
       p_.vars.push_back(v);
       band_var_[{s.cell, {lv[j - 1], lv[j]}}] = static_cast<int>(p_.vars.size() - 1);
     }
@@ -161,6 +281,8 @@ class Builder {
   std::map<vt::AEdgeId, int> edge_var_;
   std::map<std::pair<vt::ABodyId, std::pair<double, double>>, int> band_var_;
   std::map<vt::AFaceId, int> across_var_;
+  std::map<vt::ABodyId, std::vector<double>> levels_;
+  std::vector<SharedWall> shared_;
   std::set<vt::AFaceId> walls_of_, paved_;
 };
 

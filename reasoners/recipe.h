@@ -16,7 +16,7 @@
 ///    cell is meshed with unstructured quads: every loop gets an even sum (§3.4); with the
 ///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even.
 ///  - Goals. Soft goal length / size for every edge and band; a thin sheet's band (its layers
-///    through the thickness) has the hard goal max(min_layers, round(d / size)); a curved edge
+///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a curved edge
 ///    (the polygon OpenSCAD faceted it into) is divided exactly at its corners, so that the
 ///    mesh's boundary is the model's boundary.
 #pragma once

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <limits>
 #include <set>
+#include <string>
 
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
@@ -42,18 +44,35 @@ struct Segment {
   AFaceId neighbor;     // cut: the face whose surface the cutting piece extends; else S
 };
 
+/// The unclaimed cell that face x bounds as its outside: x is on the model's boundary, or
+/// an interface whose other cell is claimed already (a residual left beside extracted
+/// sheets is decomposed further, §3.6 applied locally). Invalid if none.
+vt::ABodyId open_side(const AnalysisTopology& t, AFaceId x, const std::set<vt::ABodyId>& claimed) {
+  const auto& c = t.face(x).cells;
+  auto settled = [&](vt::ABodyId b) { return !b.valid() || claimed.count(b) > 0; };
+  if (!claimed.count(c[0]) && settled(c[1])) return c[0];
+  if (c[1].valid() && !claimed.count(c[1]) && settled(c[0])) return c[1];
+  return {};
+}
+
+/// x's normal pointing out of `cell`.
+Vec3 outward(const AnalysisTopology& t, const vt::Translator& tr, AFaceId x, vt::ABodyId cell, Vec3 near) {
+  const Vec3 n = tr.face_normal(x, near);
+  return t.face(x).cells[0] == cell ? n : -n;
+}
+
 std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& tr, AFaceId f, AFaceId g,
-                              const ThinSheetOptions& opt) {
+                              const std::set<vt::ABodyId>& claimed, const ThinSheetOptions& opt) {
   const auto* pf = std::get_if<kernel::Plane>(&t.face(f).surface);
   const auto* pg = std::get_if<kernel::Plane>(&t.face(g).surface);
-  if (!pf || !pg || t.face(f).cells[0] != t.face(g).cells[0] || t.face(f).cells[1].valid() ||
-      t.face(g).cells[1].valid())
-    return std::nullopt;
-  const Vec3 nf = tr.face_normal(f, pf->origin), ng = tr.face_normal(g, pg->origin);
+  if (!pf || !pg) return std::nullopt;
+  const vt::ABodyId cell = open_side(t, f, claimed);
+  if (!cell.valid() || open_side(t, g, claimed) != cell) return std::nullopt;
+  const Vec3 nf = outward(t, tr, f, cell, pf->origin), ng = outward(t, tr, g, cell, pg->origin);
   if (kernel::dot(nf, ng) > -1 + opt.angle_tolerance) return std::nullopt;
   const double d = kernel::dot(nf, pf->origin - pg->origin);
   if (d <= 0) return std::nullopt;
-  Pair p{f, g, t.face(f).cells[0], d, frame_of(pf->origin, nf), {}, 0};
+  Pair p{f, g, cell, d, frame_of(pf->origin, nf), {}, 0};
   const auto r = kernel::polygon_boolean({face_polygon(tr, f, p.frame)}, {face_polygon(tr, g, p.frame)},
                                          kernel::BooleanOp::Intersection);
   if (r.size() != 1) return std::nullopt;
@@ -132,15 +151,16 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const Pair
 /// (a blind pocket's wall below its rim): the lateral there is partly the model's boundary, so
 /// the pair cannot be cut as a whole yet.
 bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vector<std::vector<Segment>>& rings, double tol) {
+  // Vertices, not polyline points: an edge that runs across the slab from one plane to the
+  // other (a notch's edge where a rib meets a wall) is no reach into it.
   for (const auto& segs : rings)
     for (const Segment& s : segs) {
       if (!s.cut || !s.neighbor.valid()) continue;
       for (const vt::ALoop& l : t.face(s.neighbor).loops)
-        for (const AOrientedEdge& oe : l.edges)
-          for (const Vec3& q : t.edge(oe.edge).polyline) {
-            const double h = -kernel::dot(q - p.frame.o, p.frame.n);  // depth below the first face
-            if (h > tol && h < p.d - tol) return true;
-          }
+        for (const AOrientedEdge& oe : l.edges) {
+          const double h = depth(p, t.vertex(t.edge(oe.edge).start).point);
+          if (h > tol && h < p.d - tol) return true;
+        }
     }
   return false;
 }
@@ -238,7 +258,7 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     t.imprint_loop(of.face, ring, breaks);
     return;
   }
-  throw ContractError("thin-sheet: no face holds a ring to imprint");
+  throw ContractError("no face holds a ring to imprint");
 }
 
 void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector<std::vector<Segment>>& rings,
@@ -269,7 +289,7 @@ void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector
       const Vec3 b = p.frame.to3(segs[(start + j - 1) % segs.size()].b, offset);
       const AVertexId va = ensure_vertex(t, a, tol), vb = ensure_vertex(t, b, tol);
       const auto face = face_through(t, p.cell, plane, va, vb, tol);
-      if (!face) throw ContractError("thin-sheet: no face holds both ends of an imprint");
+      if (!face) throw ContractError("no face holds both ends of an imprint");
       t.split_face(*face, va, vb, interior);
       k = j;
     }
@@ -286,7 +306,7 @@ std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at
   AEdgeId e;
   if (side.valid()) {
     const auto face = face_through(t, p.cell, t.face(side).surface, vf, vg, tol);
-    if (!face) throw ContractError("thin-sheet: no side face holds a lateral edge");
+    if (!face) throw ContractError("no side face holds a lateral edge");
     e = t.split_face(*face, vf, vg).edge;
   } else {
     const auto key = std::pair(at[0], at[1]);
@@ -316,8 +336,8 @@ bool face_within(const vt::Translator& tr, AFaceId f, const Frame& fr, const ker
 
 /// Step 4: the plan of the cell holding the overlap.
 std::optional<SweepPlan> plan_for(const AnalysisTopology& t, const vt::Translator& tr, const Pair& p, vt::ABodyId cell,
-                                  double tol) {
-  SweepPlan plan{cell, {}, {}, {}, -p.frame.n, p.d, "thin-sheet"};
+                                  double tol, const std::string& reasoner) {
+  SweepPlan plan{cell, {}, {}, {}, -p.frame.n, p.d, reasoner};
   for (const vt::AOrientedFace& of : t.body(cell).faces) {
     const AFaceId f = of.face;
     const auto* pl = std::get_if<kernel::Plane>(&t.face(f).surface);
@@ -332,7 +352,8 @@ std::optional<SweepPlan> plan_for(const AnalysisTopology& t, const vt::Translato
 }
 
 SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& p,
-                  const std::vector<std::vector<Segment>>& rings, const std::vector<Run>& runs, double tol) {
+                  const std::vector<std::vector<Segment>>& rings, const std::vector<Run>& runs, double tol,
+                  const std::string& reasoner) {
   imprint(t, design, rings, p, true, tol);
   imprint(t, design, rings, p, false, tol);
   std::map<std::pair<double, double>, AEdgeId> orphans;
@@ -344,7 +365,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
       std::vector<Vec3> back(on_g.rbegin(), on_g.rend());
       const auto loop_f = ring_path(t, on_f, tol), loop_g = ring_path(t, back, tol);
       if (loop_f.empty() || loop_g.empty())
-        throw ContractError(std::string("thin-sheet: no closed edge path along a ring cut on the ") +
+        throw ContractError(std::string("no closed edge path along a ring cut on the ") +
                             (loop_f.empty() ? "first" : "second") + " face");
       pieces.push_back({{vt::ALoop{loop_f}, vt::ALoop{loop_g}}, t.face(run.neighbor).surface});
       continue;
@@ -359,7 +380,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     const auto path_f = edge_path(t, f0, f1, on_f, tol);
     std::reverse(on_g.begin(), on_g.end());
     const auto path_g = edge_path(t, g1, g0, on_g, tol);
-    if (path_f.empty() || path_g.empty()) throw ContractError("thin-sheet: no edge path along a cut");
+    if (path_f.empty() || path_g.empty()) throw ContractError("no edge path along a cut");
     loop.edges = path_f;
     loop.edges.insert(loop.edges.end(), last.begin(), last.end());
     loop.edges.insert(loop.edges.end(), path_g.begin(), path_g.end());
@@ -386,9 +407,11 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
           if (g == gj) g = gi;
       }
     }
+  // A sheet that does not separate its cell alone (the cell is a ring, as the corner frame
+  // of a box is once its walls are out) is cut together with the next one.
   std::vector<vt::ABodyId> touched;
+  std::vector<vt::CutPiece> sheet;
   for (std::size_t g = 0; g < pieces.size(); ++g) {
-    std::vector<vt::CutPiece> sheet;
     for (std::size_t i = 0; i < pieces.size(); ++i)
       if (group[i] == g) sheet.push_back(pieces[i]);
     if (sheet.empty()) continue;
@@ -407,15 +430,18 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     vt::ABodyId cell;
     for (vt::ABodyId c : t.bodies())
       if (!cell.valid() && holds(c)) cell = c;
-    if (!cell.valid()) throw ContractError("thin-sheet: a cutting sheet lies in no cell");
+    if (!cell.valid()) throw ContractError("a cutting sheet lies in no cell");
+    if (!t.separates(cell, sheet)) continue;
     const auto split = t.split_body(cell, std::move(sheet));
+    sheet.clear();
     touched.insert(touched.end(), split.bodies.begin(), split.bodies.end());
   }
+  if (!sheet.empty()) throw ContractError("the cutting sheets do not separate the overlap from its cell");
   const vt::Translator tr(design, t);
   for (vt::ABodyId cell : touched)
     if (t.body(cell).alive)
-      if (auto plan = plan_for(t, tr, p, cell, tol)) return *plan;
-  throw ContractError("thin-sheet: no cell holds the overlap after the cut");
+      if (auto plan = plan_for(t, tr, p, cell, tol, reasoner)) return *plan;
+  throw ContractError("no cell holds the overlap after the cut");
 }
 
 double model_tolerance(const kernel::Model& m) {
@@ -423,10 +449,9 @@ double model_tolerance(const kernel::Model& m) {
   return 1e-6 * kernel::norm(hi - lo);
 }
 
-}  // namespace
-
-void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposition& out,
-                    const ThinSheetOptions& opt) {
+/// Steps 1-4 for every pair of faces that `opt` accepts, under the reasoner's name.
+void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, const ThinSheetOptions& opt,
+                   const std::string& reasoner) {
   const double tol = model_tolerance(design);
   std::set<std::pair<std::uint32_t, std::uint32_t>> refused;
   for (;;) {
@@ -437,8 +462,8 @@ void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposit
     const auto faces = t.faces();
     for (std::size_t i = 0; i < faces.size(); ++i)
       for (std::size_t j = i + 1; j < faces.size(); ++j) {
-        if (refused.count({faces[i].value(), faces[j].value()}) || claimed.count(t.face(faces[i]).cells[0])) continue;
-        if (auto p = make_pair(t, tr, faces[i], faces[j], opt)) candidates.push_back(std::move(*p));
+        if (refused.count({faces[i].value(), faces[j].value()})) continue;
+        if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt)) candidates.push_back(std::move(*p));
       }
     // Largest overlap first; a pair whose slab a side face reaches into waits until the
     // cells around it have been cut (it is skipped in this round only).
@@ -456,12 +481,12 @@ void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposit
     }
     if (!chosen) {
       for (const Pair& c : candidates)
-        out.notes.push_back("thin-sheet: faces " + std::to_string(c.f.value()) + " and " + std::to_string(c.g.value()) +
+        out.notes.push_back(reasoner + ": faces " + std::to_string(c.f.value()) + " and " + std::to_string(c.g.value()) +
                             ": a side face reaches into the slab between them; left residual");
       return;
     }
     const Pair p = *chosen;
-    const std::string who = "thin-sheet: faces " + std::to_string(p.f.value()) + " and " + std::to_string(p.g.value());
+    const std::string who = reasoner + ": faces " + std::to_string(p.f.value()) + " and " + std::to_string(p.g.value());
     const auto runs = runs_of(rings);
     if (!runs) {
       refused.insert({p.f.value(), p.g.value()});
@@ -471,11 +496,11 @@ void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposit
     const AnalysisTopology backup = t;
     try {
       if (runs->empty()) {  // nothing to cut: the cell itself is the sheet
-        auto plan = plan_for(t, tr, p, p.cell, tol);
-        if (!plan) throw ContractError("the cell is not a sheet");
+        auto plan = plan_for(t, tr, p, p.cell, tol, reasoner);
+        if (!plan) throw ContractError("the cell is not a prism between them");
         out.sweeps.push_back(*plan);
       } else {
-        out.sweeps.push_back(extract(t, design, p, rings, *runs, tol));
+        out.sweeps.push_back(extract(t, design, p, rings, *runs, tol, reasoner));
       }
     } catch (const vt::InvalidTopology&) {
       throw;  // an operator broke the topology: a bug, not a refusal
@@ -485,6 +510,19 @@ void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposit
       out.notes.push_back(who + ": " + e.what() + "; left residual");
     }
   }
+}
+
+}  // namespace
+
+void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposition& out,
+                    const ThinSheetOptions& opt) {
+  extract_pairs(design, t, out, opt, "thin-sheet");
+}
+
+void run_prism(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
+  ThinSheetOptions opt;
+  opt.max_ratio = std::numeric_limits<double>::infinity();
+  extract_pairs(design, t, out, opt, "prism");
 }
 
 }  // namespace vtm::reasoners

@@ -48,4 +48,16 @@ struct ThinSheetOptions {
 void run_thin_sheet(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out,
                     const ThinSheetOptions& options = {});
 
+/// The prism reasoner, for what the thin sheets leave at corners, junctions and rims (the
+/// frame of a box's edges, the strip under a rib, a rib's foot in a wall): Steps 1-4 above on
+/// the cells still unclaimed, with no thinness test. Two opposite parallel faces of a cell,
+/// however far apart, bound a prism (their overlap times their distance); it is cut out of
+/// the cell and swept from one face to the other. A face may be an interface with a claimed
+/// cell, so each prism is cut against the sheets around it. Run it after `sweepable`, which
+/// claims the cells that are prisms whole.
+/// The paper's long-slender reasoner (§3.6, after Sun et al. [26]) finds such regions from
+/// their long edges and sweeps them along their length; this one sweeps them across, which
+/// gives the same conformal hexes with interfaces from the pair's imprints.
+void run_prism(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out);
+
 }  // namespace vtm::reasoners

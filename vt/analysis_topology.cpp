@@ -407,24 +407,12 @@ static Sense piece_sense(const AnalysisTopology& t, const CutPiece& piece) {
   return kernel::dot(own, newell) < 0 ? Sense::Reversed : Sense::Forward;
 }
 
-SplitBodyResult AnalysisTopology::split_body(ABodyId b, std::vector<CutPiece> pieces) {
-  VTM_REQUIRE(body(b).alive, "split_body: body " + std::to_string(b.value()) + " is not alive");
-  VTM_REQUIRE(!pieces.empty(), "split_body: no cutting piece");
+std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const {
   std::set<AEdgeId> cut;
-  for (const CutPiece& piece : pieces) {
-    VTM_REQUIRE(!piece.loops.empty(), "split_body: a cutting piece has no loop");
-    for (const ALoop& loop : piece.loops) {
-      const auto& L = loop.edges;
-      VTM_REQUIRE(!L.empty(), "split_body: empty cutting loop");
-      for (std::size_t k = 0; k < L.size(); ++k) {
-        VTM_REQUIRE(edge(L[k].edge).alive && end_of(L[k]) == start_of(L[(k + 1) % L.size()]),
-                    "split_body: a cutting loop is not a closed chain of alive edges");
-        cut.insert(L[k].edge);
-      }
-    }
-  }
-  const ABody old = body(b);
-
+  for (const CutPiece& piece : pieces)
+    for (const ALoop& loop : piece.loops)
+      for (const AOrientedEdge& oe : loop.edges) cut.insert(oe.edge);
+  const ABody& old = body(b);
   // Group the body's faces: neighbours across an edge that is not cut are on one side.
   std::map<AEdgeId, std::vector<std::size_t>> users;  // edge -> indices into old.faces
   for (std::size_t i = 0; i < old.faces.size(); ++i)
@@ -444,6 +432,34 @@ SplitBodyResult AnalysisTopology::split_body(ABodyId b, std::vector<CutPiece> pi
   }
   for (int& s : side)
     if (s < 0) s = 1;
+  return side;
+}
+
+bool AnalysisTopology::separates(ABodyId b, const std::vector<CutPiece>& pieces) const {
+  if (!body(b).alive || pieces.empty()) return false;
+  const auto side = sides_of_cut(b, pieces);
+  return std::count(side.begin(), side.end(), 1) > 0;
+}
+
+SplitBodyResult AnalysisTopology::split_body(ABodyId b, std::vector<CutPiece> pieces) {
+  VTM_REQUIRE(body(b).alive, "split_body: body " + std::to_string(b.value()) + " is not alive");
+  VTM_REQUIRE(!pieces.empty(), "split_body: no cutting piece");
+  for (const CutPiece& piece : pieces) {
+    VTM_REQUIRE(!piece.loops.empty(), "split_body: a cutting piece has no loop");
+    for (const ALoop& loop : piece.loops) {
+      const auto& L = loop.edges;
+      VTM_REQUIRE(!L.empty(), "split_body: empty cutting loop");
+      for (std::size_t k = 0; k < L.size(); ++k)
+        VTM_REQUIRE(edge(L[k].edge).alive && end_of(L[k]) == start_of(L[(k + 1) % L.size()]),
+                    "split_body: a cutting loop is not a closed chain of alive edges");
+    }
+  }
+  const ABody old = body(b);
+  std::map<AEdgeId, std::vector<std::size_t>> users;  // edge -> indices into old.faces
+  for (std::size_t i = 0; i < old.faces.size(); ++i)
+    for (const ALoop& l : face(old.faces[i].face).loops)
+      for (const AOrientedEdge& oe : l.edges) users[oe.edge].push_back(i);
+  const std::vector<int> side = sides_of_cut(b, pieces);
   VTM_REQUIRE(std::count(side.begin(), side.end(), 1) > 0,
               "split_body: the cutting sheet does not separate the faces of body " + std::to_string(b.value()));
 

@@ -178,6 +178,9 @@ class AnalysisTopology {
   /// The general form: a cutting sheet of several pieces that meet along orphan edges.
   /// Pre: every loop is a closed chain of alive edges; together the pieces separate b's faces.
   SplitBodyResult split_body(ABodyId b, std::vector<CutPiece> pieces);
+  /// Whether the pieces together separate b's faces into two groups (split_body's
+  /// precondition; a single cut through a ring-shaped body does not).
+  bool separates(ABodyId b, const std::vector<CutPiece>& pieces) const;
   /// Imprints a closed ring inside a planar face: parasite vertices at ring[k] for every k in
   /// `breaks` (at least one), parasite edges between them along the ring, and f replaced by
   /// the subset inside the ring (faces[0], whose outer loop runs along the ring) and the subset
@@ -236,6 +239,9 @@ class AnalysisTopology {
   }
 
  private:
+  /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges: 0 for the faces
+  /// reached from b's first face without crossing a cut edge.
+  std::vector<int> sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const;
   void after_operation(const char* op) const;
   AVertexId add_vertex(AVertex v);
   AEdgeId add_edge(AEdge e);

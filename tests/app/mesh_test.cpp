@@ -20,7 +20,7 @@ std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// Models the decomposition claims completely today (README: box_stiffened's rib and
 /// angle_gusset's slanted gusset are still residual).
-const std::set<std::string> kMeshable = {"l_bracket", "t_section", "u_channel", "z_section", "rib", "plate_bosses"};
+const std::set<std::string> kMeshable = {"l_bracket", "t_section", "u_channel", "z_section", "rib", "plate_bosses", "box_stiffened"};
 
 struct Run {
   int exit_code = -1;
@@ -105,9 +105,13 @@ TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folde
   const fs::path run = dir.path() / "run";
   fs::create_directories(run);
   std::ofstream(run / "keep.txt") << "previous run";
-  const Run r = mesh(test::models_dir() / "box_stiffened.scad", run);
+  // A plate with a dome on it: the plate is a thin sheet, the dome no reasoner claims.
+  test::TempDir models;
+  const fs::path dome = models.path() / "dome.scad";
+  std::ofstream(dome) << "union() { cube([40, 40, 4]); translate([20, 20, 4]) sphere(r = 8, $fn = 16); }\n";
+  const Run r = mesh(dome, run);
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.output, Catch::Contains("box_stiffened.scad") && Catch::Contains("residual"));
+  CHECK_THAT(r.output, Catch::Contains("dome.scad") && Catch::Contains("residual"));
   CHECK(fs::exists(run / "keep.txt"));
   CHECK(std::distance(fs::directory_iterator(run), fs::directory_iterator()) == 1);
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no leftovers

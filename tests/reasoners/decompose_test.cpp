@@ -106,12 +106,13 @@ TEST_CASE("reasoners/decompose: the decomposition holds over the parameter range
         t.set_checking(true);
         const Decomposition d = decompose(m, t);
         check_plans(m, t, d);
-        // Where the design topology is unchanged, the decomposition is too (paper §4: a
-        // geometric-only change keeps the analysis topology).
-        if (m.num_faces() == base.num_faces() && m.num_edges() == base.num_edges()) {
-          CHECK(d.sweeps.size() == db.sweeps.size());
+        // Where the design topology is unchanged, so is what the reasoners can claim: the
+        // residual count. (The number of cells may differ: pairs are taken largest overlap
+        // first, and a change of proportions can change which wall of a box takes a corner.
+        // Keeping the cells themselves across a change is the update's job, §4, not a fresh
+        // decomposition's.)
+        if (m.num_faces() == base.num_faces() && m.num_edges() == base.num_edges())
           CHECK(d.residual.size() == db.residual.size());
-        }
       }
   }
 }
