@@ -14,12 +14,6 @@ using kernel::Vec3;
 
 constexpr double kParallel = 1e-9;
 
-bool contains_direction(const kernel::Surface& s, Vec3 d) {
-  if (const auto* p = std::get_if<kernel::Plane>(&s)) return std::abs(kernel::dot(p->normal, d)) < 1e-7;
-  if (const auto* c = std::get_if<kernel::Cylinder>(&s)) return kernel::norm(kernel::cross(c->axis, d)) < 1e-7;
-  return false;
-}
-
 std::optional<SweepPlan> try_source(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell,
                                     vt::AFaceId source, double tol) {
   const auto* ps = std::get_if<kernel::Plane>(&t.face(source).surface);
@@ -47,6 +41,12 @@ std::optional<SweepPlan> try_source(const vt::AnalysisTopology& t, const vt::Tra
 }
 
 }  // namespace
+
+bool contains_direction(const kernel::Surface& s, Vec3 d) {
+  if (const auto* p = std::get_if<kernel::Plane>(&s)) return std::abs(kernel::dot(p->normal, d)) < 1e-7;
+  if (const auto* c = std::get_if<kernel::Cylinder>(&s)) return kernel::norm(kernel::cross(c->axis, d)) < 1e-7;
+  return false;
+}
 
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan) {
   for (vt::AFaceId w : plan.walls)

@@ -13,6 +13,10 @@
 
 namespace vtm::reasoners {
 
+/// Whether the surface contains every line along d: a plane parallel to d, a cylinder whose
+/// axis is d. Pre: d unit.
+bool contains_direction(const kernel::Surface& s, kernel::Vec3 d);
+
 /// Whether every wall of the plan contains the sweep direction.
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan);
 

@@ -42,7 +42,13 @@ struct Segment {
   AEdgeId on_f, on_g;   // the face's boundary edge holding the segment, if any
   bool cut = false;     // false: the model's side face S is the lateral boundary
   AFaceId neighbor;     // cut: the face whose surface the cutting piece extends; else S
+  kernel::Surface surface = kernel::FreeForm{};  // cut: the cutting piece's surface
 };
+
+/// Whether two cut segments lie on one cutting surface (one piece of the sheet).
+bool same_cut(const Segment& x, const Segment& y, double tol) {
+  return x.cut && y.cut && kernel::same_surface(x.surface, y.surface, 1e-9, tol);
+}
 
 /// The unclaimed cell that face x bounds as its outside: x is on the model's boundary, or
 /// an interface whose other cell is claimed already (a residual left beside extracted
@@ -139,6 +145,17 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const Pair
         s.cut = true;
         s.neighbor = s.on_f.valid() ? extension(t, p, s.on_f, p.f, true, tol) : AFaceId();
         if (!s.neighbor.valid() && s.on_g.valid()) s.neighbor = extension(t, p, s.on_g, p.g, false, tol);
+        // The piece extends the neighbour's surface when that contains the sweep direction
+        // (an upright wall over a plate, a hole's cylinder); else (a gusset's slanted face
+        // meeting a leg) it is the segment projected through the thickness: the plane through
+        // the segment along the pair's normal. No neighbour: no cut (runs_of refuses).
+        if (!s.neighbor.valid()) {
+        } else if (contains_direction(t.face(s.neighbor).surface, p.frame.n)) {
+          s.surface = t.face(s.neighbor).surface;
+        } else {
+          const Vec3 a3 = p.frame.to3(s.a, 0), b3 = p.frame.to3(s.b, 0);
+          s.surface = kernel::Plane{a3, kernel::normalized(kernel::cross(b3 - a3, p.frame.n))};
+        }
       }
       segs.push_back(s);
     }
@@ -165,17 +182,17 @@ bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vect
   return false;
 }
 
-/// A maximal chain of cut segments along one neighbouring surface (one cutting piece).
+/// A maximal chain of cut segments along one cutting surface (one cutting piece).
 struct Run {
   bool closed = false;              // the whole ring, along one surface: a tube, no lateral edges
   std::vector<Point2> points;
   std::vector<Segment> segments;
-  AFaceId neighbor;
+  kernel::Surface surface = kernel::FreeForm{};  // the cutting piece's
   AFaceId side_before, side_after;  // the side faces at the run's ends (invalid: another run)
 };
 
 /// Splits each ring into runs. Returns nullopt for a ring that is one closed cut.
-std::optional<std::vector<Run>> runs_of(const std::vector<std::vector<Segment>>& rings) {
+std::optional<std::vector<Run>> runs_of(const std::vector<std::vector<Segment>>& rings, double tol) {
   std::vector<Run> runs;
   for (std::vector<Segment> segs : rings) {
     if (std::none_of(segs.begin(), segs.end(), [](const Segment& s) { return s.cut; })) continue;
@@ -183,7 +200,7 @@ std::optional<std::vector<Run>> runs_of(const std::vector<std::vector<Segment>>&
       if (sg.cut && !sg.neighbor.valid()) return std::nullopt;  // no surface to cut along
     auto breaks = [&](std::size_t i) {  // a run starts at segment i
       const Segment& prev = segs[(i + segs.size() - 1) % segs.size()];
-      return segs[i].cut && (!prev.cut || prev.neighbor != segs[i].neighbor);
+      return segs[i].cut && !same_cut(prev, segs[i], tol);
     };
     std::size_t start = segs.size();
     for (std::size_t i = 0; i < segs.size() && start == segs.size(); ++i)
@@ -191,7 +208,7 @@ std::optional<std::vector<Run>> runs_of(const std::vector<std::vector<Segment>>&
     if (start == segs.size()) {  // one closed ring of cuts along one surface
       Run run;
       run.closed = true;
-      run.neighbor = segs[0].neighbor;
+      run.surface = segs[0].surface;
       for (const Segment& sg : segs) run.points.push_back(sg.a), run.segments.push_back(sg);
       runs.push_back(std::move(run));
       continue;
@@ -205,10 +222,10 @@ std::optional<std::vector<Run>> runs_of(const std::vector<std::vector<Segment>>&
       Run run;
       const Segment& prev = segs[(i + segs.size() - 1) % segs.size()];
       run.side_before = prev.cut ? AFaceId() : prev.neighbor;
-      run.neighbor = segs[i].neighbor;
+      run.surface = segs[i].surface;
       run.points.push_back(segs[i].a);
       std::size_t j = i;
-      for (; j < segs.size() && segs[j].cut && segs[j].neighbor == run.neighbor; ++j) {
+      for (; j < segs.size() && same_cut(segs[i], segs[j], tol); ++j) {
         run.points.push_back(segs[j].b);
         run.segments.push_back(segs[j]);
       }
@@ -233,7 +250,7 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
   std::vector<bool> is_break;
   for (std::size_t i = 0; i < segs.size(); ++i) {
     ring.push_back(p.frame.to3(segs[i].a, offset));
-    is_break.push_back(segs[(i + segs.size() - 1) % segs.size()].neighbor != segs[i].neighbor);
+    is_break.push_back(!same_cut(segs[(i + segs.size() - 1) % segs.size()], segs[i], tol));
   }
   if (std::none_of(is_break.begin(), is_break.end(), [](bool b) { return b; })) is_break[0] = true;
   // imprint_loop wants the ring counter-clockwise seen from the face's outside.
@@ -367,7 +384,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
       if (loop_f.empty() || loop_g.empty())
         throw ContractError(std::string("no closed edge path along a ring cut on the ") +
                             (loop_f.empty() ? "first" : "second") + " face");
-      pieces.push_back({{vt::ALoop{loop_f}, vt::ALoop{loop_g}}, t.face(run.neighbor).surface});
+      pieces.push_back({{vt::ALoop{loop_f}, vt::ALoop{loop_g}}, run.surface});
       continue;
     }
     const auto first = lateral(t, p, run.points.front(), run.side_before, orphans, tol);
@@ -386,7 +403,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     loop.edges.insert(loop.edges.end(), path_g.begin(), path_g.end());
     const auto back = reversed(first);
     loop.edges.insert(loop.edges.end(), back.begin(), back.end());
-    pieces.push_back({{loop}, t.face(run.neighbor).surface});
+    pieces.push_back({{loop}, run.surface});
   }
   // Pieces that share an edge form one connected cutting sheet; each sheet splits the cell
   // holding it in two, one after the other (the overlap may be cut off on several sides).
@@ -487,7 +504,7 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
     }
     const Pair p = *chosen;
     const std::string who = reasoner + ": faces " + std::to_string(p.f.value()) + " and " + std::to_string(p.g.value());
-    const auto runs = runs_of(rings);
+    const auto runs = runs_of(rings, tol);
     if (!runs) {
       refused.insert({p.f.value(), p.g.value()});
       out.notes.push_back(who + ": a cut has no surface to run along; left residual");

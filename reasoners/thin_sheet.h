@@ -27,9 +27,16 @@
 /// pocket's wall) waits until the cells around it are cut; a cell that is itself a sheet
 /// (nothing to cut) is claimed whole. All geometry comes through the VT translator (§3.2).
 ///
+/// A pair's face may be an interface whose other cell is claimed already: what is left beside
+/// extracted sheets (a box's corner frame) is cut further against them. A cut segment whose
+/// neighbour does not contain the sweep direction (a gusset's slanted face meeting a leg) is
+/// cut along the plane through it and the pair's normal (the segment projected through the
+/// thickness), so that every wall of the new cell contains the sweep direction. Cutting sheets
+/// that do not separate a ring-shaped cell on their own are cut together.
+///
 /// Limitations (reported in Decomposition::notes, never silent; the cell stays residual): an
 /// overlap made of several polygons; an imprint that would join two different loops of a face
-/// (a bridge, not a split); walls that are not parallel to the sweep (a slanted gusset).
+/// (a bridge, not a split); a cut segment with no face beyond the slab to run along.
 #pragma once
 
 #include "kernel/model.h"

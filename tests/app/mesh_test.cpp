@@ -20,7 +20,7 @@ std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// Models the decomposition claims completely today (README: box_stiffened's rib and
 /// angle_gusset's slanted gusset are still residual).
-const std::set<std::string> kMeshable = {"l_bracket", "t_section", "u_channel", "z_section", "rib", "plate_bosses", "box_stiffened"};
+const std::set<std::string> kMeshable = {"l_bracket", "t_section", "u_channel", "z_section", "rib", "plate_bosses", "box_stiffened", "angle_gusset"};
 
 struct Run {
   int exit_code = -1;
