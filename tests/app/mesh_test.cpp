@@ -70,9 +70,12 @@ TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][proper
   for (const test::CorpusModel& cm : test::corpus()) {
     if (!kMeshable.count(cm.name)) continue;
     for (const io::ModelParameter& p : io::read_parameters(cm.scad)) {
-      const auto samples = test::range_samples(p);
-      for (const std::string& value : {samples.empty() ? std::string() : samples.front(), samples.empty() ? std::string() : samples.back()}) {
-        if (value.empty()) continue;
+      if (p.group == "Hidden") continue;
+      // Every number at the ends of its range and in the middle (the middle differs from the
+      // default in most models); every feature switched to the other state.
+      std::vector<std::string> values = test::range_samples(p);
+      if (p.kind == "bool") values = {p.default_value == "true" ? "false" : "true"};
+      for (const std::string& value : values) {
         INFO("model " << cm.name << " -D " << p.name << "=" << value);
         test::TempDir dir;
         const Run r = mesh(cm.scad, dir.path() / "run", "-D " + p.name + "=" + value);
