@@ -131,7 +131,9 @@ int run_mesh(const CommandLine& cl) {
                                {"strategy", "sweep"}, {"reasoner", attrs.sweeps[i].reasoner},
                                {"property_id", i + 1}, {"elements", per[i]}});
   const auto q = hexmesh::summarize(cm.scaled_jacobian);
-  report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05}};
+  // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
+  report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05},
+                       {"scaled_jacobian_histogram", {{"from", -1}, {"to", 1}, {"counts", q.histogram}}}};
   report["timings_s"] = {{"total", since(t0)}, {"brep", p.brep_s}, {"decompose", p.decompose_s}, {"recipe", p.recipe_s}, {"mesh", t_mesh}};
   std::ofstream(run.file("report.json")) << report.dump(2) << "\n";
   run.commit();

@@ -60,6 +60,9 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
     CHECK(r.report.at("elements").at("CTETRA").get<int>() == 0);
     CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+    std::size_t binned = 0;
+    for (const auto& n : r.report.at("quality").at("scaled_jacobian_histogram").at("counts")) binned += n.get<std::size_t>();
+    CHECK(binned == r.report.at("elements").at("CHEXA").get<std::size_t>());
     std::size_t sum = 0;
     for (const auto& c : r.report.at("cells")) sum += c.at("elements").get<std::size_t>();
     CHECK(sum == r.report.at("elements").at("CHEXA").get<std::size_t>());
