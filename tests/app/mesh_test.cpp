@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // vtmesh mesh end to end on the corpus: all-hex meshes that the independent checker
 // (../shared/tools/meshcheck.py) accepts against the model's own surface, over samples of the
-// parameter ranges; read back by meshio; bad input leaves the run folder as it was.
+// parameter ranges; read back by meshio and Gmsh; bad input leaves the run folder as it was.
 #include <catch2/catch.hpp>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "io/bdf.h"
 #include "tests/support/corpus.h"
+#include "tests/support/external_tools.h"
 #include "tests/support/test_paths.h"
 
 using namespace vtm;
@@ -98,6 +100,52 @@ TEST_CASE("app/mesh: the deck reads back in meshio with the same counts", "[app]
   REQUIRE(py.exit_code == 0);
   CHECK(std::stoi(py.output.substr(py.output.find_last_of('\n', py.output.size() - 2) + 1)) ==
         r.report.at("elements").at("CHEXA").get<int>());
+}
+
+TEST_CASE("app/mesh: the decks read back in Gmsh with the same counts", "[app][unit]") {
+  REQUIRE(test::has_gmsh());
+  for (const char* model : {"l_bracket", "u_channel"}) {
+    INFO("model " << model);
+    test::TempDir dir;
+    const fs::path run = dir.path() / "run";
+    const Run r = mesh(test::models_dir() / (std::string(model) + ".scad"), run);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const io::BdfDeck deck = io::read_bdf(run / "mesh.bdf");
+    REQUIRE(!deck.mesh.elements.empty());
+    long hexes = 0, elements = 0;
+    for (const hexmesh::Element& e : deck.mesh.elements) hexes += e.type == hexmesh::ElementType::Hex8;
+    for (const auto& [card, count] : r.report.at("elements").items()) elements += count.get<long>();
+    CHECK(hexes == r.report.at("elements").at("CHEXA").get<long>());
+    CHECK(static_cast<long>(deck.mesh.elements.size()) == elements);
+    CHECK(static_cast<long>(deck.mesh.nodes.size()) == r.report.at("nodes").get<long>());
+
+    auto gmsh = test::gmsh_counts(dir.path(), run / "mesh.bdf");
+    CHECK(gmsh["exit_code"] == 0);
+    CHECK(gmsh["errors"] == 0);
+    CHECK(gmsh["nodes"] == r.report.at("nodes").get<long>());
+    CHECK(gmsh["5"] == r.report.at("elements").at("CHEXA").get<long>());
+    CHECK(gmsh["elements"] == elements);
+    CHECK(gmsh["min_tag"] == static_cast<long>(deck.mesh.elements.front().id));
+    CHECK(gmsh["max_tag"] == static_cast<long>(deck.mesh.elements.back().id));
+
+    // interfaces.bdf holds every GRID; Gmsh keeps only the nodes its quads use.
+    const io::BdfDeck faces = io::read_bdf(run / "interfaces.bdf");
+    long quads = 0;
+    std::set<std::uint32_t> used;
+    for (const hexmesh::Element& e : faces.mesh.elements) {
+      if (e.type != hexmesh::ElementType::Quad4) continue;
+      ++quads;
+      used.insert(e.nodes.begin(), e.nodes.begin() + 4);
+    }
+    CHECK(quads > 0);
+    auto gface = test::gmsh_counts(dir.path(), run / "interfaces.bdf");
+    CHECK(gface["exit_code"] == 0);
+    CHECK(gface["errors"] == 0);
+    CHECK(gface["3"] == quads);
+    CHECK(gface["elements"] == static_cast<long>(faces.mesh.elements.size()));
+    CHECK(gface["nodes"] == static_cast<long>(used.size()));
+  }
 }
 
 TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folder is left alone", "[app][unit]") {
