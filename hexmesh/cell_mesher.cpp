@@ -7,9 +7,9 @@
 #include <optional>
 #include <set>
 #include <string>
-#include <unordered_map>
 
 #include "hexmesh/mapped_quad.h"
+#include "hexmesh/node_registry.h"
 #include "hexmesh/quality.h"
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
@@ -18,41 +18,6 @@ namespace vtm::hexmesh {
 namespace {
 
 using kernel::Vec3;
-
-/// Every node of the mesh, found again by position within a tolerance (a hash grid).
-class NodeRegistry {
- public:
-  explicit NodeRegistry(double tol) : tol_(tol), cell_(4 * tol) {}
-  std::uint32_t at(Vec3 p) {
-    const auto key = cell_of(p);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          const auto it = grid_.find(hash({key[0] + dx, key[1] + dy, key[2] + dz}));
-          if (it == grid_.end()) continue;
-          for (std::uint32_t id : it->second)
-            if (kernel::distance(points_[id - 1], p) <= tol_) return id;
-        }
-    points_.push_back(p);
-    const auto id = static_cast<std::uint32_t>(points_.size());
-    grid_[hash(key)].push_back(id);
-    return id;
-  }
-  const std::vector<Vec3>& points() const { return points_; }
-
- private:
-  std::array<long, 3> cell_of(Vec3 p) const {
-    return {static_cast<long>(std::floor(p.x / cell_)), static_cast<long>(std::floor(p.y / cell_)),
-            static_cast<long>(std::floor(p.z / cell_))};
-  }
-  static std::uint64_t hash(std::array<long, 3> k) {
-    return (static_cast<std::uint64_t>(k[0]) * 73856093u) ^ (static_cast<std::uint64_t>(k[1]) * 19349663u) ^
-           (static_cast<std::uint64_t>(k[2]) * 83492791u);
-  }
-  double tol_, cell_;
-  std::vector<Vec3> points_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid_;  // lookups only, never iterated
-};
 
 struct FaceMesh {
   std::vector<std::uint32_t> nodes;  // node id of each QuadMesh point
@@ -99,7 +64,12 @@ class Mesher {
         else mesh_paved(s.source);
       }
       CellMeshes out;
+      std::size_t hexes = 0;
+      for (const auto& s : a_.sweeps) hexes += faces_.at(s.source).quads.size() * (heights(s).size() - 1);
+      out.volume.elements.reserve(hexes);
+      out.scaled_jacobian.reserve(hexes);
       for (std::size_t c = 0; c < a_.sweeps.size(); ++c) sweep(a_.sweeps[c], static_cast<std::uint32_t>(c + 1), out);
+      out.volume.nodes.reserve(nodes_.points().size());
       for (std::uint32_t id = 1; id <= nodes_.points().size(); ++id) out.volume.nodes.push_back({id, nodes_.points()[id - 1]});
       for (const auto& [f, fm] : faces_) out.faces.push_back({f, fm.quads});
       return out;
@@ -307,22 +277,27 @@ class Mesher {
     const auto hs = heights(s);
     const std::size_t k = hs.size() - 1;
     const FaceMesh& src = faces_.at(s.source);
-    // One column of nodes per source node, found once (the registry merges wall nodes).
-    std::map<std::uint32_t, std::vector<std::uint32_t>> column;
+    // One column of nodes per source node, found once (the registry merges wall nodes), in the
+    // order the quads first reach the source nodes: column c holds ids[c * (k + 1) ...].
+    constexpr std::uint32_t kNone = 0xFFFFFFFF;
+    std::vector<std::uint32_t> column_of(nodes_.points().size() + 1, kNone), ids;
     for (const auto& q : src.quads)
       for (std::uint32_t id : q) {
-        auto [it, fresh] = column.try_emplace(id);
-        if (!fresh) continue;
+        if (column_of[id] != kNone) continue;
+        column_of[id] = static_cast<std::uint32_t>(ids.size() / (k + 1));
         const Vec3 p = nodes_.points()[id - 1];
-        for (double h : hs) it->second.push_back(nodes_.at(p + h * s.direction));
+        for (double h : hs) ids.push_back(nodes_.at(p + h * s.direction));
       }
+    const std::vector<Vec3>& points = nodes_.points();
     for (const auto& q : src.quads) {
       std::array<Vec3, 4> base;
-      for (int c = 0; c < 4; ++c) base[c] = nodes_.points()[q[c] - 1];
+      for (int c = 0; c < 4; ++c) base[c] = points[q[c] - 1];
       // The quad's normal must point into the cell (along the sweep) for positive hexes.
       const Vec3 n = kernel::cross(base[1] - base[0], base[3] - base[0]);
       std::array<int, 4> order{0, 1, 2, 3};
       if (kernel::dot(n, s.direction) < 0) order = {0, 3, 2, 1};
+      std::array<const std::uint32_t*, 4> col;
+      for (int c = 0; c < 4; ++c) col[c] = ids.data() + std::size_t{column_of[q[order[c]]]} * (k + 1);
       for (std::size_t j = 0; j < k; ++j) {
         Element e;
         e.id = static_cast<std::uint32_t>(out.volume.elements.size() + 1);
@@ -330,11 +305,10 @@ class Mesher {
         e.property = pid;
         std::array<Vec3, 8> corners;
         for (int c = 0; c < 4; ++c) {
-          const auto& col = column.at(q[order[c]]);
-          e.nodes[c] = col[j];
-          e.nodes[c + 4] = col[j + 1];
-          corners[c] = nodes_.points()[col[j] - 1];
-          corners[c + 4] = nodes_.points()[col[j + 1] - 1];
+          e.nodes[c] = col[c][j];
+          e.nodes[c + 4] = col[c][j + 1];
+          corners[c] = points[col[c][j] - 1];
+          corners[c + 4] = points[col[c][j + 1] - 1];
         }
         out.volume.elements.push_back(e);
         out.scaled_jacobian.push_back(hex_scaled_jacobian(corners));
