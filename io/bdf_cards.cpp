@@ -58,9 +58,9 @@ struct RealFields {
 };
 RealFields real_fields(double a, double b) {
   RealFields r;
-  const auto sa = exact_real_text(a, 8), sb = exact_real_text(b, 8);
-  r.large = !sa || !sb;
-  r.text = r.large ? std::array{real_text_16(a), real_text_16(b)} : std::array{*sa, *sb};
+  const RealTexts ta = real_texts(a), tb = real_texts(b);
+  r.large = !ta.small || !tb.small;
+  r.text = r.large ? std::array{ta.large, tb.large} : std::array{*ta.small, *tb.small};
   return r;
 }
 
@@ -72,8 +72,11 @@ std::string id_text(std::string_view kind, std::uint32_t id) {
   return std::string(kind) + " " + std::to_string(id);
 }
 
+bool is_bdf_id(std::uint32_t id) { return id >= 1 && id <= kMaxBdfId; }
+
+// Callers whose `kind` costs a string test is_bdf_id first.
 void require_id(std::string_view operation, std::string_view kind, std::uint32_t id) {
-  if (id < 1 || id > kMaxBdfId)
+  if (!is_bdf_id(id))
     broken(operation, id_text(kind, id) + ": id outside 1..99999999 (8-character field)");
 }
 
@@ -92,12 +95,12 @@ void require_writable(const hexmesh::Mesh& mesh, std::string_view operation, boo
   std::uint32_t previous = 0;
   for (const hexmesh::Element& e : mesh.elements) {
     require_id(operation, "element", e.id);
-    require_id(operation, id_text("element", e.id) + " property", e.property);
+    if (!is_bdf_id(e.property)) require_id(operation, id_text("element", e.id) + " property", e.property);
     if (e.id <= previous)
       broken(operation, id_text("element", e.id) + ": elements not strictly ascending by id");
     previous = e.id;
     for (int i = 0; i < hexmesh::node_count(e.type); ++i) {
-      require_id(operation, id_text("element", e.id) + " node", e.nodes[i]);
+      if (!is_bdf_id(e.nodes[i])) require_id(operation, id_text("element", e.id) + " node", e.nodes[i]);
       if (nodes_in_mesh && !nodes.contains(e.nodes[i]))
         broken(operation, id_text("element", e.id) + " uses node " +
                               std::to_string(e.nodes[i]) + ", which the mesh lacks");
@@ -205,16 +208,12 @@ void CardWriter::end() {
 void write_grid(std::string& out, const hexmesh::Node& node) {
   CardWriter card(out);
   const kernel::Vec3& p = node.point;
-  const auto x = exact_real_text(p.x, 8), y = exact_real_text(p.y, 8), z = exact_real_text(p.z, 8);
-  const bool large = !x || !y || !z;
+  const std::array<RealTexts, 3> t{real_texts(p.x), real_texts(p.y), real_texts(p.z)};
+  const bool large = !t[0].small || !t[1].small || !t[2].small;
   card.begin("GRID", large, node.id);
   card.integer(node.id);
   card.blank();  // CP: basic coordinate system
-  if (large) {
-    for (double v : {p.x, p.y, p.z}) card.field(real_text_16(v).view());
-  } else {
-    for (const auto& t : {x, y, z}) card.field(t->view());
-  }
+  for (const RealTexts& c : t) card.field(large ? c.large.view() : c.small->view());
   card.end();
 }
 

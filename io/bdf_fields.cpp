@@ -42,6 +42,32 @@ Decimal shortest(double value) {
   return decimal_from_scientific(buf, r.ptr);
 }
 
+// `d` (the shortest digits of x) rounded to `significant` < d.n digits: the digits of x itself
+// rounded as to_chars rounds it, except where nullopt says to ask to_chars. No decimal of at
+// most d.n digits lies strictly between x and d (it would be shorter than d, or as short and
+// closer to x, and to_chars picks the shortest and then the closest), so no midpoint between
+// two roundings does either, and x and d round alike unless d is such a midpoint itself: the
+// dropped digits are exactly "5" (d has no trailing zeros).
+std::optional<Decimal> rounded_digits(const Decimal& d, int significant) {
+  const char first_dropped = d.digits[static_cast<std::size_t>(significant)];
+  if (first_dropped == '5' && significant == d.n - 1) return std::nullopt;
+  Decimal r = d;
+  r.n = significant;
+  if (first_dropped >= '5') {  // more than half an ulp of the last kept digit: round up
+    int i = significant - 1;
+    while (i >= 0 && r.digits[static_cast<std::size_t>(i)] == '9') r.digits[static_cast<std::size_t>(i--)] = '0';
+    if (i >= 0) {
+      ++r.digits[static_cast<std::size_t>(i)];
+    } else {  // 9.99.. -> 10.0
+      r.digits[0] = '1';
+      r.n = 1;
+      ++r.exp10;
+    }
+  }
+  while (r.n > 1 && r.digits[static_cast<std::size_t>(r.n - 1)] == '0') --r.n;
+  return r;
+}
+
 Decimal rounded(double value, int significant) {
   char buf[40];
   const auto r =
@@ -129,14 +155,29 @@ std::optional<FieldText> exact_real_text(double value, std::size_t width) {
   return first_fitting(shortest(value), width);
 }
 
-FieldText real_text_16(double value) {
-  VTM_REQUIRE(std::isfinite(value), "real_text_16: value is not finite");
-  const Decimal d = shortest(value);
+namespace {
+
+FieldText text_16(double value, const Decimal& d) {
   if (auto t = first_fitting(d, 16)) return *t;
-  for (int p = d.n - 1; p >= 1; --p)
-    if (auto t = first_fitting(rounded(value, p), 16)) return *t;
+  for (int p = d.n - 1; p >= 1; --p) {
+    const auto r = rounded_digits(d, p);
+    if (auto t = first_fitting(r ? *r : rounded(value, p), 16)) return *t;
+  }
   VTM_REQUIRE(false, "real_text_16: no 16-character form");  // p = 1 always fits
   return {};
+}
+
+}  // namespace
+
+FieldText real_text_16(double value) {
+  VTM_REQUIRE(std::isfinite(value), "real_text_16: value is not finite");
+  return text_16(value, shortest(value));
+}
+
+RealTexts real_texts(double value) {
+  VTM_REQUIRE(std::isfinite(value), "real_texts: value is not finite");
+  const Decimal d = shortest(value);
+  return {first_fitting(d, 8), text_16(value, d)};
 }
 
 std::string_view trim(std::string_view field) {

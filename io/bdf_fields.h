@@ -46,6 +46,15 @@ std::optional<FieldText> exact_real_text(double value, std::size_t width);
 /// (step 3 above). Pre: value is finite.
 FieldText real_text_16(double value);
 
+/// exact_real_text(value, 8) and real_text_16(value) from one conversion to digits (a card
+/// that is large field when one of its reals does not fit 8 characters needs both).
+/// Pre: value is finite.
+struct RealTexts {
+  std::optional<FieldText> small;  // exact, at most 8 characters
+  FieldText large;                 // at most 16 characters
+};
+RealTexts real_texts(double value);
+
 /// Blank-trimmed field text ("  12 " -> "12").
 std::string_view trim(std::string_view field);
 
