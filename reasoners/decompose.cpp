@@ -6,6 +6,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 
 namespace vtm::reasoners {
@@ -30,6 +31,47 @@ std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan p
   plan.target = targets[0];
   plan.walls = walls;
   return plan;
+}
+
+/// The vertices of each sweep's source, moved along the sweep, are vertices of its target,
+/// and the other way round (§3.4, §3.5: a one-to-one sweep maps the source's edges onto the
+/// target's). Where one falls inside an edge of the other face, a parasite vertex splits that
+/// edge (split_edge); splits are shared with every face using the edge, so this runs until
+/// nothing changes. Without it a target stepped where its source is not (a floor cut beside a
+/// rib's foot) would take nodes the wall between them does not have.
+void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<SweepPlan>& sweeps) {
+  const auto [lo, hi] = design.bounding_box();
+  const double tol = 1e-6 * kernel::norm(hi - lo);
+  auto vertices_of = [&](vt::AFaceId f) {
+    std::vector<kernel::Vec3> out;
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) out.push_back(t.vertex(t.edge(oe.edge).start).point);
+    return out;
+  };
+  auto split_at = [&](vt::AFaceId f, kernel::Vec3 q) {
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) {
+        const vt::AEdge& e = t.edge(oe.edge);
+        if (kernel::distance(t.vertex(e.start).point, q) <= tol || kernel::distance(t.vertex(e.end).point, q) <= tol)
+          return false;  // a vertex is there already
+      }
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const vt::AOrientedEdge& oe : l.edges)
+        if (dist_to_polyline(q, t.edge(oe.edge).polyline) <= tol) {
+          t.split_edge(oe.edge, q);
+          return true;
+        }
+    return false;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const SweepPlan& s : sweeps) {
+      if (!t.body(s.cell).alive || !t.face(s.source).alive || !t.face(s.target).alive) continue;
+      const kernel::Vec3 shift = s.length * s.direction;
+      for (const kernel::Vec3& q : vertices_of(s.source)) changed = split_at(s.target, q + shift) || changed;
+      for (const kernel::Vec3& q : vertices_of(s.target)) changed = split_at(s.source, q - shift) || changed;
+    }
+  }
 }
 
 }  // namespace
@@ -58,6 +100,7 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
     if (auto r = refresh_plan(t, s)) fresh.push_back(*r);
     else out.notes.push_back("cell " + std::to_string(s.cell.value()) + ": its source or target face was split; left residual");
   }
+  match_sources_and_targets(design, t, fresh);
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
   std::set<vt::ABodyId> claimed;

@@ -23,6 +23,15 @@ double dist2d_to_segment(Point2 p, Point2 a, Point2 b) {
   return std::sqrt(ex * ex + ey * ey);
 }
 
+
+bool near_polyline2(Point2 p, const std::vector<Point2>& poly, double tol) {
+  for (std::size_t i = 0; i + 1 < poly.size(); ++i)
+    if (dist2d_to_segment(p, poly[i], poly[i + 1]) <= tol) return true;
+  return false;
+}
+
+}  // namespace
+
 double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   double best = 1e300;
   for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
@@ -34,14 +43,6 @@ double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   if (poly.size() == 1) best = kernel::distance(p, poly[0]);
   return best;
 }
-
-bool near_polyline2(Point2 p, const std::vector<Point2>& poly, double tol) {
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i)
-    if (dist2d_to_segment(p, poly[i], poly[i + 1]) <= tol) return true;
-  return false;
-}
-
-}  // namespace
 
 Frame frame_of(Vec3 origin, Vec3 normal) {
   const Vec3 n = kernel::normalized(normal);

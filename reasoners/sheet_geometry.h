@@ -33,6 +33,9 @@ kernel::Polygon2 face_polygon(const vt::Translator& tr, vt::AFaceId f, const Fra
 vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, const Frame& fr, double offset,
                                   kernel::Point2 a, kernel::Point2 b, double tol);
 
+/// Distance from p to the polyline (to its point if it has one, 1e300 if none).
+double dist_to_polyline(kernel::Vec3 p, const std::vector<kernel::Vec3>& poly);
+
 /// The alive vertex at p, or one made by splitting the alive edge through p (split_edge).
 /// Pre: p is a vertex or lies on an alive edge (else ContractError).
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, kernel::Vec3 p, double tol);

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 
 #include "io/bdf.h"
@@ -44,6 +45,14 @@ test::CommandResult meshcheck(const fs::path& run) {
                            q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
 }
 
+/// From meshcheck's summary "GRIDs N, used M": whether every node of the deck is used by an
+/// element. A node no hex uses is a face mesh that the hexes do not follow (the interface
+/// deck would then disagree with the volume mesh).
+bool every_grid_used(const std::string& meshcheck_output) {
+  std::smatch m;
+  return std::regex_search(meshcheck_output, m, std::regex("GRIDs ([0-9,]+), used ([0-9,]+)")) && m[1] == m[2];
+}
+
 }  // namespace
 
 TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[app][golden]") {
@@ -59,6 +68,7 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[
     const auto check = meshcheck(dir.path() / "run");
     INFO(check.output);
     CHECK(check.exit_code == 0);
+    CHECK(every_grid_used(check.output));
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
     CHECK(r.report.at("elements").at("CTETRA").get<int>() == 0);
     CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
@@ -89,6 +99,7 @@ TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][proper
         const auto check = meshcheck(dir.path() / "run");
         INFO(check.output);
         CHECK(check.exit_code == 0);
+        CHECK(every_grid_used(check.output));
         CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
       }
     }
