@@ -14,7 +14,8 @@
 
 namespace vtm::reasoners {
 
-/// The reasoners known to this build, in their default order: "thin-sheet", "sweepable".
+/// The reasoners known to this build, in their default order: "thin-sheet", "sweepable",
+/// "prism".
 std::vector<std::string> available_reasoners();
 
 struct DecomposeOptions {
@@ -22,7 +23,9 @@ struct DecomposeOptions {
   ThinSheetOptions thin_sheet;
 };
 
-/// Runs the sequence on t. Throws InputError naming an unknown reasoner and listing the known.
+/// Runs the sequence on t, then gives every sweep's source and target matching vertices (a
+/// vertex of one, moved along the sweep, splits an edge of the other). Throws InputError
+/// naming an unknown reasoner and listing the known.
 /// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan.
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});
 
