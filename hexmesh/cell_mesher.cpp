@@ -261,17 +261,18 @@ class Mesher {
       c.pop_back();
       loops.push_back(std::move(c));
     }
+    // A four-sided patch with equal opposite sides (the recipe maps them where it can) gets a
+    // structured grid by TFI; anything else is paved.
+    if (auto mapped = mapped_if_four_sided(loops)) {
+      faces_[f] = register_mesh(*mapped);
+      return;
+    }
     kernel::Plane outward = *plane;
     outward.normal = tr_.face_normal(f, plane->origin);
     // A finer interior sometimes succeeds where the first try leaves a folded quad.
     auto q = unstructured_quad(loops, outward, a_.size);
     for (double factor : {0.7, 0.5})
       if (!q.has_value()) q = unstructured_quad(loops, outward, factor * a_.size);
-    if (!q.has_value())
-      if (auto mapped = mapped_if_four_sided(loops)) {  // a long narrow rectangle, say
-        faces_[f] = register_mesh(*mapped);
-        return;
-      }
     VTM_REQUIRE(q.has_value(), "mesh_cells: face " + std::to_string(f.value()) + ": " + q.error().message);
     faces_[f] = register_mesh(q.value());
   }

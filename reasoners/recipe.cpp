@@ -2,6 +2,8 @@
 #include "reasoners/recipe.h"
 
 #include <algorithm>
+#include <optional>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -15,8 +17,9 @@ using kernel::Vec3;
 
 class Builder {
  public:
-  Builder(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d, const RecipeOptions& o)
-      : t_(t), tr_(design, t), d_(d), opt_(o) {
+  Builder(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d, const RecipeOptions& o,
+          bool map_four_sided)
+      : t_(t), tr_(design, t), d_(d), opt_(o), map_four_sided_(map_four_sided) {
     const auto [lo, hi] = design.bounding_box();
     diag_ = kernel::norm(hi - lo);
     size_ = o.size > 0 ? o.size : diag_ / 40;
@@ -294,13 +297,49 @@ class Builder {
         for (const vt::AOrientedEdge& oe : l.edges) even.vars.push_back(edge_var(oe.edge));
         p_.even_sums.push_back(std::move(even));
       }
+      if (!map_four_sided_) continue;
+      // A source that is a four-sided patch (one loop turning at four corners) is mapped:
+      // opposite sides equal, so that it gets a structured grid (the mesher then uses TFI)
+      // instead of paving, which fails on small patches with uneven sides.
+      if (const auto sides = four_sides(f)) {
+        const std::string who = "face " + std::to_string(f.value()) + " four-sided source";
+        p_.equalities.push_back({(*sides)[0], (*sides)[2], who + " (mapped)"});
+        p_.equalities.push_back({(*sides)[1], (*sides)[3], who + " (mapped)"});
+      }
     }
+  }
+
+  /// The edge variables of the four sides of a face whose single loop turns (by more than
+  /// 0.5 rad) at exactly four vertices, or nullopt.
+  std::optional<std::array<std::vector<int>, 4>> four_sides(vt::AFaceId f) {
+    const auto& loops = t_.face(f).loops;
+    if (loops.size() != 1) return std::nullopt;
+    const auto& es = loops[0].edges;
+    auto oriented = [&](const vt::AOrientedEdge& oe) {
+      auto p = t_.edge(oe.edge).polyline;
+      if (oe.sense == kernel::Sense::Reversed) std::reverse(p.begin(), p.end());
+      return p;
+    };
+    const std::size_t n = es.size();
+    std::vector<std::size_t> corners;  // edge i starts at a corner
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto prev = oriented(es[(i + n - 1) % n]), next = oriented(es[i]);
+      if (prev.size() < 2 || next.size() < 2) return std::nullopt;
+      const Vec3 a = kernel::normalized(prev[prev.size() - 1] - prev[prev.size() - 2]), b = kernel::normalized(next[1] - next[0]);
+      if (kernel::dot(a, b) < std::cos(0.5)) corners.push_back(i);
+    }
+    if (corners.size() != 4) return std::nullopt;
+    std::array<std::vector<int>, 4> sides;
+    for (std::size_t k = 0; k < 4; ++k)
+      for (std::size_t i = corners[k]; i != corners[(k + 1) % 4]; i = (i + 1) % n) sides[k].push_back(edge_var(es[i].edge));
+    return sides;
   }
 
   const vt::AnalysisTopology& t_;
   vt::Translator tr_;
   const Decomposition& d_;
   RecipeOptions opt_;
+  bool map_four_sided_ = true;
   double diag_ = 0, size_ = 0, tol_ = 0;
   IntervalProblem p_;
   std::map<vt::AEdgeId, int> edge_var_;
@@ -315,7 +354,9 @@ class Builder {
 
 Expected<Recipe> make_recipe(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d,
                              const RecipeOptions& options) {
-  return Builder(design, t, d, options).run();
+  // Four-sided sources mapped if the problem stays feasible with them; else paved as they are.
+  if (auto r = Builder(design, t, d, options, true).run()) return r;
+  return Builder(design, t, d, options, false).run();
 }
 
 }  // namespace vtm::reasoners

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -78,6 +79,38 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[
     std::size_t sum = 0;
     for (const auto& c : r.report.at("cells")) sum += c.at("elements").get<std::size_t>();
     CHECK(sum == r.report.at("elements").at("CHEXA").get<std::size_t>());
+  }
+}
+
+TEST_CASE("app/mesh: thin-walled parts written here, not in models/, mesh all-hex too", "[app][property]") {
+  // Shapes the reasoners were not tuned on: crossing ribs (an egg-crate), an I-beam, a hat
+  // section, a plate with a window and a hole, a tray with a hole in its floor.
+  const std::map<std::string, std::string> parts = {
+      {"egg_crate", "union() { cube([100, 100, 3]); for (i = [0:2]) translate([i * 47, 0, 1.5]) cube([3, 100, 20]);\n"
+                    "  for (j = [0:2]) translate([0, j * 47, 1.5]) cube([100, 3, 20]); }\n"},
+      {"i_beam", "union() { cube([200, 80, 6]); translate([0, 0, 94]) cube([200, 80, 6]);\n"
+                 "  translate([0, 37.5, 3]) cube([200, 5, 94]); }\n"},
+      {"hat", "union() { cube([20, 20, 3]); translate([17, 0, 0]) cube([3, 20, 30]); translate([17, 0, 27]) cube([66, 20, 3]);\n"
+              "  translate([80, 0, 0]) cube([3, 20, 30]); translate([80, 0, 0]) cube([20, 20, 3]); }\n"},
+      {"window", "difference() { cube([120, 80, 4]); translate([30, 20, -1]) cube([60, 40, 6]);\n"
+                 "  translate([10, 10, -1]) cylinder(d = 6, h = 6, $fn = 24); }\n"},
+      {"tray_hole", "difference() { cube([150, 90, 30]); translate([3, 3, 3]) cube([144, 84, 40]);\n"
+                    "  translate([50, 45, -1]) cylinder(d = 20, h = 5, $fn = 32); }\n"},
+  };
+  test::TempDir models;
+  for (const auto& [name, source] : parts) {
+    INFO("part " << name << ": " << source);
+    const fs::path scad = models.path() / (name + ".scad");
+    std::ofstream(scad) << source;
+    test::TempDir dir;
+    const Run r = mesh(scad, dir.path() / "run");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto check = meshcheck(dir.path() / "run");
+    INFO(check.output);
+    CHECK(check.exit_code == 0);
+    CHECK(every_grid_used(check.output));
+    CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
   }
 }
 
