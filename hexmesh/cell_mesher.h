@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// Meshing a decomposed model (paper §3.5): edges first (by arc length), then every wall and
-/// interface face (mapped quads by transfinite interpolation), then the paved source faces
-/// (unstructured quads keeping their boundary nodes), then hexes by one-to-one sweeping from
-/// each source to its target through the wall meshes. Interfaces are meshed once and shared,
-/// so neighbouring cells are conformal by construction; every node lives in one registry
-/// that merges points closer than 1e-9 of the model's size (the same node reached from two
-/// faces).
+/// Meshing a decomposed model (paper §3.5): edges first (by arc length; an edge climbing a
+/// sweep at the cell's layer heights, an edge on a source or target with the nodes of its
+/// twin across the sweep), then every wall and interface face (mapped quads by transfinite
+/// interpolation; a hole's side as rows between its rings), then the source faces (TFI for a
+/// four-sided patch with equal opposite sides, else unstructured quads keeping their
+/// boundary nodes), then hexes by one-to-one sweeping from each source to its target through
+/// the wall meshes, layer by layer over the cell's bands. Interfaces are meshed once and
+/// shared, so neighbouring cells are conformal by construction; every node lives in one
+/// registry that merges points closer than 1e-9 of the model's size (the same node reached
+/// from two faces).
 ///
-/// Limitation
-/// several bands (walls stacked along the sweep, such as a boss standing on a plate) and
-/// residual cells are not meshed yet.
+/// Limitation: residual cells (no sweep) are not meshed; the caller refuses them.
 #pragma once
 
 #include <vector>
