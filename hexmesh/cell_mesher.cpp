@@ -54,8 +54,9 @@ class Mesher {
     for (bool changed = true; changed;) {
       changed = false;
       for (const auto& s : a_.sweeps)
-        for (const auto& [e, twin, same_sense] : sweep_twins(s))
-          for (const auto& [from, to, fwd] : {std::tuple{e, twin, same_sense}, std::tuple{twin, e, same_sense}}) {
+        for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_))
+          for (const auto& [from, to, fwd] : {std::tuple{tw.edge, tw.image, tw.same_sense}, std::tuple{tw.image, tw.edge, tw.same_sense}}) {
+            if (a_.edge_divisions.at(from.value()) != a_.edge_divisions.at(to.value())) continue;
             const auto it = climbing_.find(from);
             if (it == climbing_.end() || climbing_.count(to)) continue;
             std::vector<double> f = it->second;
@@ -69,30 +70,6 @@ class Mesher {
     }
   }
 
-  /// Pairs (source edge, target edge, same sense) of a sweep: the target edge is the source
-  /// edge moved by length along the direction.
-  std::vector<std::tuple<vt::AEdgeId, vt::AEdgeId, bool>> sweep_twins(const vt::SweepAttributes& s) const {
-    std::vector<std::tuple<vt::AEdgeId, vt::AEdgeId, bool>> out;
-    const Vec3 shift = s.length * s.direction;
-    auto point = [&](vt::AVertexId v) { return t_.vertex(v).point; };
-    for (const vt::ALoop& ls : t_.face(s.source).loops)
-      for (const auto& os : ls.edges) {
-        const vt::AEdge& es = t_.edge(os.edge);
-        for (const vt::ALoop& lt : t_.face(s.target).loops)
-          for (const auto& ot : lt.edges) {
-            const vt::AEdge& et = t_.edge(ot.edge);
-            const bool same = kernel::distance(point(es.start) + shift, point(et.start)) <= tol_ &&
-                              kernel::distance(point(es.end) + shift, point(et.end)) <= tol_;
-            const bool opposite = kernel::distance(point(es.start) + shift, point(et.end)) <= tol_ &&
-                                  kernel::distance(point(es.end) + shift, point(et.start)) <= tol_;
-            const bool along = kernel::distance(tr_.edge_midpoint(os.edge) + shift, tr_.edge_midpoint(ot.edge)) <= tol_;
-            if ((same || opposite) && along &&
-                a_.edge_divisions.at(os.edge.value()) == a_.edge_divisions.at(ot.edge.value()))
-              out.emplace_back(os.edge, ot.edge, same);
-          }
-      }
-    return out;
-  }
 
   Expected<CellMeshes> run() {
     plan_climbing_edges();

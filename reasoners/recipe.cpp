@@ -236,26 +236,12 @@ class Builder {
   /// Sweep constraints: each edge of the source and its image on the target (the edge the
   /// sweep moves it onto) have equal divisions, so the swept nodes land on the target's.
   void add_twins(const SweepPlan& s) {
-    const Vec3 shift = s.length * s.direction;
-    auto point = [&](vt::AVertexId v) { return tr_.point(v); };
-    for (const vt::ALoop& ls : t_.face(s.source).loops)
-      for (const vt::AOrientedEdge& os : ls.edges)
-        for (const vt::ALoop& lt : t_.face(s.target).loops)
-          for (const vt::AOrientedEdge& ot : lt.edges) {
-            const vt::AEdge &es = t_.edge(os.edge), &et = t_.edge(ot.edge);
-            const bool same = kernel::distance(point(es.start) + shift, point(et.start)) <= tol_ &&
-                              kernel::distance(point(es.end) + shift, point(et.end)) <= tol_;
-            const bool opposite = kernel::distance(point(es.start) + shift, point(et.end)) <= tol_ &&
-                                  kernel::distance(point(es.end) + shift, point(et.start)) <= tol_;
-            // The midpoints too: closed curves have one vertex each, and a boss's top ring
-            // and its foot's ring may share it.
-            const bool along = kernel::distance(tr_.edge_midpoint(os.edge) + shift, tr_.edge_midpoint(ot.edge)) <= tol_;
-            if ((same || opposite) && along && os.edge != ot.edge)
-              p_.equalities.push_back({{edge_var(os.edge)}, {edge_var(ot.edge)},
-                                       "cell " + std::to_string(s.cell.value()) + " source edge " +
-                                           std::to_string(os.edge.value()) + " = target edge " + std::to_string(ot.edge.value())});
-          }
+    for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_))
+      p_.equalities.push_back({{edge_var(tw.edge)}, {edge_var(tw.image)},
+                               "cell " + std::to_string(s.cell.value()) + " source edge " + std::to_string(tw.edge.value()) +
+                                   " = target edge " + std::to_string(tw.image.value())});
   }
+
 
   void add_wall(const SweepPlan& s, const std::vector<double>& lv, vt::AFaceId w) {
     const std::string who = "cell " + std::to_string(s.cell.value()) + " wall face " + std::to_string(w.value());

@@ -118,4 +118,25 @@ Vec3 Translator::project(AFaceId f, Vec3 p) const {
   return p;
 }
 
+std::vector<Translator::EdgeTwin> Translator::translated_edges(AFaceId from, AFaceId to, kernel::Vec3 shift,
+                                                               double tol) const {
+  std::vector<EdgeTwin> out;
+  for (const ALoop& lf : t_.face(from).loops)
+    for (const AOrientedEdge& of : lf.edges) {
+      const AEdge& a = t_.edge(of.edge);
+      const kernel::Vec3 mid = edge_midpoint(of.edge) + shift;
+      for (const ALoop& lt : t_.face(to).loops)
+        for (const AOrientedEdge& ot : lt.edges) {
+          const AEdge& b = t_.edge(ot.edge);
+          if (ot.edge == of.edge || kernel::distance(mid, edge_midpoint(ot.edge)) > tol) continue;
+          const bool same = kernel::distance(point(a.start) + shift, point(b.start)) <= tol &&
+                            kernel::distance(point(a.end) + shift, point(b.end)) <= tol;
+          const bool opposite = kernel::distance(point(a.start) + shift, point(b.end)) <= tol &&
+                                kernel::distance(point(a.end) + shift, point(b.start)) <= tol;
+          if (same || opposite) out.push_back({of.edge, ot.edge, same});
+        }
+    }
+  return out;
+}
+
 }  // namespace vtm::vt

@@ -38,6 +38,15 @@ class Translator {
   /// The closest point of the face's surface to p (plane, cylinder, sphere; else p).
   kernel::Vec3 project(AFaceId f, kernel::Vec3 p) const;
 
+  /// An edge of face `from` and its image on face `to` under a translation (the edge of a
+  /// sweep's target that its source edge is moved onto): ends and arc-length midpoints
+  /// match within tol; `same_sense` when start goes onto start.
+  struct EdgeTwin {
+    AEdgeId edge, image;
+    bool same_sense = true;
+  };
+  std::vector<EdgeTwin> translated_edges(AFaceId from, AFaceId to, kernel::Vec3 shift, double tol) const;
+
  private:
   bool is_design_face(AFaceId f) const;
   const kernel::Model& design_;

@@ -54,6 +54,20 @@ bool every_grid_used(const std::string& meshcheck_output) {
   return std::regex_search(meshcheck_output, m, std::regex("GRIDs ([0-9,]+), used ([0-9,]+)")) && m[1] == m[2];
 }
 
+/// `vtmesh mesh` succeeds, meshcheck passes against the model's surface with every GRID
+/// used, and the minimum scaled Jacobian is at least 0.3.
+void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
+  test::TempDir dir;
+  const Run r = mesh(scad, dir.path() / "run", args);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto check = meshcheck(dir.path() / "run");
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  CHECK(every_grid_used(check.output));
+  CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+}
+
 }  // namespace
 
 TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[app][golden]") {
@@ -102,15 +116,7 @@ TEST_CASE("app/mesh: thin-walled parts written here, not in models/, mesh all-he
     INFO("part " << name << ": " << source);
     const fs::path scad = models.path() / (name + ".scad");
     std::ofstream(scad) << source;
-    test::TempDir dir;
-    const Run r = mesh(scad, dir.path() / "run");
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
-    const auto check = meshcheck(dir.path() / "run");
-    INFO(check.output);
-    CHECK(check.exit_code == 0);
-    CHECK(every_grid_used(check.output));
-    CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+    require_checked_mesh(scad);
   }
 }
 
@@ -125,15 +131,7 @@ TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][proper
       if (p.kind == "bool") values = {p.default_value == "true" ? "false" : "true"};
       for (const std::string& value : values) {
         INFO("model " << cm.name << " -D " << p.name << "=" << value);
-        test::TempDir dir;
-        const Run r = mesh(cm.scad, dir.path() / "run", "-D " + p.name + "=" + value);
-        INFO(r.output);
-        REQUIRE(r.exit_code == 0);
-        const auto check = meshcheck(dir.path() / "run");
-        INFO(check.output);
-        CHECK(check.exit_code == 0);
-        CHECK(every_grid_used(check.output));
-        CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+        require_checked_mesh(cm.scad, "-D " + p.name + "=" + value);
       }
     }
   }
