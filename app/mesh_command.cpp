@@ -67,11 +67,13 @@ class RunFolder {
 int run_mesh(const CommandLine& cl) {
   if (cl.run.empty()) throw InputError("vtmesh mesh: -o RUN is required");
   const auto t0 = std::chrono::steady_clock::now();
-  const Pipeline p = run_pipeline(cl);
+  Progress progress = Progress::on_terminal(7);
+  const Pipeline p = run_pipeline(cl, &progress);
   const kernel::Model& m = p.model;
   const vt::AnalysisTopology& t = p.analysis;
   const reasoners::Decomposition& d = p.decomposition;
   if (!d.residual.empty()) {
+    progress.finish();
     std::string cells;
     for (vt::ABodyId b : d.residual) cells += (cells.empty() ? "" : ", ") + std::to_string(b.value());
     std::string why;
@@ -80,6 +82,7 @@ int run_mesh(const CommandLine& cl) {
                      "; refusing to write a mesh with holes in it (meshing residual cells is not supported yet)" + why);
   }
   const vt::MeshAttributes attrs = p.recipe.attributes(d);
+  progress.stage(fmt::format("meshing {} cells", attrs.sweeps.size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(m, t);
   const auto meshed = hexmesh::mesh_cells(t, tr, attrs);
@@ -87,6 +90,7 @@ int run_mesh(const CommandLine& cl) {
   const hexmesh::CellMeshes& cm = meshed.value();
   const double t_mesh = since(t_mesh0);
 
+  progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   RunFolder run(cl.run);
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
@@ -110,7 +114,9 @@ int run_mesh(const CommandLine& cl) {
       faces.elements.push_back(e);
     }
   }
+  progress.stage("writing interfaces.bdf");
   io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
+  progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
   std::vector<double> cell_id;
   for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
   io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"cell_id", cell_id}, {"scaled_jacobian", cm.scaled_jacobian}});
@@ -137,6 +143,7 @@ int run_mesh(const CommandLine& cl) {
   report["timings_s"] = {{"total", since(t0)}, {"brep", p.brep_s}, {"decompose", p.decompose_s}, {"recipe", p.recipe_s}, {"mesh", t_mesh}};
   std::ofstream(run.file("report.json")) << report.dump(2) << "\n";
   run.commit();
+  progress.finish();
   std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
                            cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
                            cl.run);

@@ -26,7 +26,11 @@ std::vector<std::string> split_list(const std::string& s) {
   }
 }
 
-Pipeline run_pipeline(const CommandLine& cl) {
+Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
+  auto stage = [&](const std::string& what) {
+    if (progress) progress->stage(what);
+  };
+  stage("building the B-rep (OpenSCAD, exact booleans)");
   auto t0 = std::chrono::steady_clock::now();
   std::vector<io::Override> overrides;
   for (const std::string& d : cl.defines) overrides.push_back(io::parse_override(d));
@@ -37,9 +41,11 @@ Pipeline run_pipeline(const CommandLine& cl) {
   t0 = std::chrono::steady_clock::now();
   p.analysis = vt::AnalysisTopology::from_design(p.model);
   if (!cl.reasoners.empty()) p.options.sequence = split_list(cl.reasoners);
+  stage("decomposing");
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);
   p.decompose_s = since(t0);
   t0 = std::chrono::steady_clock::now();
+  stage("solving the meshing recipe (lp_solve)");
   reasoners::RecipeOptions ropt;
   ropt.size = cl.size;
   auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);

@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "io/openscad.h"
 #include "kernel/model.h"
+#include "app/progress.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
 #include "vt/analysis_topology.h"
@@ -32,7 +33,8 @@ struct Pipeline {
 std::vector<std::string> split_list(const std::string& s);
 
 /// Throws InputError naming the model for a recipe that cannot be solved.
-Pipeline run_pipeline(const CommandLine& cl);
+/// `progress`, if given, gets a stage() call before each of the three stages.
+Pipeline run_pipeline(const CommandLine& cl, Progress* progress = nullptr);
 
 /// The CDS of the run: design and analysis topology, VT relation, strategies, the reasoner
 /// sequence, the parameters and every edge's divisions.

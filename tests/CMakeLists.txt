@@ -26,3 +26,6 @@ foreach(module kernel vt reasoners hexmesh io app)
     catch_discover_tests(${module}_tests TEST_PREFIX "${module}:" PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# The CLI is an executable, not a library: its few unit-tested parts are compiled in.
+target_sources(app_tests PRIVATE "${PROJECT_SOURCE_DIR}/app/progress.cpp")
+target_link_libraries(app_tests PRIVATE fmt::fmt)
