@@ -149,12 +149,13 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const Pair
         // (an upright wall over a plate, a hole's cylinder); else (a gusset's slanted face
         // meeting a leg) it is the segment projected through the thickness: the plane through
         // the segment along the pair's normal. No neighbour: no cut (runs_of refuses).
-        if (!s.neighbor.valid()) {
-        } else if (contains_direction(t.face(s.neighbor).surface, p.frame.n)) {
-          s.surface = t.face(s.neighbor).surface;
-        } else {
-          const Vec3 a3 = p.frame.to3(s.a, 0), b3 = p.frame.to3(s.b, 0);
-          s.surface = kernel::Plane{a3, kernel::normalized(kernel::cross(b3 - a3, p.frame.n))};
+        if (s.neighbor.valid()) {
+          if (contains_direction(t.face(s.neighbor).surface, p.frame.n)) {
+            s.surface = t.face(s.neighbor).surface;
+          } else {
+            const Vec3 a3 = p.frame.to3(s.a, 0), b3 = p.frame.to3(s.b, 0);
+            s.surface = kernel::Plane{a3, kernel::normalized(kernel::cross(b3 - a3, p.frame.n))};
+          }
         }
       }
       segs.push_back(s);
