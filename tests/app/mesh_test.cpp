@@ -98,7 +98,9 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[
 
 TEST_CASE("app/mesh: thin-walled parts written here, not in models/, mesh all-hex too", "[app][property]") {
   // Shapes the reasoners were not tuned on: crossing ribs (an egg-crate), an I-beam, a hat
-  // section, a plate with a window and a hole, a tray with a hole in its floor.
+  // section, a plate with a window and a hole, a tray with a hole in its floor, a V-channel
+  // (slanted walls), a bolt-circle flange, a rib standing free on a plate, two crossing
+  // plates, a channel with holes through both walls.
   const std::map<std::string, std::string> parts = {
       {"egg_crate", "union() { cube([100, 100, 3]); for (i = [0:2]) translate([i * 47, 0, 1.5]) cube([3, 100, 20]);\n"
                     "  for (j = [0:2]) translate([0, j * 47, 1.5]) cube([100, 3, 20]); }\n"},
@@ -110,6 +112,15 @@ TEST_CASE("app/mesh: thin-walled parts written here, not in models/, mesh all-he
                  "  translate([10, 10, -1]) cylinder(d = 6, h = 6, $fn = 24); }\n"},
       {"tray_hole", "difference() { cube([150, 90, 30]); translate([3, 3, 3]) cube([144, 84, 40]);\n"
                     "  translate([50, 45, -1]) cylinder(d = 20, h = 5, $fn = 32); }\n"},
+      {"v_channel", "linear_extrude(height = 100) polygon([[0, 0], [60, 0], [60, 3], [45, 40], [42, 40], [57, 3],\n"
+                    "  [3, 3], [18, 40], [15, 40], [0, 3]]);\n"},
+      {"bolt_flange", "difference() { cube([120, 120, 6]); for (i = [0:5]) translate([60 + 45 * cos(i * 60),\n"
+                      "  60 + 45 * sin(i * 60), -1]) cylinder(d = 8, h = 8, $fn = 24);\n"
+                      "  translate([60, 60, -1]) cylinder(d = 40, h = 8, $fn = 48); }\n"},
+      {"island_rib", "union() { cube([100, 60, 4]); translate([20, 28, 2]) cube([60, 4, 20]); }\n"},
+      {"cross", "union() { translate([0, -2, 0]) cube([100, 4, 50]); translate([48, -30, 0]) cube([4, 60, 50]); }\n"},
+      {"channel_holes", "difference() { cube([150, 60, 40]); translate([-1, 4, 4]) cube([152, 52, 40]);\n"
+                        "  for (x = [30:30:120]) translate([x, -1, 20]) rotate([-90, 0, 0]) cylinder(d = 10, h = 62, $fn = 24); }\n"},
   };
   test::TempDir models;
   for (const auto& [name, source] : parts) {
