@@ -33,15 +33,6 @@ std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan p
   return plan;
 }
 
-/// Whether the polyline turns somewhere (a faceted curve; a straight edge may carry
-/// collinear points left by the booleans).
-bool turns(const std::vector<kernel::Vec3>& poly) {
-  for (std::size_t i = 1; i + 1 < poly.size(); ++i)
-    if (kernel::norm(kernel::cross(kernel::normalized(poly[i] - poly[i - 1]), kernel::normalized(poly[i + 1] - poly[i]))) > 1e-9)
-      return true;
-  return false;
-}
-
 /// The vertices of each sweep's source, moved along the sweep, are vertices of its target,
 /// and the other way round (§3.4, §3.5: a one-to-one sweep maps the source's edges onto the
 /// target's). Where one falls inside an edge of the other face, a parasite vertex splits that
@@ -70,7 +61,9 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
         if (dist_to_polyline(q, poly) > tol) continue;
         // A faceted curve is divided at its corners (the recipe fixes it to its facet count):
         // split it at a corner only, or the facets of a closed loop no longer add up even.
-        if (turns(poly) && std::none_of(poly.begin(), poly.end(), [&](kernel::Vec3 c) { return kernel::distance(c, q) <= tol; }))
+        const auto corners = polyline_corners(poly);
+        if (!corners.empty() &&
+            std::none_of(corners.begin(), corners.end(), [&](std::size_t c) { return kernel::distance(poly[c], q) <= tol; }))
           return false;
         t.split_edge(oe.edge, q);
         return true;

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "reasoners/sheet_geometry.h"
 #include "vt/translator.h"
 
 namespace vtm::reasoners {
@@ -61,14 +62,7 @@ class Builder {
   }
 
   /// Segments between the polyline's corners (points where it turns), 1 for a straight edge.
-  int polygon_corners(vt::AEdgeId e) const {
-    const auto& p = t_.edge(e).polyline;
-    int segments = 0;
-    for (std::size_t i = 1; i + 1 < p.size(); ++i)
-      if (kernel::norm(kernel::cross(kernel::normalized(p[i] - p[i - 1]), kernel::normalized(p[i + 1] - p[i]))) > 1e-9)
-        ++segments;
-    return segments + 1;
-  }
+  int polygon_corners(vt::AEdgeId e) const { return static_cast<int>(polyline_corners(t_.edge(e).polyline).size()) + 1; }
 
   double height(const SweepPlan& s, Vec3 p) const {
     return kernel::dot(p - tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start), s.direction);

@@ -33,6 +33,11 @@ kernel::Polygon2 face_polygon(const vt::Translator& tr, vt::AFaceId f, const Fra
 vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, const Frame& fr, double offset,
                                   kernel::Point2 a, kernel::Point2 b, double tol);
 
+/// The interior points where a polyline turns by more than 1e-3 rad: the corners of the
+/// polygon OpenSCAD faceted a curve into. Points the booleans left on a straight run (off it
+/// by rounding only) are not corners; segments shorter than 1e-9 of the length are skipped.
+std::vector<std::size_t> polyline_corners(const std::vector<kernel::Vec3>& poly);
+
 /// Distance from p to the polyline (to its point if it has one, 1e300 if none).
 double dist_to_polyline(kernel::Vec3 p, const std::vector<kernel::Vec3>& poly);
 

@@ -253,7 +253,15 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     ring.push_back(p.frame.to3(segs[i].a, offset));
     is_break.push_back(!same_cut(segs[(i + segs.size() - 1) % segs.size()], segs[i], tol));
   }
-  if (std::none_of(is_break.begin(), is_break.end(), [](bool b) { return b; })) is_break[0] = true;
+  // One surface all round: a single vertex, at a corner of the ring (a point the booleans
+  // left on a facet would split a facet of the curve, and its facet count with it).
+  if (std::none_of(is_break.begin(), is_break.end(), [](bool b) { return b; })) {
+    std::vector<Vec3> closed{ring.back()};
+    closed.insert(closed.end(), ring.begin(), ring.end());
+    closed.push_back(ring.front());
+    const auto corners = polyline_corners(closed);  // indices into `closed`: ring index + 1
+    is_break[corners.empty() ? 0 : corners.front() - 1] = true;
+  }
   // imprint_loop wants the ring counter-clockwise seen from the face's outside.
   kernel::Loop2 flat;
   for (const Segment& sg : segs) flat.push_back(sg.a);

@@ -222,7 +222,16 @@ void AnalysisTopology::replace_face_in_bodies(AFaceId old, const std::vector<AFa
 SplitEdgeResult AnalysisTopology::split_edge(AEdgeId e, Vec3 p) {
   VTM_REQUIRE(edge(e).alive, "split_edge: edge " + std::to_string(e.value()) + " is not alive");
   const AEdge old = edge(e);
-  const auto [seg, q] = closest_on_polyline(old.polyline, p);
+  auto [seg, q] = closest_on_polyline(old.polyline, p);
+  // At a corner of the polyline (within 1e-6 of its length) the split is at the corner
+  // itself: a point beside it would leave a sliver segment, a spurious facet.
+  double length = 0;
+  for (std::size_t i = 1; i < old.polyline.size(); ++i) length += kernel::distance(old.polyline[i - 1], old.polyline[i]);
+  for (std::size_t i = 1; i + 1 < old.polyline.size(); ++i)
+    if (kernel::distance(old.polyline[i], q) <= 1e-6 * length) {
+      q = old.polyline[i];
+      seg = i;  // first = polyline[0..i], second = polyline[i..]
+    }
   VTM_REQUIRE(q != old.polyline.front() && q != old.polyline.back(),
               "split_edge: the point is at an end of edge " + std::to_string(e.value()));
   ++operations_;
