@@ -2,10 +2,10 @@
 #include "reasoners/recipe.h"
 
 #include <algorithm>
-#include <optional>
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "reasoners/sheet_geometry.h"

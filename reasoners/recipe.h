@@ -8,17 +8,23 @@
 ///    each band has a layer count (a variable). An edge of a wall that climbs from height a to
 ///    height b has as many divisions as the bands between a and b; a wall with no such edge
 ///    (a hole's cylinder, a tube between two rings) gets one `across` variable, the sum of the
-///    bands it spans, shared by every cell it walls, so neighbouring cells agree.
+///    bands it spans, shared by every cell it walls, so neighbouring cells agree. Two cells
+///    swept along one axis that share a wall take each other's levels within it, and their
+///    bands there get equal layers, so that their layer nodes meet on the wall.
+///  - Sweep. Each source edge and its image on the target have equal divisions.
 ///  - Mapped walls. On every wall, the edges at its lowest height and those at its highest
 ///    have equal sums (the bottom and top sides of a mapped face; for a sweep this ties the
 ///    source's loops to the target's).
 ///  - Paved sources. A source face (and with it its target) that is not a wall of another
 ///    cell is meshed with unstructured quads: every loop gets an even sum (§3.4); with the
-///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even.
+///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even. A
+///    source that is a four-sided patch is mapped instead (opposite sides equal; meshed by
+///    TFI) unless that makes the problem infeasible, in which case it is solved again without.
 ///  - Goals. Soft goal length / size for every edge and band; a thin sheet's band (its layers
-///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a curved edge
-///    (the polygon OpenSCAD faceted it into) is divided exactly at its corners, so that the
-///    mesh's boundary is the model's boundary.
+///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a
+///    curved edge (the polygon OpenSCAD faceted it into) is divided exactly at its corners
+///    (reasoners/sheet_geometry.h polyline_corners), so that the mesh's boundary is the
+///    model's boundary.
 #pragma once
 
 #include <string>
