@@ -4,14 +4,15 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/cds_store.h"
 #include "io/openscad.h"
 #include "kernel/build_model.h"
 #include "kernel/error.h"
+#include "kernel/vec3.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
 #include "reasoners/strategy_cds.h"
@@ -30,19 +31,16 @@ std::string face_label(const kernel::Model& m, const vt::AnalysisTopology& t, vt
 /// A residual cell as a reader can find it: its face count and bounding box.
 struct CellExtent {
   std::size_t faces = 0;
-  kernel::Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  kernel::Vec3 lo, hi;
 };
 CellExtent extent_of(const vt::AnalysisTopology& t, vt::ABodyId b) {
-  CellExtent e;
-  e.faces = t.body(b).faces.size();
+  std::vector<kernel::Vec3> points;
   for (const vt::AOrientedFace& of : t.body(b).faces)
     for (const vt::ALoop& l : t.face(of.face).loops)
       for (const vt::AOrientedEdge& oe : l.edges)
-        for (const kernel::Vec3& q : t.edge(oe.edge).polyline) {
-          e.lo = {std::min(e.lo.x, q.x), std::min(e.lo.y, q.y), std::min(e.lo.z, q.z)};
-          e.hi = {std::max(e.hi.x, q.x), std::max(e.hi.y, q.y), std::max(e.hi.z, q.z)};
-        }
-  return e;
+        points.insert(points.end(), t.edge(oe.edge).polyline.begin(), t.edge(oe.edge).polyline.end());
+  const auto [lo, hi] = kernel::bounding_box(points);
+  return {t.body(b).faces.size(), lo, hi};
 }
 
 }  // namespace

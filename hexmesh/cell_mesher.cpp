@@ -51,22 +51,25 @@ class Mesher {
     // A sweep maps its source's edges onto its target's, node for node: an edge whose twin
     // across a sweep has planned nodes takes the same (a corner strip swept across, whose
     // target is the wall of a stepped floor cell), until nothing changes.
+    // (The twins are found once: the topology does not change while meshing.)
+    std::vector<vt::Translator::EdgeTwin> twins;
+    for (const auto& s : a_.sweeps)
+      for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) twins.push_back(tw);
     for (bool changed = true; changed;) {
       changed = false;
-      for (const auto& s : a_.sweeps)
-        for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_))
-          for (const auto& [from, to, fwd] : {std::tuple{tw.edge, tw.image, tw.same_sense}, std::tuple{tw.image, tw.edge, tw.same_sense}}) {
-            if (a_.edge_divisions.at(from.value()) != a_.edge_divisions.at(to.value())) continue;
-            const auto it = climbing_.find(from);
-            if (it == climbing_.end() || climbing_.count(to)) continue;
-            std::vector<double> f = it->second;
-            if (!fwd) {
-              std::reverse(f.begin(), f.end());
-              for (double& x : f) x = 1 - x;
-            }
-            climbing_[to] = f;
-            changed = true;
+      for (const auto& tw : twins)
+        for (const auto& [from, to, fwd] : {std::tuple{tw.edge, tw.image, tw.same_sense}, std::tuple{tw.image, tw.edge, tw.same_sense}}) {
+          if (a_.edge_divisions.at(from.value()) != a_.edge_divisions.at(to.value())) continue;
+          const auto it = climbing_.find(from);
+          if (it == climbing_.end() || climbing_.count(to)) continue;
+          std::vector<double> f = it->second;
+          if (!fwd) {
+            std::reverse(f.begin(), f.end());
+            for (double& x : f) x = 1 - x;
           }
+          climbing_[to] = f;
+          changed = true;
+        }
     }
   }
 

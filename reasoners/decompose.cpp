@@ -40,8 +40,7 @@ std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan p
 /// nothing changes. Without it a target stepped where its source is not (a floor cut beside a
 /// rib's foot) would take nodes the wall between them does not have.
 void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<SweepPlan>& sweeps) {
-  const auto [lo, hi] = design.bounding_box();
-  const double tol = 1e-6 * kernel::norm(hi - lo);
+  const double tol = model_tolerance(design);
   auto vertices_of = [&](vt::AFaceId f) {
     std::vector<kernel::Vec3> out;
     for (const vt::ALoop& l : t.face(f).loops)

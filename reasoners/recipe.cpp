@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -64,8 +65,11 @@ class Builder {
   /// Segments between the polyline's corners (points where it turns), 1 for a straight edge.
   int polygon_corners(vt::AEdgeId e) const { return static_cast<int>(polyline_corners(t_.edge(e).polyline).size()) + 1; }
 
+  /// A point of the source's plane: height 0.
+  Vec3 source_point(const SweepPlan& s) const { return tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start); }
+
   double height(const SweepPlan& s, Vec3 p) const {
-    return kernel::dot(p - tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start), s.direction);
+    return kernel::dot(p - source_point(s), s.direction);
   }
 
   /// The band heights of a cell: planned by plan_levels().
@@ -82,7 +86,7 @@ class Builder {
     Vec3 c = s.direction;
     const double first = std::abs(c.x) > 1e-9 ? c.x : std::abs(c.y) > 1e-9 ? c.y : c.z;
     if (first < 0) c = -c;
-    return {c, kernel::dot(tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start), c),
+    return {c, kernel::dot(source_point(s), c),
             kernel::dot(s.direction, c) > 0 ? 1.0 : -1.0};
   }
 
@@ -157,9 +161,9 @@ class Builder {
     const Axis ax = axis_of(s);
     double h0 = ax.sign * (q0 - ax.base), h1 = ax.sign * (q1 - ax.base);
     if (h0 > h1) std::swap(h0, h1);
-    for (const auto& [key, var] : band_var_)
-      if (key.first == s.cell && std::abs(key.second.first - h0) <= tol_ && std::abs(key.second.second - h1) <= tol_)
-        return var;
+    const double inf = std::numeric_limits<double>::infinity();
+    for (auto it = band_var_.lower_bound({s.cell, {-inf, -inf}}); it != band_var_.end() && it->first.first == s.cell; ++it)
+      if (std::abs(it->first.second.first - h0) <= tol_ && std::abs(it->first.second.second - h1) <= tol_) return it->second;
     return -1;
   }
 

@@ -44,6 +44,11 @@ double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   return best;
 }
 
+double model_tolerance(const kernel::Model& m) {
+  const auto [lo, hi] = m.bounding_box();
+  return 1e-6 * kernel::norm(hi - lo);
+}
+
 std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {
   double length = 0;
   for (std::size_t i = 1; i < poly.size(); ++i) length += kernel::distance(poly[i - 1], poly[i]);

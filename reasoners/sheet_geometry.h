@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "kernel/model.h"
 #include "kernel/planar_geometry.h"
 #include "kernel/vec3.h"
 #include "vt/analysis_topology.h"
@@ -32,6 +33,9 @@ kernel::Polygon2 face_polygon(const vt::Translator& tr, vt::AFaceId f, const Fra
 /// whose polyline holds the 2D segment [a, b] within tol; invalid if none.
 vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, const Frame& fr, double offset,
                                   kernel::Point2 a, kernel::Point2 b, double tol);
+
+/// The reasoners' geometric tolerance: 1e-6 of the model's bounding-box diagonal.
+double model_tolerance(const kernel::Model& m);
 
 /// The interior points where a polyline turns by more than 1e-3 rad: the corners of the
 /// polygon OpenSCAD faceted a curve into. Points the booleans left on a straight run (off it

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "reasoners/sheet_geometry.h"
 #include "vt/translator.h"
 
 namespace vtm::reasoners {
@@ -55,8 +56,7 @@ bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan) {
 }
 
 void run_sweepable(const kernel::Model& design, const vt::AnalysisTopology& t, Decomposition& out) {
-  const auto [lo, hi] = design.bounding_box();
-  const double tol = 1e-6 * kernel::norm(hi - lo);
+  const double tol = model_tolerance(design);
   std::set<vt::ABodyId> claimed;
   for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
   const vt::Translator tr(design, t);

@@ -470,11 +470,6 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
   throw ContractError("no cell holds the overlap after the cut");
 }
 
-double model_tolerance(const kernel::Model& m) {
-  const auto [lo, hi] = m.bounding_box();
-  return 1e-6 * kernel::norm(hi - lo);
-}
-
 /// Steps 1-4 for every pair of faces that `opt` accepts, under the reasoner's name.
 void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, const ThinSheetOptions& opt,
                    const std::string& reasoner) {
