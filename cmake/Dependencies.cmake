@@ -7,6 +7,12 @@ find_package(SQLite3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# VTK 9.1: .vtu writing and reading, element quality (Verdict) and offscreen pictures. Debian's
+# VTK names MPI::MPI_C in its InteractionStyle targets, which is not installed, so that module
+# is left out; an offscreen picture does not need it. Rendering needs vtk_module_autoinit on
+# the target that draws (io/CMakeLists.txt).
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersVerdict
+  FiltersGeometry RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage)
 
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
