@@ -108,6 +108,8 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   mesh->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
   mesh->callback([&cl] { cl.command = "mesh"; });
+  // vtmesh check
+  add_check_command(app, cl.check, cl.command);
 }
 
 int run(const CommandLine& cl) {
@@ -115,6 +117,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "inspect") return run_inspect(cl);
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
+  if (cl.command == "check") return run_check(cl.check);
   throw ContractError("run: unknown command " + cl.command);
 }
 

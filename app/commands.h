@@ -5,9 +5,12 @@
 ///                                                         the design topology (and its CDS)
 ///   vtmesh decompose MODEL [-D NAME=VALUE]... [--reasoners LIST] [--size H] [--json] [--cds FILE]
 ///                                                         cells, strategies, meshing recipe
+///   vtmesh check DECK [--ref STL] [--tol T] [--json FILE]   verify a deck (app/check_command.h)
 #pragma once
 
 #include <CLI/CLI.hpp>
+
+#include "app/check_command.h"
 
 #include <string>
 #include <vector>
@@ -24,6 +27,8 @@ struct CommandLine {
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
+  // vtmesh check
+  CheckArgs check;
 };
 
 void add_commands(CLI::App& app, CommandLine& cl);

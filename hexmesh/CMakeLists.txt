@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-vtm_module(vtm_hexmesh PUBLIC vtm_vt vtm_kernel PRIVATE TetGen::tet)
+vtm_module(vtm_hexmesh PUBLIC vtm_vt vtm_kernel PRIVATE TetGen::tet fmt::fmt)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <utility>
 
 #include "kernel/error.h"
 
@@ -95,6 +96,21 @@ double scaled_jacobian(ElementType type, std::span<const Vec3> p) {
   return m;
 }
 
+CornerSigns corner_signs(ElementType type, std::span<const Vec3> p) {
+  VTM_REQUIRE(p.size() == static_cast<std::size_t>(node_count(type)), "corner_signs: wrong node count");
+  CornerSigns s;
+  for (const Corner& c : corners_of(type)) {
+    // Relative to the corner: coordinates far from the origin lose no digits.
+    const double d = det(p[c.e1] - p[c.at], p[c.e2] - p[c.at], p[c.e3] - p[c.at]);
+    ++s.corners;
+    s.nonpositive += d <= 0;
+    s.negative += d < 0;
+  }
+  return s;
+}
+
+std::span<const std::array<int, 4>> outward_faces(ElementType type) { return faces_of(type); }
+
 double signed_volume(ElementType type, std::span<const Vec3> p) {
   VTM_REQUIRE(p.size() == static_cast<std::size_t>(node_count(type)), "signed_volume: wrong node count");
   // Relative to node 0, so that coordinates far from the origin lose no digits.
@@ -111,9 +127,14 @@ double signed_volume(ElementType type, std::span<const Vec3> p) {
   return six_v / 6;
 }
 
-QualitySummary summarize(std::vector<double> values, int n_bins) {
+QualitySummary summarize(std::vector<double> values, int n_bins) { return summarize(std::move(values), n_bins, -1, 1); }
+
+QualitySummary summarize(std::vector<double> values, int n_bins, double bin_lo, double bin_hi) {
   VTM_REQUIRE(n_bins >= 1, "summarize: n_bins must be >= 1");
+  VTM_REQUIRE(bin_lo < bin_hi, "summarize: empty histogram range");
   QualitySummary s;
+  s.bin_lo = bin_lo;
+  s.bin_hi = bin_hi;
   s.histogram.assign(static_cast<std::size_t>(n_bins), 0);
   if (values.empty()) return s;
   std::sort(values.begin(), values.end());
@@ -123,7 +144,7 @@ QualitySummary summarize(std::vector<double> values, int n_bins) {
   double sum = 0;
   for (double v : values) {
     sum += v;
-    const int bin = static_cast<int>(std::floor((v + 1) / 2 * n_bins));
+    const int bin = static_cast<int>(std::floor((v - bin_lo) / (bin_hi - bin_lo) * n_bins));
     ++s.histogram[static_cast<std::size_t>(std::clamp(bin, 0, n_bins - 1))];
   }
   s.mean = sum / static_cast<double>(values.size());
@@ -139,12 +160,12 @@ std::string describe(const QualitySummary& s) {
   std::snprintf(head, sizeof head, "n=%zu min=%.4f p5=%.4f mean=%.4f max=%.4f |", s.count, s.min, s.p05, s.mean,
                 s.max);
   std::string out = head;
-  const double width = 2.0 / static_cast<double>(s.histogram.size());
+  const double width = (s.bin_hi - s.bin_lo) / static_cast<double>(s.histogram.size());
   for (std::size_t b = 0; b < s.histogram.size(); ++b) {
     if (s.histogram[b] == 0) continue;
     char bin[64];
-    std::snprintf(bin, sizeof bin, " [%.2f,%.2f):%zu", -1 + width * static_cast<double>(b),
-                  -1 + width * static_cast<double>(b + 1), s.histogram[b]);
+    std::snprintf(bin, sizeof bin, " [%.2f,%.2f):%zu", s.bin_lo + width * static_cast<double>(b),
+                  s.bin_lo + width * static_cast<double>(b + 1), s.histogram[b]);
     out += bin;
   }
   return out;

@@ -54,6 +54,22 @@ inline double hex_scaled_jacobian(const std::array<kernel::Vec3, 8>& p) {
   return scaled_jacobian(ElementType::Hex8, p);
 }
 
+/// Sign counts of the corner determinants listed above (before normalisation).
+struct CornerSigns {
+  int corners = 0;      // how many corners the type has in the table
+  int nonpositive = 0;  // det <= 0: the element is invalid if this is > 0
+  int negative = 0;     // det < 0: == corners for a mirrored (fully inverted) element
+};
+/// Pre: as scaled_jacobian.
+CornerSigns corner_signs(ElementType type, std::span<const kernel::Vec3> points);
+
+/// The faces of a solid type with outward normals (right-hand rule) for a positive element,
+/// as local node numbers; a triangle has -1 as its 4th entry. Hex8 (0,3,2,1) (4,5,6,7)
+/// (0,1,5,4) (1,2,6,5) (2,3,7,6) (3,0,4,7); Wedge6 (0,2,1) (3,4,5) (0,1,4,3) (1,2,5,4)
+/// (2,0,3,5); Pyramid5 (0,3,2,1) (0,1,4) (1,2,4) (2,3,4) (3,0,4); Tet4 (0,2,1) (0,1,3)
+/// (1,2,3) (0,3,2). Pre (ContractError): type a solid.
+std::span<const std::array<int, 4>> outward_faces(ElementType type);
+
 /// Validity helpers for the transition elements: every corner determinant > 0.
 inline bool is_valid_wedge(const std::array<kernel::Vec3, 6>& p) { return scaled_jacobian(ElementType::Wedge6, p) > 0; }
 inline bool is_valid_pyramid(const std::array<kernel::Vec3, 5>& p) {
@@ -70,13 +86,17 @@ struct QualitySummary {
   std::size_t count = 0;
   double min = 0, max = 0, mean = 0;
   double p05 = 0;                     // 5th percentile, linear interpolation (numpy's default)
-  std::vector<std::size_t> histogram;  // equal bins over [-1, 1]; values outside go to the end bins
+  std::vector<std::size_t> histogram;  // equal bins over [bin_lo, bin_hi]; values outside go to the end bins
+  double bin_lo = -1, bin_hi = 1;
   friend bool operator==(const QualitySummary&, const QualitySummary&) = default;
 };
 
 /// Distribution of quality values (e.g. scaled Jacobians). Pre: n_bins >= 1. An empty input
 /// gives count 0 and zero figures.
 QualitySummary summarize(std::vector<double> values, int n_bins = 20);
+/// The same with the histogram over [lo, hi] (e.g. [1, 3] for a radius ratio).
+/// Pre: n_bins >= 1, lo < hi.
+QualitySummary summarize(std::vector<double> values, int n_bins, double lo, double hi);
 
 /// One line: "n=.. min=.. p5=.. mean=.. max=.." followed by the histogram, bin by bin.
 std::string describe(const QualitySummary& s);

@@ -113,6 +113,33 @@ struct BdfDeck {
 /// GRID the deck lacks. Throws IoError if the file cannot be opened or read.
 BdfDeck read_bdf(const std::filesystem::path& file);
 
+/// A problem read_bdf_lenient found on one card (or line).
+struct BdfIssue {
+  std::size_t line = 0;  // 1-based line of the card (or of the field at fault)
+  std::string card;      // card name ("GRID", "CHEXA", ...), "" for a line without a card
+  std::uint32_t id = 0;  // the card's id (field 1), 0 if it has none or it is unreadable
+  std::string cause;     // read_bdf's message without the "read_bdf: '<file>' line <n>: " part
+  friend bool operator==(const BdfIssue&, const BdfIssue&) = default;
+};
+
+/// What read_bdf_lenient returns: the deck as far as it could be read, and what it met.
+struct BdfLenientDeck {
+  /// As read_bdf's, except: duplicate GRID, element and property ids are all kept (sorted by
+  /// id, stably: the first definition first) and elements may use GRIDs the deck lacks.
+  BdfDeck deck;
+  /// Cards that could not be read and were left out: an unreadable field, an id out of
+  /// range, a continuation without a card, an INCLUDE (its file is not read).
+  std::vector<BdfIssue> errors;
+  /// Cards read with a caveat: a GRID with CP != 0 (its coordinates are taken as basic), a
+  /// higher-order solid (its corner nodes are used, the midside nodes ignored).
+  std::vector<BdfIssue> notes;
+};
+
+/// Reads a deck as read_bdf does, but reports instead of throwing for everything about the
+/// deck's content (for `vtmesh check`, which reports duplicate and dangling ids itself).
+/// Throws IoError if the file cannot be opened or read.
+BdfLenientDeck read_bdf_lenient(const std::filesystem::path& file);
+
 /// What splice_bdf changes (paper §5.3-§5.4).
 struct BdfSplice {
   /// New and moved GRIDs, and the new elements of the re-meshed collectors. Every element's

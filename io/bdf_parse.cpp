@@ -58,7 +58,7 @@ hexmesh::Node CardParser::grid(const BdfItem& c) const {
   hexmesh::Node n;
   n.id = id_field(c, 0, "ID");
   const std::string_view cp = trim(field(c, 1));
-  if (!cp.empty() && parse_int(cp) != 0)
+  if (!lenient_ && !cp.empty() && parse_int(cp) != 0)
     fail(line_of(c, 1),
          fmt::format("{}: CP '{}': only the basic system (0) is supported", label(c), cp));
   n.point = {real_field(c, 2, "X1"), real_field(c, 3, "X2"), real_field(c, 4, "X3")};
@@ -72,7 +72,7 @@ hexmesh::Element CardParser::element(const BdfItem& c, hexmesh::ElementType type
   e.property = is_blank_field(c, 1) ? e.id : id_field(c, 1, "PID");
   const int n = hexmesh::node_count(type);
   for (int i = 0; i < n; ++i) e.nodes[i] = id_field(c, 2 + i, fmt::format("G{}", i + 1));
-  if (!is_shell(type))  // shells carry THETA, ZOFFS, T1..T4 after their nodes
+  if (!is_shell(type) && !lenient_)  // shells carry THETA, ZOFFS, T1..T4 after their nodes
     for (std::size_t i = 2 + n; i < c.fields.size(); ++i)
       if (!is_blank_field(c, i))
         fail(line_of(c, i), fmt::format("{}: G{} is given, but only the {}-node {} is supported",

@@ -17,8 +17,10 @@ namespace vtm::io::detail {
 
 class CardParser {
  public:
-  CardParser(std::string operation, std::filesystem::path file)
-      : operation_(std::move(operation)), file_(std::move(file)) {}
+  /// `lenient` (read_bdf_lenient): a GRID's CP is not checked (coordinates are read as in the
+  /// basic system) and a higher-order solid gives its corner nodes; the caller notes both.
+  CardParser(std::string operation, std::filesystem::path file, bool lenient = false)
+      : operation_(std::move(operation)), file_(std::move(file)), lenient_(lenient) {}
 
   /// Throws InputError "<operation>: '<file>' line <line>: <what>". The card methods name
   /// the line of the field at fault.
@@ -39,6 +41,7 @@ class CardParser {
 
   std::string operation_;
   std::filesystem::path file_;
+  bool lenient_ = false;
 };
 
 }  // namespace vtm::io::detail

@@ -8,6 +8,7 @@
 #include "io/bdf.h"
 #include "io/bdf_cards.h"
 #include "io/bdf_parse.h"
+#include "io/bdf_fields.h"
 #include "io/bdf_scanner.h"
 #include "io/id_index.h"
 #include "kernel/error.h"
@@ -49,11 +50,15 @@ std::string what_of(const BdfMaterial&) { return "MAT1"; }
 
 class DeckReader {
  public:
-  explicit DeckReader(const std::filesystem::path& file) : file_(file), parser_("read_bdf", file) {}
+  DeckReader(const std::filesystem::path& file, bool lenient)
+      : file_(file), parser_("read_bdf", file, lenient), lenient_(lenient) {}
   BdfDeck read();
+  std::vector<BdfIssue> errors, notes;  // lenient mode only
 
  private:
   void card(const BdfItem& c);
+  void lenient_card(const BdfItem& c);
+  BdfIssue issue_of(const BdfItem& c, const std::string& message) const;
   template <class T>
   void sort_unique(Defined<T>& d) const;
   void check_references() const;
@@ -66,7 +71,53 @@ class DeckReader {
   Defined<BdfMaterial> materials_;
   std::map<std::string, std::size_t> skipped_;
   std::map<std::uint32_t, std::string> comments_;
+  bool lenient_ = false;
 };
+
+// The card's name and id, the line and the cause of a CardParser message
+// "read_bdf: '<file>' line <n>: <cause>" (the card's own line for other messages).
+BdfIssue DeckReader::issue_of(const BdfItem& c, const std::string& message) const {
+  BdfIssue issue{c.line, c.name, 0, message};
+  if (!c.fields.empty())
+    if (const auto id = detail::parse_int(detail::trim(c.fields[0])); id && *id > 0 && *id <= 0xFFFFFFFFll)
+      issue.id = static_cast<std::uint32_t>(*id);
+  const std::string prefix = fmt::format("read_bdf: '{}' line ", file_.string());
+  if (message.rfind(prefix, 0) == 0) {
+    const std::size_t colon = message.find(": ", prefix.size());
+    if (colon != std::string::npos) {
+      issue.line = std::stoul(message.substr(prefix.size(), colon - prefix.size()));
+      issue.cause = message.substr(colon + 2);
+    }
+  }
+  return issue;
+}
+
+bool has_nonblank_from(const BdfItem& c, std::size_t first) {
+  for (std::size_t i = first; i < c.fields.size(); ++i)
+    if (!detail::trim(c.fields[i]).empty()) return true;
+  return false;
+}
+
+void DeckReader::lenient_card(const BdfItem& c) {
+  if (c.name == "INCLUDE") {
+    errors.push_back({c.line, c.name, 0, "INCLUDE: the included file is not read"});
+    return;
+  }
+  try {
+    card(c);
+  } catch (const InputError& e) {
+    errors.push_back(issue_of(c, e.what()));
+    return;
+  }
+  if (c.name == "GRID" && c.fields.size() > 1) {
+    const std::string_view cp = detail::trim(c.fields[1]);
+    if (!cp.empty() && detail::parse_int(cp) != 0)
+      notes.push_back(issue_of(c, fmt::format("CP '{}' is not applied: coordinates read as basic", cp)));
+  }
+  if (const auto type = detail::element_type_of(c.name); type && !detail::is_shell(*type))
+    if (has_nonblank_from(c, 2 + static_cast<std::size_t>(hexmesh::node_count(*type))))
+      notes.push_back(issue_of(c, "higher-order element: only its corner nodes are used"));
+}
 
 void DeckReader::card(const BdfItem& c) {
   parser_.require_readable(c);
@@ -81,6 +132,7 @@ void DeckReader::card(const BdfItem& c) {
 template <class T>
 void DeckReader::sort_unique(Defined<T>& d) const {
   d.sort_by_id();
+  if (lenient_) return;  // vtmesh check reports duplicates itself
   for (std::size_t i = 1; i < d.items.size(); ++i)
     if (d.items[i].id == d.items[i - 1].id)
       parser_.fail(d.lines[i], fmt::format("{} {} is defined again (first on line {})",
@@ -104,8 +156,17 @@ BdfDeck DeckReader::read() {
   bool bulk_ended = false;
   while (const BdfItem* item = scanner.next()) {
     switch (item->kind) {
-      case BdfItem::Kind::Card: card(*item); break;
+      case BdfItem::Kind::Card:
+        if (lenient_)
+          lenient_card(*item);
+        else
+          card(*item);
+        break;
       case BdfItem::Kind::Orphan:
+        if (lenient_) {
+          errors.push_back({item->line, "", 0, "continuation line without a card above it"});
+          break;
+        }
         parser_.fail(item->line, "continuation line without a card above it");
       case BdfItem::Kind::Text:
         if (auto pc = detail::property_comment(item->raw); pc && !bulk_ended)
@@ -119,7 +180,7 @@ BdfDeck DeckReader::read() {
   sort_unique(elements_);
   sort_unique(properties_);
   sort_unique(materials_);
-  check_references();
+  if (!lenient_) check_references();
   BdfDeck deck;
   deck.mesh.nodes = std::move(nodes_.items);
   deck.mesh.elements = std::move(elements_.items);
@@ -133,6 +194,15 @@ BdfDeck DeckReader::read() {
 
 }  // namespace
 
-BdfDeck read_bdf(const std::filesystem::path& file) { return DeckReader(file).read(); }
+BdfDeck read_bdf(const std::filesystem::path& file) { return DeckReader(file, false).read(); }
+
+BdfLenientDeck read_bdf_lenient(const std::filesystem::path& file) {
+  DeckReader reader(file, true);
+  BdfLenientDeck out;
+  out.deck = reader.read();
+  out.errors = std::move(reader.errors);
+  out.notes = std::move(reader.notes);
+  return out;
+}
 
 }  // namespace vtm::io

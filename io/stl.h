@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// STL surfaces (e.g. the reference surface of a cell for meshcheck.py --ref).
+/// STL surfaces (e.g. the reference surface of a run for `vtmesh check --ref`).
 ///
 /// Binary: an 80-byte header "vtmesh" padded with zero bytes, the triangle count (uint32),
 /// then per triangle the unit normal, the 3 corners (float32 each, little-endian) and a zero
@@ -34,5 +34,19 @@ struct StlOptions {
 void write_stl(const std::filesystem::path& file, const std::vector<kernel::Vec3>& points,
                const std::vector<std::array<std::uint32_t, 3>>& triangles,
                const StlOptions& options = {});
+
+/// A triangle soup read from STL, its corners welded where their coordinates are equal.
+struct StlSurface {
+  std::vector<kernel::Vec3> points;                       // in order of first appearance
+  std::vector<std::array<std::uint32_t, 3>> triangles;    // in file order
+};
+
+/// Reads a binary or ASCII STL file. Binary is recognised by its exact size (84 + 50 n bytes
+/// for the count n in bytes 80-83), as most readers do, since binary headers may start with
+/// "solid"; anything else is read as ASCII ("vertex x y z" lines, three per facet).
+/// Throws InputError "read_stl: '<file>': <cause>" for an ASCII file whose vertex count is
+/// not a multiple of 3, an unreadable or non-finite number, or no triangle at all; IoError
+/// if the file cannot be opened or read.
+StlSurface read_stl(const std::filesystem::path& file);
 
 }  // namespace vtm::io

@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # One test executable per module (tests/<module>/*_test.cpp), one ctest per TEST_CASE.
-# Tests find the models, the binary and ../shared through compile definitions, never machine paths
-# baked into the sources.
-get_filename_component(VTM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+# Tests find the models and the binary through compile definitions, never machine paths baked
+# into the sources.
 find_program(VTM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 file(GLOB _support CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
@@ -13,7 +12,6 @@ target_link_libraries(vtm_test_support PUBLIC vtm_io vtm_reasoners vtm_hexmesh v
 target_compile_definitions(vtm_test_support PUBLIC
   VTM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VTM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-  VTM_SHARED_DIR="${VTM_SHARED_DIR}"
   VTM_PYTHON3="${VTM_PYTHON3}"
   VTM_BINARY="$<TARGET_FILE:vtmesh>")
 

@@ -12,18 +12,14 @@ std::string shell_quoted(const std::filesystem::path& p) {
   return out + "'";
 }
 
-CommandResult meshcheck(const std::string& args) {
-  return run_command(shell_quoted(python3()) + " " + shell_quoted(shared_dir() / "tools/meshcheck.py") + " " +
-                     args);
-}
-
-MeshcheckReport meshcheck_report(const std::filesystem::path& dir, const std::string& args) {
-  const std::filesystem::path out = dir / "meshcheck.json";
+CheckReport vtmesh_check(const std::filesystem::path& dir, const std::string& args) {
+  const std::filesystem::path out = dir / "check.json";
   std::filesystem::remove(out);
-  const CommandResult r = meshcheck(args + " --json " + shell_quoted(out));
-  MeshcheckReport report{r.exit_code, r.output, nullptr};
+  const CommandResult r =
+      run_command(shell_quoted(vtmesh_binary()) + " check " + args + " --json " + shell_quoted(out));
+  CheckReport report{r.exit_code, r.output, nullptr};
   std::ifstream in(out);
-  if (in) report.json = nlohmann::json::parse(in);
+  if (in) report.json = nlohmann::ordered_json::parse(in);
   return report;
 }
 

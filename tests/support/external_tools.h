@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// The independent readers the io tests check our files with: meshcheck.py (../shared/tools),
+/// The programs the tests check our files with: `vtmesh check` (the repository's own checker),
 /// meshio 5 and Gmsh, run as programs. Paths come from tests/support/test_paths.h.
 #pragma once
 
@@ -15,17 +15,14 @@ namespace vtm::test {
 /// A path quoted for the shell.
 std::string shell_quoted(const std::filesystem::path& p);
 
-/// `python3 meshcheck.py <args>`.
-CommandResult meshcheck(const std::string& args);
-
-/// meshcheck.py with `--json` into `dir`: its exit code, printed summary and JSON report
-/// (null if it wrote none).
-struct MeshcheckReport {
+/// `vtmesh check <args> --json <dir>/check.json`: its exit code, printed text and JSON report
+/// (null if it wrote none), keys in the order written.
+struct CheckReport {
   int exit_code = -1;
   std::string output;
-  nlohmann::json json;
+  nlohmann::ordered_json json;
 };
-MeshcheckReport meshcheck_report(const std::filesystem::path& dir, const std::string& args);
+CheckReport vtmesh_check(const std::filesystem::path& dir, const std::string& args);
 
 /// Runs `script` with Debian's python3 (written to a file in `dir` first).
 CommandResult run_python(const std::filesystem::path& dir, const std::string& script);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// Where tests find the models, the vtmesh binary, ../shared and Debian's python3.
+/// Where tests find the sources, the models, the vtmesh binary and Debian's python3.
 /// The values come from CMake (tests/CMakeLists.txt), never from machine paths in sources.
 #pragma once
 
@@ -10,7 +10,6 @@ namespace vtm::test {
 
 inline std::filesystem::path source_dir() { return VTM_SOURCE_DIR; }
 inline std::filesystem::path models_dir() { return VTM_MODELS_DIR; }
-inline std::filesystem::path shared_dir() { return VTM_SHARED_DIR; }
 inline std::filesystem::path vtmesh_binary() { return VTM_BINARY; }
 inline std::string python3() { return VTM_PYTHON3; }
 

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "hexmesh/coincidence.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel/error.h"
+#include "kernel/surface_distance.h"
+
+namespace vtm::hexmesh::detail {
+namespace {
+
+using kernel::Vec3;
+
+constexpr std::size_t kMaxRun = 64;
+
+std::uint64_t mix(std::uint64_t h, std::int64_t v) {
+  // splitmix64 step: spreads neighbouring cells over the key space.
+  std::uint64_t z = h + static_cast<std::uint64_t>(v) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t cell_key(Vec3 p, Vec3 lo, double cell, Vec3 shift) {
+  const auto c = [&](double x, double l, double s) { return static_cast<std::int64_t>(std::floor((x - l + s) / cell)); };
+  return mix(mix(mix(0, c(p.x, lo.x, shift.x)), c(p.y, lo.y, shift.y)), c(p.z, lo.z, shift.z));
+}
+
+// Candidate pairs of one shifted grid, appended to `out`.
+bool grid_pairs(const std::vector<Vec3>& pts, Vec3 lo, double cell, Vec3 shift,
+                std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) {
+  std::vector<std::uint64_t> keys(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) keys[i] = cell_key(pts[i], lo, cell, shift);
+  std::vector<std::uint64_t> sorted = keys;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) return false;
+  std::vector<std::uint32_t> order(pts.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+  });
+  bool truncated = false;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i + 1;
+    while (j < order.size() && keys[order[j]] == keys[order[i]]) ++j;
+    truncated = truncated || j - i > kMaxRun;
+    const std::size_t end = std::min(j, i + kMaxRun);
+    for (std::size_t a = i; a < end; ++a)
+      for (std::size_t b = a + 1; b < end; ++b)
+        out.emplace_back(std::min(order[a], order[b]), std::max(order[a], order[b]));
+    i = j;
+  }
+  return truncated;
+}
+
+}  // namespace
+
+ClosePairs close_pairs(const std::vector<Vec3>& points, double tol) {
+  VTM_REQUIRE(tol >= 0, "close_pairs: negative tol");
+  ClosePairs r;
+  if (points.size() < 2) return r;
+  const Vec3 lo = kernel::bounding_box(points)[0];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> cand;
+  // tol == 0 (or so small that cells underflow): exact coincidence only, one grid.
+  const double cell = 2 * tol;
+  const bool exact = !(cell > 0) || !std::isfinite(1 / cell);
+  for (int s = 0; s < (exact ? 1 : 8); ++s) {
+    const Vec3 shift{(s & 1) ? tol : 0, (s & 2) ? tol : 0, (s & 4) ? tol : 0};
+    r.truncated = grid_pairs(points, lo, exact ? 1.0 : cell, shift, cand) || r.truncated;
+  }
+  std::sort(cand.begin(), cand.end());
+  cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  for (const auto& [i, j] : cand)
+    if (kernel::distance(points[i], points[j]) <= tol) r.pairs.emplace_back(i, j);
+  return r;
+}
+
+CheckResult coincident_nodes(const NodeTable& nodes, const std::vector<char>& used, double tol) {
+  std::vector<std::uint32_t> rows;
+  std::vector<Vec3> pts;
+  for (std::uint32_t i = 0; i < nodes.id.size(); ++i)
+    if (used[i]) {
+      rows.push_back(i);
+      pts.push_back(nodes.xyz[i]);
+    }
+  const ClosePairs cp = close_pairs(pts, tol);
+  CheckResult r{"coincident_nodes", 0, "", {}};
+  for (const auto& [i, j] : cp.pairs)
+    fail(r, [&] {
+      return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
+                         kernel::distance(pts[i], pts[j]));
+    });
+  r.summary = fmt::format("{} pair(s) of distinct used GRIDs closer than tol={:.3g} (cracks between sub-regions){}",
+                          r.failures, tol, cp.truncated ? " [lower bound: very dense cluster]" : "");
+  return r;
+}
+
+CheckResult coincident_boundary_faces(const std::vector<BoundaryFace>& boundary, const Solids& solids,
+                                      const NodeTable& nodes, double tol) {
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::uint32_t> tri_face;
+  for (std::uint32_t i = 0; i < boundary.size(); ++i) {
+    const auto& r = boundary[i].rows;
+    tris.push_back({r[0], r[1], r[2]});
+    tri_face.push_back(i);
+    if (boundary[i].size == 4) {
+      tris.push_back({r[0], r[2], r[3]});
+      tri_face.push_back(i);
+    }
+  }
+  const kernel::TriangleSearch search(nodes.xyz, tris);
+  CheckResult r{"coincident_boundary_faces", 0, "", {}};
+  for (std::uint32_t i = 0; i < boundary.size(); ++i) {
+    const std::vector<std::uint32_t> near = search.within(centroid(boundary[i], nodes), tol);
+    const auto other = std::find_if(near.begin(), near.end(), [&](std::uint32_t t) { return tri_face[t] != i; });
+    if (other == near.end()) continue;
+    fail(r, [&] {
+      return fmt::format("{} face {} on {} face", solids.label(boundary[i].solid), face_grids(boundary[i], nodes),
+                         solids.label(boundary[tri_face[*other]].solid));
+    });
+  }
+  r.summary = fmt::format(
+      "{} boundary face(s) lie on another boundary face, i.e. inside the domain (crack, hanging nodes or quad/tri "
+      "interface)",
+      r.failures);
+  return r;
+}
+
+}  // namespace vtm::hexmesh::detail
