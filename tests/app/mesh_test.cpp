@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// vtmesh mesh end to end on the corpus: all-hex meshes that the independent checker
-// (../shared/tools/meshcheck.py) accepts against the model's own surface, over samples of the
+// vtmesh mesh end to end on the corpus: all-hex meshes that `vtmesh check` accepts against the
+// model's own surface, over samples of the
 // parameter ranges; read back by meshio and Gmsh; bad input leaves the run folder as it was.
 #include <catch2/catch.hpp>
 
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 
 #include "io/bdf.h"
@@ -41,36 +40,34 @@ Run mesh(const fs::path& model, const fs::path& run, const std::string& args = "
   return r;
 }
 
-test::CommandResult meshcheck(const fs::path& run) {
-  return test::run_command(test::python3() + " " + q(test::shared_dir() / "tools/meshcheck.py") + " check " +
-                           q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
+test::CheckReport check_run(const fs::path& run) {
+  return test::vtmesh_check(run.parent_path(), q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
 }
 
-/// From meshcheck's summary "GRIDs N, used M": whether every node of the deck is used by an
-/// element. A node no hex uses is a face mesh that the hexes do not follow (the interface
-/// deck would then disagree with the volume mesh).
-bool every_grid_used(const std::string& meshcheck_output) {
-  std::smatch m;
-  return std::regex_search(meshcheck_output, m, std::regex("GRIDs ([0-9,]+), used ([0-9,]+)")) && m[1] == m[2];
+/// From the check's JSON: whether every node of the deck is used by an element. A node no hex
+/// uses is a face mesh that the hexes do not follow (the interface deck would then disagree
+/// with the volume mesh).
+bool every_grid_used(const nlohmann::ordered_json& check) {
+  return check.contains("nodes") && check["nodes"].get<long>() > 0 && check["nodes"] == check["used_nodes"];
 }
 
-/// `vtmesh mesh` succeeds, meshcheck passes against the model's surface with every GRID
+/// `vtmesh mesh` succeeds, vtmesh check passes against the model's surface with every GRID
 /// used, and the minimum scaled Jacobian is at least 0.3.
 void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
   test::TempDir dir;
   const Run r = mesh(scad, dir.path() / "run", args);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
-  const auto check = meshcheck(dir.path() / "run");
+  const auto check = check_run(dir.path() / "run");
   INFO(check.output);
   CHECK(check.exit_code == 0);
-  CHECK(every_grid_used(check.output));
+  CHECK(every_grid_used(check.json));
   CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
 }
 
 }  // namespace
 
-TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[app][golden]") {
+TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass vtmesh check", "[app][golden]") {
   for (const test::CorpusModel& cm : test::corpus()) {
     if (!kMeshable.count(cm.name)) continue;
     INFO("model " << cm.name);
@@ -80,10 +77,10 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass meshcheck", "[
     REQUIRE(r.exit_code == 0);
     for (const char* f : {"mesh.bdf", "interfaces.bdf", "mesh.vtu", "model.stl", "cds.sqlite", "report.json"})
       CHECK(fs::exists(dir.path() / "run" / f));
-    const auto check = meshcheck(dir.path() / "run");
+    const auto check = check_run(dir.path() / "run");
     INFO(check.output);
     CHECK(check.exit_code == 0);
-    CHECK(every_grid_used(check.output));
+    CHECK(every_grid_used(check.json));
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
     CHECK(r.report.at("elements").at("CTETRA").get<int>() == 0);
     CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Decks written by write_bdf as independent readers see them: meshcheck.py (../shared/tools),
-// meshio 5 and Gmsh 4.
+// Decks written by write_bdf as other readers see them: `vtmesh check` (through its lenient
+// reader and the mesh checker), meshio 5 and Gmsh 4.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -32,8 +32,8 @@ fs::path write_surface(const fs::path& dir, const std::string& name, const Mesh&
   return dir / name;
 }
 
-nlohmann::json meshcheck_json(const fs::path& dir, const std::string& args, int expected_exit) {
-  const test::MeshcheckReport r = test::meshcheck_report(dir, args);
+nlohmann::ordered_json check_json(const fs::path& dir, const std::string& args, int expected_exit) {
+  const test::CheckReport r = test::vtmesh_check(dir, args);
   INFO(r.output);
   REQUIRE(r.exit_code == expected_exit);
   return r.json;
@@ -49,38 +49,38 @@ const std::map<std::string, long> kZooGmsh = {{"5", 2}, {"6", 1}, {"7", 1},
 
 }  // namespace
 
-TEST_CASE("io/bdf_external: meshcheck passes the block against its STL", "[io][unit]") {
+TEST_CASE("io/bdf_external: vtmesh check passes the block against its STL", "[io][unit]") {
   test::TempDir dir("vtm-bdf-ext");
   const Mesh block = test::structured_block(3, 2, 2);
   const fs::path deck = write_deck(dir.path(), "block.bdf", block);
   const fs::path stl = write_surface(dir.path(), "block.stl", block);
-  const auto j = meshcheck_json(dir.path(), "check " + shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
-  CHECK(j["ok"] == true);
+  const auto j = check_json(dir.path(), shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
+  CHECK(j["valid"] == true);
   CHECK(j["checks"]["ref_volume"]["ok"] == true);
   CHECK(j["checks"]["ref_area"]["ok"] == true);
   CHECK(j["checks"]["ref_distance"]["ok"] == true);
-  CHECK(j.dump().find("\"CHEXA\":12") != std::string::npos);
+  CHECK(j["elements"]["CHEXA"] == 12);
 }
 
-TEST_CASE("io/bdf_external: meshcheck fails a block with one inverted hex", "[io][unit]") {
+TEST_CASE("io/bdf_external: vtmesh check fails a block with one inverted hex", "[io][unit]") {
   test::TempDir dir("vtm-bdf-ext");
   Mesh block = test::structured_block(3, 2, 2);
   auto& n = block.elements[4].nodes;  // mirror: top face first
   std::rotate(n.begin(), n.begin() + 4, n.end());
   const fs::path deck = write_deck(dir.path(), "inverted.bdf", block);
-  const auto j = meshcheck_json(dir.path(), "check " + shell_quoted(deck), 1);
-  CHECK(j["ok"] == false);
+  const auto j = check_json(dir.path(), shell_quoted(deck), 1);
+  CHECK(j["valid"] == false);
   CHECK(j["checks"]["element_validity"]["ok"] == false);
   CHECK(j["checks"]["element_validity"]["failures"] == 1);
 }
 
-TEST_CASE("io/bdf_external: meshcheck, meshio and Gmsh read every element type", "[io][slow]") {
+TEST_CASE("io/bdf_external: vtmesh check, meshio and Gmsh read every element type", "[io][slow]") {
   test::TempDir dir("vtm-bdf-ext");
   const Mesh zoo = test::element_zoo();
   const fs::path deck = write_deck(dir.path(), "zoo.bdf", zoo);
   const fs::path stl = write_surface(dir.path(), "zoo.stl", zoo);
-  const auto j = meshcheck_json(dir.path(), "check " + shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
-  CHECK(j["ok"] == true);
+  const auto j = check_json(dir.path(), shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
+  CHECK(j["valid"] == true);
   auto meshio = test::meshio_cell_counts(dir.path(), deck);
   CHECK(meshio["points"] == static_cast<long>(zoo.nodes.size()));
   meshio.erase("points");
@@ -97,16 +97,16 @@ TEST_CASE("io/bdf_external: meshcheck, meshio and Gmsh read every element type",
   }
 }
 
-TEST_CASE("io/bdf_external: 8-digit ids read the same in meshcheck, meshio and Gmsh", "[io][slow]") {
+TEST_CASE("io/bdf_external: 8-digit ids read the same in vtmesh check, meshio and Gmsh", "[io][slow]") {
   test::TempDir dir("vtm-bdf-ext");
   Mesh block = test::structured_block(3, 2, 2, 99'999'950);  // ids up to 99,999,986
   for (auto& e : block.elements) e.property += 99'999'996;      // PIDs up to 99,999,999
   const fs::path deck = write_deck(dir.path(), "big.bdf", block);
   CHECK(read_bdf(deck).mesh == block);
   const fs::path stl = write_surface(dir.path(), "big.stl", block);
-  const auto j = meshcheck_json(dir.path(), "check " + shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
-  CHECK(j["ok"] == true);
-  CHECK(j.dump().find("\"99999999\"") != std::string::npos);  // a per-PID table entry
+  const auto j = check_json(dir.path(), shell_quoted(deck) + " --ref " + shell_quoted(stl), 0);
+  CHECK(j["valid"] == true);
+  CHECK(j["properties"].contains("99999999"));  // a per-PID table entry
   // meshio: ids, PIDs and connectivity, compared in Python against what the mesh says.
   std::string expected = "ids = {";
   for (const auto& n : block.nodes) expected += std::to_string(n.id) + ",";
@@ -156,7 +156,7 @@ TEST_CASE("io/bdf_external: meshio reads GRID* coordinates as read_bdf does", "[
   INFO(r.output);
   CHECK(r.exit_code == 0);
   CHECK(test::read_bytes(deck).find("\nGRID ") == std::string::npos);
-  CHECK(test::meshcheck("check " + shell_quoted(deck)).exit_code == 0);
+  CHECK(test::vtmesh_check(dir.path(), shell_quoted(deck)).exit_code == 0);
 }
 
 }  // namespace vtm::io

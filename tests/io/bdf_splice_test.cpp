@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -87,13 +88,52 @@ std::size_t count_of(const std::string& text, const std::string& needle) {
   return n;
 }
 
-nlohmann::json diff_json(const fs::path& dir, const fs::path& a, const fs::path& b,
-                         const std::string& untouched, int expected_exit) {
-  const auto r = test::meshcheck_report(
-      dir, "diff " + shell_quoted(a) + " " + shell_quoted(b) + " --expect-untouched " + untouched);
-  INFO(r.output);
-  CHECK(r.exit_code == expected_exit);
-  return r.json;
+// The two decks compared by id, as read_bdf reads them (what `vtmesh diff` will report):
+// nodes kept (same coordinates), moved, removed, added; elements kept (same type, PID,
+// nodes, and every node kept), removed (or changed), added (or changed). A PID is untouched
+// when every old element of it is kept and no new element joined it.
+struct DeckDiff {
+  struct Counts {
+    int kept = 0, moved = 0, removed = 0, added = 0;
+  } nodes, elements;
+  std::set<std::uint32_t> touched_pids;
+};
+
+DeckDiff diff_decks(const fs::path& a, const fs::path& b) {
+  const hexmesh::Mesh old_mesh = read_bdf(a).mesh, new_mesh = read_bdf(b).mesh;
+  DeckDiff d;
+  std::map<std::uint32_t, kernel::Vec3> old_nodes, new_nodes;
+  for (const auto& n : old_mesh.nodes) old_nodes[n.id] = n.point;
+  for (const auto& n : new_mesh.nodes) new_nodes[n.id] = n.point;
+  std::set<std::uint32_t> kept_nodes;
+  for (const auto& [id, p] : old_nodes) {
+    const auto it = new_nodes.find(id);
+    if (it == new_nodes.end()) ++d.nodes.removed;
+    else if (it->second == p) ++d.nodes.kept, kept_nodes.insert(id);
+    else ++d.nodes.moved;
+  }
+  for (const auto& [id, p] : new_nodes) d.nodes.added += old_nodes.count(id) == 0;
+  std::map<std::uint32_t, hexmesh::Element> new_elements;
+  for (const auto& e : new_mesh.elements) new_elements[e.id] = e;
+  std::set<std::uint32_t> kept_elements;
+  for (const auto& e : old_mesh.elements) {
+    const auto it = new_elements.find(e.id);
+    bool kept = it != new_elements.end() && it->second == e;
+    for (int k = 0; kept && k < hexmesh::node_count(e.type); ++k) kept = kept_nodes.count(e.nodes[k]) > 0;
+    if (kept) {
+      ++d.elements.kept;
+      kept_elements.insert(e.id);
+    } else {
+      ++d.elements.removed;
+      d.touched_pids.insert(e.property);
+    }
+  }
+  for (const auto& e : new_mesh.elements)
+    if (!kept_elements.count(e.id)) {
+      ++d.elements.added;
+      d.touched_pids.insert(e.property);
+    }
+  return d;
 }
 
 struct Decks {
@@ -136,18 +176,18 @@ TEST_CASE("io/bdf_splice: a re-meshed collector replaces the old one in place", 
   // The independent checker: still a valid block, and only PID 2 changed.
   const test::Surface surface = test::boundary_surface(d.old_mesh);
   write_stl(d.dir.path() / "block.stl", surface.points, surface.triangles);
-  const auto r = test::meshcheck("check " + shell_quoted(d.new_deck) + " --ref " +
-                                 shell_quoted(d.dir.path() / "block.stl"));
+  const auto r = test::vtmesh_check(d.dir.path(), shell_quoted(d.new_deck) + " --ref " +
+                                                     shell_quoted(d.dir.path() / "block.stl"));
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  const auto j = diff_json(d.dir.path(), d.old_deck, d.new_deck, "1,3", 0);
-  CHECK(j["nodes"]["removed"] == 9);
-  CHECK(j["nodes"]["added"] == 18);
-  CHECK(j["nodes"]["moved"] == 0);
-  CHECK(j["elements"]["kept"] == 8);
-  CHECK(j["elements"]["removed"] == 8);
-  CHECK(j["elements"]["added"] == 12);
-  diff_json(d.dir.path(), d.old_deck, d.new_deck, "2", 1);  // the control: PID 2 did change
+  const DeckDiff j = diff_decks(d.old_deck, d.new_deck);
+  CHECK(j.nodes.removed == 9);
+  CHECK(j.nodes.added == 18);
+  CHECK(j.nodes.moved == 0);
+  CHECK(j.elements.kept == 8);
+  CHECK(j.elements.removed == 8);
+  CHECK(j.elements.added == 12);
+  CHECK(j.touched_pids == std::set<std::uint32_t>{2});  // PIDs 1 and 3 untouched; the control: 2 changed
 }
 
 TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card", "[io][slow]") {
@@ -180,12 +220,14 @@ TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card",
   CHECK(count_of(text, "cell 3") == 0);
   CHECK(text.find("$ Mesh collector PID 3: slab 3 as wedges") < text.find("$ Mesh collector PID 7: wedges"));
   CHECK(text.find("$ Mesh collector PID 7: wedges") < text.find("ENDDATA"));
-  const auto r = test::meshcheck("check " + shell_quoted(d.new_deck));
+  const auto r = test::vtmesh_check(d.dir.path(), shell_quoted(d.new_deck));
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  const auto j = diff_json(d.dir.path(), d.old_deck, d.new_deck, "1,2", 0);
-  CHECK(j["nodes"]["moved"] == 1);
-  CHECK(j["elements"]["added"] == 8);
+  const DeckDiff j = diff_decks(d.old_deck, d.new_deck);
+  CHECK(j.nodes.moved == 1);
+  CHECK(j.elements.added == 8);
+  CHECK(j.touched_pids.count(1) == 0);
+  CHECK(j.touched_pids.count(2) == 0);
 }
 
 TEST_CASE("io/bdf_splice: other lines survive byte for byte; splicing in place works",

@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cstring>
+#include <fstream>
 
 #include "io/bdf.h"
 #include "kernel/error.h"
@@ -70,7 +71,7 @@ TEST_CASE("io/stl: ASCII keeps every double", "[io][unit]") {
         "endsolid vtmesh\n");
 }
 
-TEST_CASE("io/stl: meshio and meshcheck read both formats of a closed surface", "[io][slow]") {
+TEST_CASE("io/stl: meshio and vtmesh check read both formats of a closed surface", "[io][slow]") {
   test::TempDir dir("vtm-stl");
   const hexmesh::Mesh block = test::structured_block(3, 2, 2);
   const test::Surface s = test::boundary_surface(block);
@@ -81,10 +82,11 @@ TEST_CASE("io/stl: meshio and meshcheck read both formats of a closed surface", 
     write_stl(file, s.points, s.triangles, {.format = format});
     auto counts = test::meshio_cell_counts(dir.path(), file);
     CHECK(counts["triangle"] == static_cast<long>(s.triangles.size()));
-    const auto r = test::meshcheck("check " + test::shell_quoted(dir.path() / "block.bdf") +
-                                   " --ref " + test::shell_quoted(file));
+    const auto r = test::vtmesh_check(dir.path(), test::shell_quoted(dir.path() / "block.bdf") + " --ref " +
+                                                      test::shell_quoted(file));
     INFO(r.output);
     CHECK(r.exit_code == 0);
+    CHECK(r.json["reference"]["triangles"] == s.triangles.size());
   }
 }
 
@@ -95,6 +97,33 @@ TEST_CASE("io/stl: a bad index is a contract error and writes nothing", "[io][un
                     "write_stl: triangle 0 uses point 4 of 4");
   CHECK_FALSE(fs::exists(file));
   CHECK_THROWS_AS(write_stl(dir.path() / "none" / "t.stl", kPoints, kTriangles), IoError);
+}
+
+
+TEST_CASE("io/stl: read_stl reads back both formats, corners welded", "[io][unit]") {
+  test::TempDir dir("vtm-stl");
+  const test::Surface s = test::boundary_surface(test::structured_block(2, 1, 1));
+  for (StlFormat format : {StlFormat::Binary, StlFormat::Ascii}) {
+    const fs::path file = dir.path() / "s.stl";
+    write_stl(file, s.points, s.triangles, {.format = format});
+    const StlSurface r = read_stl(file);
+    REQUIRE(r.triangles.size() == s.triangles.size());
+    CHECK(r.points.size() == 12);  // the block's corner nodes, each once
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) CHECK(r.points[r.triangles[t][k]] == s.points[s.triangles[t][k]]);
+  }
+}
+
+TEST_CASE("io/stl: read_stl names the file and the cause", "[io][unit]") {
+  test::TempDir dir("vtm-stl");
+  const fs::path file = dir.path() / "bad.stl";
+  std::ofstream(file) << "solid x\n vertex 0 0 0\n vertex 1 0 0\nendsolid\n";
+  CHECK_THROWS_WITH(read_stl(file), "read_stl: '" + file.string() + "': ASCII STL with 2 vertices (not a multiple of 3)");
+  std::ofstream(file) << "solid x\n vertex 0 0 zero\n";
+  CHECK_THROWS_WITH(read_stl(file), Catch::Contains("line 2: vertex coordinate 'zero'"));
+  std::ofstream(file) << "nothing";
+  CHECK_THROWS_WITH(read_stl(file), Catch::Contains("no triangle"));
+  CHECK_THROWS_AS(read_stl(dir.path() / "missing.stl"), IoError);
 }
 
 }  // namespace vtm::io
