@@ -30,7 +30,7 @@ fs::path write_surface(const fs::path& dir, const std::string& name, const hexme
   return dir / name;
 }
 
-std::vector<std::string> failed_checks(const nlohmann::json& j) {
+std::vector<std::string> failed_checks(const nlohmann::ordered_json& j) {
   std::vector<std::string> out;
   for (const auto& [name, c] : j["checks"].items())
     if (!c["ok"].get<bool>()) out.push_back(name);
@@ -183,8 +183,8 @@ TEST_CASE("app/check: --ref with a correct and a wrong surface", "[app][unit]") 
 TEST_CASE("app/check: the same deck gives the same report, timings apart", "[app][unit]") {
   test::TempDir dir("vtm-check-det");
   const fs::path deck = write_deck(dir.path(), "zoo.bdf", test::element_zoo());
-  nlohmann::json a = test::vtmesh_check(dir.path(), shell_quoted(deck)).json;
-  nlohmann::json b = test::vtmesh_check(dir.path(), shell_quoted(deck)).json;
+  nlohmann::ordered_json a = test::vtmesh_check(dir.path(), shell_quoted(deck)).json;
+  nlohmann::ordered_json b = test::vtmesh_check(dir.path(), shell_quoted(deck)).json;
   REQUIRE(a.contains("timings_s"));
   a.erase("timings_s");
   b.erase("timings_s");
