@@ -29,15 +29,16 @@ std::uint64_t cell_key(Vec3 p, Vec3 lo, double cell, Vec3 shift) {
   return mix(mix(mix(0, c(p.x, lo.x, shift.x)), c(p.y, lo.y, shift.y)), c(p.z, lo.z, shift.z));
 }
 
-// Candidate pairs of one shifted grid, appended to `out`.
-bool grid_pairs(const std::vector<Vec3>& pts, Vec3 lo, double cell, Vec3 shift,
-                std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) {
-  std::vector<std::uint64_t> keys(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) keys[i] = cell_key(pts[i], lo, cell, shift);
+// Candidate pairs among points[subset] in one shifted grid, appended to `out`; true if a cell
+// held more than kMaxRun of them.
+bool grid_pairs(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& subset, Vec3 lo, double cell,
+                Vec3 shift, std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) {
+  std::vector<std::uint64_t> keys(subset.size());
+  for (std::size_t i = 0; i < subset.size(); ++i) keys[i] = cell_key(points[subset[i]], lo, cell, shift);
   std::vector<std::uint64_t> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) return false;
-  std::vector<std::uint32_t> order(pts.size());
+  std::vector<std::uint32_t> order(subset.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
@@ -49,11 +50,23 @@ bool grid_pairs(const std::vector<Vec3>& pts, Vec3 lo, double cell, Vec3 shift,
     truncated = truncated || j - i > kMaxRun;
     const std::size_t end = std::min(j, i + kMaxRun);
     for (std::size_t a = i; a < end; ++a)
-      for (std::size_t b = a + 1; b < end; ++b)
-        out.emplace_back(std::min(order[a], order[b]), std::max(order[a], order[b]));
+      for (std::size_t b = a + 1; b < end; ++b) {
+        const std::uint32_t u = subset[order[a]], v = subset[order[b]];
+        out.emplace_back(std::min(u, v), std::max(u, v));
+      }
     i = j;
   }
   return truncated;
+}
+
+// Whether p lies within tol of a face of its cell (unshifted grid).
+bool near_border(Vec3 p, Vec3 lo, double cell, double tol) {
+  for (int a = 0; a < 3; ++a) {
+    const double x = p[a] - lo[a];
+    const double f = x - std::floor(x / cell) * cell;
+    if (f <= tol || cell - f <= tol) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -62,14 +75,26 @@ ClosePairs close_pairs(const std::vector<Vec3>& points, double tol) {
   VTM_REQUIRE(tol >= 0, "close_pairs: negative tol");
   ClosePairs r;
   if (points.size() < 2) return r;
-  const Vec3 lo = kernel::bounding_box(points)[0];
+  const auto [lo, hi] = kernel::bounding_box(points);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cand;
-  // tol == 0 (or so small that cells underflow): exact coincidence only, one grid.
-  const double cell = 2 * tol;
-  const bool exact = !(cell > 0) || !std::isfinite(1 / cell);
-  for (int s = 0; s < (exact ? 1 : 8); ++s) {
-    const Vec3 shift{(s & 1) ? tol : 0, (s & 2) ? tol : 0, (s & 4) ? tol : 0};
-    r.truncated = grid_pairs(points, lo, exact ? 1.0 : cell, shift, cand) || r.truncated;
+  std::vector<std::uint32_t> all(points.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  // Cells of about 1/32 of the mean spacing (at least 4 tol): a cell rarely holds two
+  // points, and few points lie within tol of a cell face.
+  const double spacing = kernel::distance(lo, hi) / std::cbrt(static_cast<double>(points.size()));
+  const double cell = std::max(4 * tol, spacing / 32);
+  if (!(cell > 0) || !std::isfinite(1 / cell)) {  // all points equal: one cell
+    r.truncated = grid_pairs(points, all, lo, 1.0, {}, cand);
+  } else {
+    r.truncated = grid_pairs(points, all, lo, cell, {}, cand);
+    std::vector<std::uint32_t> border;
+    for (std::uint32_t i = 0; i < points.size(); ++i)
+      if (near_border(points[i], lo, cell, tol)) border.push_back(i);
+    for (int s = 1; s < 8; ++s) {
+      const double h = cell / 2;
+      const Vec3 shift{(s & 1) ? h : 0, (s & 2) ? h : 0, (s & 4) ? h : 0};
+      r.truncated = grid_pairs(points, border, lo, cell, shift, cand) || r.truncated;
+    }
   }
   std::sort(cand.begin(), cand.end());
   cand.erase(std::unique(cand.begin(), cand.end()), cand.end());

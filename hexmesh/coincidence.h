@@ -2,12 +2,14 @@
 /// Geometric coincidence checks of the mesh checker (hexmesh/mesh_check.h): distinct GRIDs
 /// within tol, and boundary faces lying on other boundary faces. Internal to hexmesh/.
 ///
-/// Close pairs without a tree: points are binned on a grid of cell size 2 tol, shifted by 0
-/// or tol along each axis (8 grids). Along one axis two points closer than tol straddle a
-/// cell border of at most one of the two shifts, so they share a cell of at least one grid.
-/// Each grid is one sort of 64-bit cell keys (hashed, so a collision only adds a candidate
-/// that the exact distance test drops); the usual case, no two points in a cell, is proved
-/// by a plain value sort.
+/// Close pairs without a tree: points are binned on a grid of cell size c >= 4 tol (about an
+/// 32nd of the mean point spacing). Two points within tol either share a cell, or straddle
+/// the cell faces of a set A of axes, and then both lie within tol of those faces ("border
+/// points") and share a cell of the grid shifted by c/2 along the axes of A (c/2 > tol). So
+/// one grid over all points and 7 shifted grids over the few border points find every pair.
+/// Each grid is one sort of 64-bit cell keys (hashed: a collision only adds a candidate that
+/// the exact distance test drops); the usual case, no two points in a cell, is proved by a
+/// plain value sort.
 #pragma once
 
 #include <cstdint>

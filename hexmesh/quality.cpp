@@ -18,7 +18,7 @@ struct Corner {
   int at, e1, e2, e3;
 };
 
-// meshcheck.py ELEMENT_TYPES: (corner, i, j, k) with det[p_i - p_c, p_j - p_c, p_k - p_c].
+// The corner tables (hexmesh/quality.h): (corner, i, j, k) with det[p_i - p_c, p_j - p_c, p_k - p_c].
 constexpr Corner kHexCorners[] = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
                                   {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
 constexpr Corner kWedgeCorners[] = {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5},
@@ -26,7 +26,7 @@ constexpr Corner kWedgeCorners[] = {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5},
 constexpr Corner kPyramidCorners[] = {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}};
 constexpr Corner kTetCorners[] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
 
-// Outward faces (meshcheck.py), for the volume.
+// Outward faces (hexmesh/quality.h), for the volume and the face matching of the checker.
 using Face = std::array<int, 4>;  // -1: a triangle
 constexpr Face kHexFaces[] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 constexpr Face kWedgeFaces[] = {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 /// Element quality: scaled Jacobians (validity: > 0), signed volumes and a distribution summary.
-/// The corner tables are those of ../shared/tools/meshcheck.py, so a mesh that passes here
-/// passes its "non-positive corner Jacobian" check. Node numbering as in hexmesh/mesh.h:
+/// The corner tables are those of `vtmesh check` (hexmesh/mesh_check.h, element_validity) and
+/// of the usual outside checkers (e.g. meshcheck.py). Node numbering as in hexmesh/mesh.h:
 ///
 ///   Hex8 corner c with its three edge neighbours (e1, e2, e3), det[e1 e2 e3] / (|e1||e2||e3|):
 ///     0:(1,3,4) 1:(2,0,5) 2:(3,1,6) 3:(0,2,7) 4:(7,5,0) 5:(4,6,1) 6:(5,7,2) 7:(6,4,3)
@@ -20,7 +20,7 @@
 ///         matrix norm and associated quantities, Part II" (corner Jacobians); Stimpson et al.
 ///         2007, The Verdict Geometric Quality Library, §"quad scaled jacobian", "hex scaled
 ///         jacobian". Deviations: the hex value is the minimum over the 8 corners only (Verdict
-///         also takes the centre Jacobian), as meshcheck.py does; the tet value is the plain
+///         also takes the centre Jacobian), as `vtmesh check` does; the tet value is the plain
 ///         normalised corner determinant (Verdict scales it by sqrt(2) so that the regular tet
 ///         reaches 1).
 #pragma once

@@ -178,3 +178,34 @@ TEST_CASE("hexmesh/mesh_check: close_pairs tolerance is exact", "[hexmesh][unit]
 }
 
 }  // namespace vtm::hexmesh
+
+#include <random>
+
+#include "hexmesh/coincidence.h"
+
+namespace vtm::hexmesh {
+
+TEST_CASE("hexmesh/mesh_check: close_pairs matches brute force", "[hexmesh][property]") {
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    INFO("seed " << seed);
+    std::mt19937_64 rng(seed);
+    const auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 400; ++i) pts.push_back({unit() * 10, unit() * 10, unit() * 0.5});
+    const double tol = 0.05;
+    for (int i = 0; i < 100; ++i) {  // near copies, some across cell faces
+      const Vec3 p = pts[static_cast<std::size_t>(rng() % pts.size())];
+      pts.push_back(p + Vec3{(unit() - 0.5) * 0.06, (unit() - 0.5) * 0.06, (unit() - 0.5) * 0.06});
+    }
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> brute;
+    for (std::uint32_t i = 0; i < pts.size(); ++i)
+      for (std::uint32_t j = i + 1; j < pts.size(); ++j)
+        if (kernel::distance(pts[i], pts[j]) <= tol) brute.emplace_back(i, j);
+    const detail::ClosePairs cp = detail::close_pairs(pts, tol);
+    CHECK_FALSE(cp.truncated);
+    CHECK(cp.pairs == brute);
+    CHECK(brute.size() > 50);
+  }
+}
+
+}  // namespace vtm::hexmesh
