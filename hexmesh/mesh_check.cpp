@@ -129,9 +129,10 @@ void Checker::references() {
         used_[rows[k]] = 1;
       }
     }
-    std::array<std::uint32_t, 8> ids = e.nodes;
-    std::sort(ids.begin(), ids.begin() + n);
-    if (std::adjacent_find(ids.begin(), ids.begin() + n) != ids.begin() + n)
+    bool twice = false;
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) twice = twice || e.nodes[a] == e.nodes[b];
+    if (twice)
       fail(repeated, [&] { return fmt::format("{} {} (PID {})", card_of(e.type), e.id, e.property); });
     if (absent != 0) {
       fail(missing, [&] { return fmt::format("{} {} (PID {}) -> GRID {}", card_of(e.type), e.id, e.property, absent); });
