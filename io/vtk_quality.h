@@ -6,9 +6,10 @@
 ///   CHEXA  scaled_jacobian        Verdict hex scaled Jacobian (corners and centre), [-1, 1]
 ///   CTETRA radius_ratio           R / (3 r): circumradius over 3 x inradius, 1 regular, >= 1
 ///   CTETRA min_dihedral_angle     smallest dihedral angle in degrees, 70.53 regular
-/// VTK 9.1's vtkMeshQuality has no measure for wedges (VTK_WEDGE) or pyramids (VTK_PYRAMID):
-/// they came with VTK 9.2. `vtmesh check` reports the corner scaled Jacobian of
-/// hexmesh/quality.h for them instead, and says so.
+/// VTK 9.1's vtkMeshQuality (the version Debian 12 ships) has no measure for wedges
+/// (VTK_WEDGE) or pyramids (VTK_PYRAMID): its header declares triangle, quad, tet and hex
+/// measures only (later VTK versions added some). `vtmesh check` reports the corner scaled
+/// Jacobian of hexmesh/quality.h for them instead, under "corner_scaled_jacobian".
 /// Node order: Nastran's and VTK's hexahedron and tetrahedron agree (hexmesh/mesh.h).
 /// Source: Stimpson et al. 2007, The Verdict Geometric Quality Library; VTK 9.1
 /// vtkMeshQuality.h. Deviations: none.
