@@ -132,6 +132,24 @@ TEST_CASE("app/check: hand-made broken decks fail on the right check", "[app][un
         std::vector<std::string>{"coincident_nodes", "coincident_boundary_faces"});
 }
 
+// A single missing solid leaves a closed boundary (a cavity or a notch), which every
+// topological check accepts: the reference surface is what sees it. Two missing hexes that
+// leave regions touching along an edge fail boundary_manifold (the broken decks above).
+TEST_CASE("app/check: a missing element is caught against the reference", "[app][unit]") {
+  test::TempDir dir("vtm-check-hole");
+  const hexmesh::Mesh full = test::structured_block(3, 3, 3);
+  hexmesh::Mesh hollow = full;
+  hollow.elements.erase(hollow.elements.begin() + 13);
+  const fs::path deck = write_deck(dir.path(), "hollow.bdf", hollow);
+  const fs::path stl = write_surface(dir.path(), "full.stl", full);
+  CHECK(test::vtmesh_check(dir.path(), shell_quoted(deck)).exit_code == 0);
+  const test::CheckReport r = test::vtmesh_check(dir.path(), shell_quoted(deck) + " --ref " + shell_quoted(stl));
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(failed_checks(r.json) == std::vector<std::string>{"ref_distance", "ref_volume", "ref_area"});
+  CHECK(r.json["checks"]["ref_distance"]["failures"] == 6);  // the cavity's 6 faces
+}
+
 TEST_CASE("app/check: unreadable cards, duplicate and dangling ids are reported", "[app][unit]") {
   test::TempDir dir("vtm-check-parse");
   const fs::path deck = dir.path() / "bad.bdf";
