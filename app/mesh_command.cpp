@@ -117,9 +117,9 @@ int run_mesh(const CommandLine& cl) {
   progress.stage("writing interfaces.bdf");
   io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
   progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
-  std::vector<double> cell_id;
+  std::vector<std::int64_t> cell_id;
   for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
-  io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"cell_id", cell_id}, {"scaled_jacobian", cm.scaled_jacobian}});
+  io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"scaled_jacobian", cm.scaled_jacobian}}, {{"cell_id", cell_id}});
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : m.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), m.points(), tris);

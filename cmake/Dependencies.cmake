@@ -13,6 +13,9 @@ find_package(CLI11 REQUIRED)
 # the target that draws (io/CMakeLists.txt).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersVerdict
   FiltersGeometry RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage)
+# Xlib (libx11-dev, which libvtk9-dev depends on): vtmesh render checks for a display before
+# VTK would abort without one.
+find_package(X11 REQUIRED)
 
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)

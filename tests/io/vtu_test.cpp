@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <fstream>
 #include <regex>
 
 #include "kernel/error.h"
@@ -18,66 +20,86 @@ namespace {
 namespace fs = std::filesystem;
 using hexmesh::Mesh;
 
-std::string base64_decoded(const std::string& text) {
-  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::uint32_t bits = 0;
-  int n = 0;
-  for (char c : text) {
-    const auto v = alphabet.find(c);
-    if (v == std::string::npos) continue;  // '=' and blanks
-    bits = (bits << 6) | static_cast<std::uint32_t>(v);
-    if ((n += 6) >= 8) out.push_back(static_cast<char>((bits >> (n -= 8)) & 0xFF));
-  }
-  return out;
-}
+constexpr std::array kEncodings{VtuEncoding::RawAppended, VtuEncoding::RawAppendedZlib, VtuEncoding::RawAppendedLz4,
+                                VtuEncoding::Base64Zlib};
 
-std::vector<std::int64_t> int64s(const std::string& bytes, std::size_t header) {
-  std::vector<std::int64_t> v;
-  for (std::size_t at = header; at + 8 <= bytes.size(); at += 8) {
+// The values of the raw appended, uncompressed Int64 DataArray called `name`: its offset
+// attribute counts from the byte after the `_` that opens the appended data, where a UInt64
+// byte count comes first.
+std::vector<std::int64_t> raw_int64s(const std::string& file, const std::string& name) {
+  std::smatch m;
+  REQUIRE(std::regex_search(file, m, std::regex("type=\"Int64\" Name=\"" + name + "\"[^>]*offset=\"([0-9]+)\"")));
+  const std::size_t data = file.find("<AppendedData encoding=\"raw\">");
+  REQUIRE(data != std::string::npos);
+  const std::size_t at = file.find('_', data) + 1 + std::stoul(m[1]);
+  const auto u64 = [&](std::size_t p) {
     std::uint64_t x = 0;
-    for (int i = 0; i < 8; ++i) x |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
-    v.push_back(static_cast<std::int64_t>(x));
-  }
+    for (int i = 0; i < 8; ++i) x |= std::uint64_t(static_cast<unsigned char>(file.at(p + i))) << (8 * i);
+    return x;
+  };
+  std::vector<std::int64_t> v;
+  for (std::uint64_t k = 0; k < u64(at) / 8; ++k) v.push_back(static_cast<std::int64_t>(u64(at + 8 + 8 * k)));
   return v;
 }
 
-// The base64 text of the DataArray called `name`.
-std::string array_text(const std::string& xml, const std::string& name) {
-  std::smatch m;
-  REQUIRE(std::regex_search(xml, m, std::regex("Name=\"" + name + "\"[^>]*>\\s*([A-Za-z0-9+/=]*)\\s*<")));
-  return m[1];
+struct ZooArrays {
+  VtuDoubleArrays doubles;
+  VtuIntArrays ints;
+};
+
+// A double per element that is not a short decimal, and a negative and a large int.
+ZooArrays zoo_arrays(const Mesh& zoo) {
+  std::vector<double> quality;
+  std::vector<std::int64_t> cell, big;
+  for (const auto& e : zoo.elements) {
+    quality.push_back(1.0 / e.id);
+    cell.push_back(static_cast<std::int64_t>(e.id) * 3);
+    big.push_back((std::int64_t{1} << 60) + e.id - 1000);
+  }
+  return {{{"quality", quality}, {"tiny", std::vector<double>(quality.size(), 5e-324)}},
+          {{"cell", cell}, {"big", big}}};
 }
 
 }  // namespace
 
-TEST_CASE("io/vtu: header, arrays and the wedge in VTK order", "[io][unit]") {
+TEST_CASE("io/vtu: VTK's reader gives back the mesh, ids and arrays exactly", "[io][unit]") {
+  test::TempDir dir("vtm-vtu");
+  const Mesh zoo = test::element_zoo();
+  const ZooArrays arrays = zoo_arrays(zoo);
+  for (VtuEncoding encoding : kEncodings) {
+    INFO("encoding " << static_cast<int>(encoding));
+    const fs::path file = dir.path() / "zoo.vtu";
+    write_vtu(file, zoo, arrays.doubles, arrays.ints, {.encoding = encoding});
+    const VtuContents back = read_vtu(file);
+    CHECK(back.mesh == zoo);  // types, node order (wedge included), ids, PIDs, exact positions
+    CHECK(back.double_arrays == arrays.doubles);
+    CHECK(back.int_arrays == arrays.ints);
+  }
+}
+
+TEST_CASE("io/vtu: the wedge is stored in VTK's order, the others as they are", "[io][unit]") {
   test::TempDir dir("vtm-vtu");
   const fs::path file = dir.path() / "wedge.vtu";
   write_vtu(file, test::single_wedge(), {{"quality", {0.5}}}, {{"cell", {42}}});
-  const std::string xml = test::read_bytes(file);
-  CHECK(xml.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                  "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n"
-                  "    <Piece NumberOfPoints=\"6\" NumberOfCells=\"1\">\n      <PointData>\n", 0) == 0);
-  CHECK(xml.find("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">") !=
-        std::string::npos);
-  const std::string conn = base64_decoded(array_text(xml, "connectivity"));
-  REQUIRE(conn.size() == 8 + 6 * 8);
-  CHECK(int64s(conn, 0).front() == 48);  // the UInt64 byte count
-  CHECK(int64s(conn, 8) == std::vector<std::int64_t>{0, 2, 1, 3, 5, 4});
-  CHECK(base64_decoded(array_text(xml, "types")).substr(8) == std::string(1, '\x0d'));  // 13
-  CHECK(int64s(base64_decoded(array_text(xml, "offsets")), 8) == std::vector<std::int64_t>{6});
-  CHECK(int64s(base64_decoded(array_text(xml, "cell")), 8) == std::vector<std::int64_t>{42});
-  CHECK(int64s(base64_decoded(array_text(xml, "node_id")), 8) ==
-        std::vector<std::int64_t>{1, 2, 3, 4, 5, 6});
-  // UInt32 headers: 4 bytes, encoded in the same block.
-  write_vtu(file, test::single_wedge(), {}, {}, {.header_type = VtuHeaderType::UInt32, .ids = false});
-  const std::string xml32 = test::read_bytes(file);
-  CHECK(xml32.find("header_type=\"UInt32\"") != std::string::npos);
-  CHECK(xml32.find("element_id") == std::string::npos);
-  const std::string conn32 = base64_decoded(array_text(xml32, "connectivity"));
-  REQUIRE(conn32.size() == 4 + 48);
-  CHECK(conn32.substr(0, 4) == std::string("\x30\0\0\0", 4));
+  const std::string bytes = test::read_bytes(file);
+  CHECK(bytes.rfind("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"LittleEndian\" header_type=\"UInt64\"", 0) == 0);
+  CHECK(raw_int64s(bytes, "connectivity") == std::vector<std::int64_t>{0, 2, 1, 3, 5, 4});
+  CHECK(raw_int64s(bytes, "offsets") == std::vector<std::int64_t>{6});
+  CHECK(raw_int64s(bytes, "cell") == std::vector<std::int64_t>{42});
+  Mesh hex = test::structured_block(1, 1, 1);
+  write_vtu(file, hex);
+  CHECK(raw_int64s(test::read_bytes(file), "connectivity") == std::vector<std::int64_t>{0, 1, 3, 2, 4, 5, 7, 6});
+}
+
+TEST_CASE("io/vtu: read_vtu refuses a missing or broken file, naming it", "[io][unit]") {
+  test::TempDir dir("vtm-vtu");
+  const fs::path missing = dir.path() / "none.vtu";
+  CHECK_THROWS_WITH(read_vtu(missing), missing.string() + ": no such file");
+  const fs::path junk = dir.path() / "junk.vtu";
+  std::ofstream(junk) << "<VTKFile type=\"UnstructuredGrid\"><Unstruct";
+  CHECK_THROWS_AS(read_vtu(junk), InputError);
+  CHECK_THROWS_WITH(read_vtu(junk), Catch::StartsWith(junk.string() + ": not a readable"));
 }
 
 TEST_CASE("io/vtu: meshio reads types, order, ids and arrays", "[io][slow]") {
@@ -89,9 +111,11 @@ TEST_CASE("io/vtu: meshio reads types, order, ids and arrays", "[io][slow]") {
     quality.push_back(1.0 / e.id);
     cell.push_back(static_cast<std::int64_t>(e.id) * 3);
   }
-  for (auto header : {VtuHeaderType::UInt64, VtuHeaderType::UInt32}) {
+  // LZ4 is left out: Debian installs meshio without the Python lz4 module.
+  for (auto encoding : {VtuEncoding::RawAppended, VtuEncoding::RawAppendedZlib, VtuEncoding::Base64Zlib}) {
+    INFO("encoding " << static_cast<int>(encoding));
     const fs::path file = dir.path() / "zoo.vtu";
-    write_vtu(file, zoo, {{"quality", quality}}, {{"cell", cell}}, {.header_type = header});
+    write_vtu(file, zoo, {{"quality", quality}}, {{"cell", cell}}, {.encoding = encoding});
     // Every cell as meshio gives it (meshio turns VTK wedges back into the Nastran/Gmsh
     // order), as node ids, against the mesh.
     std::string expected = "expected = {";
@@ -106,7 +130,9 @@ TEST_CASE("io/vtu: meshio reads types, order, ids and arrays", "[io][slow]") {
         "import meshio\n" + expected + "m = meshio.read(" + test::shell_quoted(file) + ")\n" +
             "nid = m.point_data['node_id']\n"
             "got = {}\n"
+            "vtk_type = {'hexahedron': 12, 'wedge': 13, 'pyramid': 14, 'tetra': 10, 'quad': 9, 'triangle': 5}\n"
             "for k, b in enumerate(m.cells):\n"
+            "    assert all(t == vtk_type[b.type] for t in m.cell_data['element_type'][k]), b.type\n"
             "    for c, e, p, q, x in zip(b.data, m.cell_data['element_id'][k], m.cell_data['pid'][k],\n"
             "                             m.cell_data['quality'][k], m.cell_data['cell'][k]):\n"
             "        assert x == 3 * e\n"
@@ -123,12 +149,20 @@ TEST_CASE("io/vtu: meshio reads types, order, ids and arrays", "[io][slow]") {
   }
 }
 
-TEST_CASE("io/vtu: the same mesh gives the same bytes", "[io][unit]") {
+TEST_CASE("io/vtu: the same mesh gives the same bytes, in every encoding", "[io][unit]") {
   test::TempDir dir("vtm-vtu");
   const Mesh zoo = test::element_zoo();
-  write_vtu(dir.path() / "a.vtu", zoo);
-  write_vtu(dir.path() / "b.vtu", zoo);
-  CHECK(test::read_bytes(dir.path() / "a.vtu") == test::read_bytes(dir.path() / "b.vtu"));
+  const ZooArrays arrays = zoo_arrays(zoo);
+  for (VtuEncoding encoding : kEncodings) {
+    INFO("encoding " << static_cast<int>(encoding));
+    fs::create_directories(dir.path() / "a");
+    fs::create_directories(dir.path() / "other");
+    write_vtu(dir.path() / "a" / "mesh.vtu", zoo, arrays.doubles, arrays.ints, {.encoding = encoding});
+    write_vtu(dir.path() / "other" / "mesh.vtu", zoo, arrays.doubles, arrays.ints, {.encoding = encoding});
+    const std::string a = test::read_bytes(dir.path() / "a" / "mesh.vtu");
+    CHECK(a == test::read_bytes(dir.path() / "other" / "mesh.vtu"));  // no path, no time inside
+    CHECK(a.find(dir.path().filename().string()) == std::string::npos);
+  }
 }
 
 TEST_CASE("io/vtu: bad arrays are contract errors and write nothing", "[io][unit]") {
@@ -140,6 +174,8 @@ TEST_CASE("io/vtu: bad arrays are contract errors and write nothing", "[io][unit
   CHECK_THROWS_WITH(write_vtu(file, wedge, {{"q", {1.0}}}, {{"q", {1}}}),
                     "write_vtu: array name 'q' used twice");
   CHECK_THROWS_WITH(write_vtu(file, wedge, {{"pid", {1.0}}}), "write_vtu: array name 'pid' used twice");
+  CHECK_THROWS_WITH(write_vtu(file, wedge, {}, {{"element_type", {1}}}),
+                    "write_vtu: array name 'element_type' used twice");
   Mesh broken = wedge;
   broken.elements[0].nodes[5] = 77;
   CHECK_THROWS_WITH(write_vtu(file, broken), "write_vtu: element 1 uses node 77, which the mesh lacks");
