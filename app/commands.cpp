@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/decompose_command.h"
 #include "app/mesh_command.h"
+#include "app/render_command.h"
 
 #include <fmt/format.h>
 
@@ -108,6 +109,7 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   mesh->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
   mesh->callback([&cl] { cl.command = "mesh"; });
+  add_render_command(app, cl);
 }
 
 int run(const CommandLine& cl) {
@@ -115,6 +117,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "inspect") return run_inspect(cl);
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
+  if (cl.command == "render") return run_render(cl);
   throw ContractError("run: unknown command " + cl.command);
 }
 

@@ -5,6 +5,8 @@
 ///                                                         the design topology (and its CDS)
 ///   vtmesh decompose MODEL [-D NAME=VALUE]... [--reasoners LIST] [--size H] [--json] [--cds FILE]
 ///                                                         cells, strategies, meshing recipe
+///   vtmesh render RUN [-o PICTURE.png] [--color cell|quality] [--view iso|x|y|z] [--size WxH]
+///                                                         a picture of RUN/mesh.vtu
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -24,6 +26,12 @@ struct CommandLine {
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
+  struct Render {                   // render RUN (in run above), app/render_command.h
+    std::string picture;            // -o PICTURE.png ("" : RUN/mesh.png)
+    std::string color = "cell";     // --color cell|quality
+    std::string view = "iso";       // --view iso|x|y|z
+    std::string size = "1200x900";  // --size WxH
+  } render;
 };
 
 void add_commands(CLI::App& app, CommandLine& cl);

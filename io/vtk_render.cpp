@@ -14,6 +14,7 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkExecutive.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -114,13 +115,14 @@ void colour_by_cell(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyData
   mapper->SetColorModeToDirectScalars();
 }
 
-// Red (worst) through pale yellow to blue (1), interpolated in Lab.
+// ColorBrewer's RdYlBu: red (worst) through pale yellow to blue (1).
 vtkSmartPointer<vtkLookupTable> quality_table(double lo) {
+  constexpr std::array<Rgb, 5> kRdYlBu{{{0.843, 0.188, 0.153}, {0.992, 0.682, 0.380}, {1.000, 1.000, 0.749},
+                                        {0.671, 0.851, 0.914}, {0.271, 0.459, 0.706}}};
   vtkNew<vtkColorTransferFunction> f;
-  f->SetColorSpaceToLab();
-  f->AddRGBPoint(lo, 0.843, 0.188, 0.153);
-  f->AddRGBPoint(lo + 0.5 * (1 - lo), 1.000, 0.937, 0.620);
-  f->AddRGBPoint(1.0, 0.192, 0.412, 0.694);
+  f->SetColorSpaceToRGB();
+  for (std::size_t i = 0; i < kRdYlBu.size(); ++i)
+    f->AddRGBPoint(lo + (1 - lo) * static_cast<double>(i) / 4, kRdYlBu[i][0], kRdYlBu[i][1], kRdYlBu[i][2]);
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->SetNumberOfTableValues(256);
   lut->SetRange(lo, 1.0);
@@ -162,13 +164,13 @@ vtkSmartPointer<vtkScalarBarActor> colour_by_quality(vtkUnstructuredGrid* grid, 
   bar->SetNumberOfLabels(6);
   bar->SetLabelFormat("%.2f");
   bar->UnconstrainedFontSizeOn();
-  style_text(bar->GetTitleTextProperty(), std::max(10, height / 36));
-  style_text(bar->GetLabelTextProperty(), std::max(9, height / 45));
+  style_text(bar->GetTitleTextProperty(), std::max(10, height / 40));
+  style_text(bar->GetLabelTextProperty(), std::max(9, height / 48));
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->SetPosition(0.12, 0.12);
-  bar->SetPosition2(0.7, 0.76);
-  bar->SetBarRatio(0.3);
-  bar->SetTitleRatio(0.5);
+  bar->SetPosition(0.2, 0.12);
+  bar->SetPosition2(0.6, 0.76);
+  bar->SetBarRatio(0.35);
+  bar->SetVerticalTitleSeparation(std::max(4, height / 60));
   bar->SetTextPositionToSucceedScalarBar();
   return bar;
 }
@@ -260,6 +262,21 @@ vtkSmartPointer<vtkActor> surface_actor(vtkPolyDataMapper* mapper) {
   return actor;
 }
 
+// A key light above and to the left of the camera and a weaker fill from the right, both
+// moving with the camera, so that the three faces seen along a diagonal differ in shade.
+void add_lights(vtkRenderer* renderer) {
+  renderer->AutomaticLightCreationOff();
+  const std::array<std::array<double, 4>, 2> lights{{{-0.5, 0.9, 1.0, 0.85}, {0.8, -0.2, 1.0, 0.45}}};
+  for (const auto& l : lights) {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToCameraLight();
+    light->SetPosition(l[0], l[1], l[2]);
+    light->SetFocalPoint(0, 0, 0);
+    light->SetIntensity(l[3]);
+    renderer->AddLight(light);
+  }
+}
+
 void write_png(vtkRenderWindow* window, const fs::path& png) {
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
@@ -306,7 +323,7 @@ void render_vtu(const fs::path& vtu, const fs::path& png, const RenderOptions& o
   if (o.color == RenderColor::Cell) colour_by_cell(grid, poly, mapper, vtu);
   else bar = colour_by_quality(grid, mapper, vtu, o.height, lo);
 
-  const double split = bar ? 0.8 : 1.0;  // the colour bar takes the right fifth
+  const double split = bar ? 0.78 : 1.0;  // the colour bar takes the right part
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(8);
@@ -315,6 +332,7 @@ void render_vtu(const fs::path& vtu, const fs::path& png, const RenderOptions& o
   scene->SetViewport(0, 0, split, 1);
   scene->SetBackground(1, 1, 1);
   scene->AddActor(surface_actor(mapper));
+  add_lights(scene);
   add_caption(scene, caption(grid, vtu, o.color), o.height);
   window->AddRenderer(scene);
   vtkNew<vtkRenderer> legend;
