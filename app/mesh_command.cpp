@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -97,6 +98,13 @@ int run_mesh(const CommandLine& cl) {
   for (std::size_t i = 0; i < cm.cells.size(); ++i)
     props.push_back({static_cast<std::uint32_t>(i + 1), "PSOLID",
                      fmt::format("cell {} ({})", cm.cells[i].value(), attrs.sweeps[i].reasoner)});
+  // mesh.vtu (VTK's writer, io/vtu.h) is written on a second thread while the decks are
+  // written here: on two cores its time leaves the total. Separate files: same bytes.
+  std::vector<std::int64_t> cell_id;
+  for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
+  auto vtu = std::async(std::launch::async, [&] {
+    io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"scaled_jacobian", cm.scaled_jacobian}}, {{"cell_id", cell_id}});
+  });
   io::write_bdf(run.file("mesh.bdf"), cm.volume, props);
   // interfaces.bdf: the face meshes, one PID per face.
   hexmesh::Mesh faces;
@@ -117,9 +125,7 @@ int run_mesh(const CommandLine& cl) {
   progress.stage("writing interfaces.bdf");
   io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
   progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
-  std::vector<std::int64_t> cell_id;
-  for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
-  io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"scaled_jacobian", cm.scaled_jacobian}}, {{"cell_id", cell_id}});
+  vtu.get();  // rethrows what write_vtu threw
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : m.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), m.points(), tris);

@@ -177,7 +177,14 @@ void set_encoding(vtkXMLUnstructuredGridWriter* w, VtuEncoding encoding) {
       w->SetDataModeToBinary();
       w->SetCompressorTypeToZLib();
       break;
+    case VtuEncoding::Base64:
+      w->SetDataModeToBinary();
+      w->SetCompressorTypeToNone();
+      break;
   }
+  // Level 1, zlib's fastest: a third of the raw size, and faster to write than uncompressed
+  // base64 (less to encode); set after the compressor, which it configures.
+  w->SetCompressionLevel(1);
 }
 
 void require_input(const Mesh& mesh, const VtuDoubleArrays& doubles, const VtuIntArrays& ints) {

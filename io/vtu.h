@@ -49,14 +49,15 @@ using VtuIntArrays = std::vector<std::pair<std::string, std::vector<std::int64_t
 
 /// How the arrays are stored (see the table above).
 enum class VtuEncoding {
-  RawAppended,      // appended, raw bytes, uncompressed (the default)
+  RawAppended,      // appended, raw bytes, uncompressed
   RawAppendedZlib,  // appended, raw bytes, zlib blocks
   RawAppendedLz4,   // appended, raw bytes, LZ4 blocks
-  Base64Zlib,       // inline base64 of zlib blocks (format="binary")
+  Base64Zlib,       // inline base64 of zlib blocks (format="binary"), the default
+  Base64,           // inline base64, uncompressed (format="binary")
 };
 
 struct VtuOptions {
-  VtuEncoding encoding = VtuEncoding::RawAppended;
+  VtuEncoding encoding = VtuEncoding::Base64Zlib;
 };
 
 /// Writes `mesh` with per-element arrays to `file`, atomically (temporary file in the same

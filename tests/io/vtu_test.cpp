@@ -80,7 +80,8 @@ TEST_CASE("io/vtu: VTK's reader gives back the mesh, ids and arrays exactly", "[
 TEST_CASE("io/vtu: the wedge is stored in VTK's order, the others as they are", "[io][unit]") {
   test::TempDir dir("vtm-vtu");
   const fs::path file = dir.path() / "wedge.vtu";
-  write_vtu(file, test::single_wedge(), {{"quality", {0.5}}}, {{"cell", {42}}});
+  const VtuOptions raw{.encoding = VtuEncoding::RawAppended};  // readable bytes
+  write_vtu(file, test::single_wedge(), {{"quality", {0.5}}}, {{"cell", {42}}}, raw);
   const std::string bytes = test::read_bytes(file);
   CHECK(bytes.rfind("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
                     "byte_order=\"LittleEndian\" header_type=\"UInt64\"", 0) == 0);
@@ -88,8 +89,19 @@ TEST_CASE("io/vtu: the wedge is stored in VTK's order, the others as they are", 
   CHECK(raw_int64s(bytes, "offsets") == std::vector<std::int64_t>{6});
   CHECK(raw_int64s(bytes, "cell") == std::vector<std::int64_t>{42});
   Mesh hex = test::structured_block(1, 1, 1);
-  write_vtu(file, hex);
+  write_vtu(file, hex, {}, {}, raw);
   CHECK(raw_int64s(test::read_bytes(file), "connectivity") == std::vector<std::int64_t>{0, 1, 3, 2, 4, 5, 7, 6});
+}
+
+TEST_CASE("io/vtu: the default is inline base64 of zlib blocks", "[io][unit]") {
+  test::TempDir dir("vtm-vtu");
+  const fs::path file = dir.path() / "zoo.vtu";
+  write_vtu(file, test::element_zoo());
+  const std::string bytes = test::read_bytes(file);
+  CHECK(bytes.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
+  CHECK(bytes.find("format=\"binary\"") != std::string::npos);
+  CHECK(bytes.find("format=\"appended\"") == std::string::npos);
+  CHECK(bytes.find("<AppendedData") == std::string::npos);
 }
 
 TEST_CASE("io/vtu: read_vtu refuses a missing or broken file, naming it", "[io][unit]") {
