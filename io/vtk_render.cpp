@@ -287,6 +287,7 @@ void write_png(vtkRenderWindow* window, const fs::path& png) {
     vtkNew<vtkPNGWriter> writer;
     const VtkMessages messages(writer);
     writer->SetFileName(tmp.c_str());
+    writer->SetCompressionLevel(9);  // pictures for a README: small files
     writer->SetInputConnection(capture->GetOutputPort());
     writer->Write();
     if (writer->GetErrorCode() != 0 || !messages.text().empty() || !fs::exists(tmp))
