@@ -17,20 +17,34 @@
 ///             to point away from (3,4,5) (vtkWedge's documentation), the opposite of the
 ///             Nastran order; meshio's VTK reader undoes the same permutation.
 ///
-/// Encoding (measured on this project's machine, 2 cores, VTK 9.1, Debian's meshio 5.0.0; a
-/// structured block of hexes with the five arrays above plus a quality array):
+/// Encoding. Measured on this project's 2-core machine (VTK 9.1, Debian's meshio 5.0.0), on a
+/// structured block of hexes with the arrays above plus one Int64 and one Float64 array;
+/// zlib at level 1. The machine was shared with other builds, so each figure is a range
+/// over 2-3 runs (medians of 3 writes / reads each); read = read_vtu (VTK's reader, which
+/// ParaView uses too, plus the conversion to hexmesh::Mesh).
 ///
-///   encoding                     hexes   write s   MiB   VTK read s   meshio read s
-///   raw appended                 TABLE
+///   encoding             hexes   write s    read s     MiB   meshio.read s
+///   raw appended          512k   0.5-0.8    0.6-1.0     62   7.6-19.7
+///                           1M   1.0-1.4    1.0-2.2    121   15-60 (superlinear)
+///   raw appended + zlib   512k   1.1        0.8         15   163 (level 5); >200 (level 1)
+///                           1M   1.3        1.5         28   not run: quadratic
+///   raw appended + LZ4    512k   0.4-0.8    0.5-0.9     29   fails: needs Python's lz4
+///                           1M   1.1-1.3    0.9-1.4     56   fails
+///   base64 + zlib         512k   0.85       0.7         19   1.2-2.3
+///                           1M   1.6-2.6    1.3-2.8     38   1.4
+///   base64                512k   0.8-1.4    0.9         83   2.9-7.1
+///                           1M   1.3-3.7    1.8-3.7    161   3.1
 ///
-/// Raw appended data (the XML header, then one `_` and the arrays' bytes, each after its
-/// UInt64 byte count) is written and read fastest by VTK and linearly by meshio. Compressed
-/// raw appended data is read by meshio 5 in time quadratic in the number of compressed
-/// blocks (it slices the remaining bytes once per block), so 1M hexes take minutes; base64
-/// with zlib is read fast by everyone but is the slowest to write; LZ4 needs a Python module
-/// Debian does not install with meshio. Hence the default, VtuEncoding::RawAppended.
-/// Every encoding holds the same values; the files are deterministic (VTK writes no time
-/// stamp, path or host name; zlib and LZ4 are deterministic at a fixed level).
+/// meshio 5 reads raw appended data slowly: uncompressed in superlinear time, compressed in
+/// quadratic time (minutes from about 500k hexes on), and LZ4 not at all without a Python
+/// module Debian does not install. Inline base64 is
+/// read linearly by everyone, and with zlib at level 1 it is also smaller and about as fast
+/// to write as plain base64 (less text to encode). Hence the default, VtuEncoding::Base64Zlib.
+/// On the 475k-hex L-bracket deck (`--size 0.42`, no hole) write_vtu takes 0.9 s with it
+/// (the former hand-written base64 writer: 0.4 s); vtmesh mesh hides that time by writing
+/// mesh.vtu on a second thread beside mesh.bdf.
+/// Every encoding holds the same values, and the files are deterministic: VTK writes no time
+/// stamp, path or host name, and zlib and LZ4 are deterministic at a fixed level.
 /// Source: "VTK File Formats" (XML formats), vtkCellType.h. Deviations: none.
 #pragma once
 
