@@ -68,7 +68,7 @@ TEST_CASE("app/render: without an X display it exits 3 and says how to run it", 
   CHECK_FALSE(fs::exists(run / "mesh.png"));
 }
 
-TEST_CASE("app/render: a missing run or mesh.vtu exits 1 naming it; bad options exit 2", "[app][unit]") {
+TEST_CASE("app/render: a missing run or mesh.vtu exits 1 naming it, and bad options exit 2", "[app][unit]") {
   test::TempDir dir("vtm-render");
   const auto missing = test::run_command(vtmesh("render " + q(dir.path() / "nope")));
   CHECK(missing.exit_code == 1);
