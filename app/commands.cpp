@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/decompose_command.h"
 #include "app/mesh_command.h"
+#include "app/render_command.h"
 
 #include <fmt/format.h>
 
@@ -110,6 +111,7 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->callback([&cl] { cl.command = "mesh"; });
   // vtmesh check
   add_check_command(app, cl.check, cl.command);
+  add_render_command(app, cl);
 }
 
 int run(const CommandLine& cl) {
@@ -118,6 +120,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
   if (cl.command == "check") return run_check(cl.check);
+  if (cl.command == "render") return run_render(cl);
   throw ContractError("run: unknown command " + cl.command);
 }
 

@@ -6,6 +6,8 @@
 ///   vtmesh decompose MODEL [-D NAME=VALUE]... [--reasoners LIST] [--size H] [--json] [--cds FILE]
 ///                                                         cells, strategies, meshing recipe
 ///   vtmesh check DECK [--ref STL] [--tol T] [--json FILE]   verify a deck (app/check_command.h)
+///   vtmesh render RUN [-o PICTURE.png] [--color cell|quality] [--view iso|x|y|z] [--size WxH]
+///                                                         a picture of RUN/mesh.vtu
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -29,6 +31,12 @@ struct CommandLine {
   std::string run;                  // mesh -o RUN
   // vtmesh check
   CheckArgs check;
+  struct Render {                   // render RUN (in run above), app/render_command.h
+    std::string picture;            // -o PICTURE.png ("" : RUN/mesh.png)
+    std::string color = "cell";     // --color cell|quality
+    std::string view = "iso";       // --view iso|x|y|z
+    std::string size = "1200x900";  // --size WxH
+  } render;
 };
 
 void add_commands(CLI::App& app, CommandLine& cl);
