@@ -14,7 +14,7 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-# CTest must come before CGAL: CGAL's config caches BUILD_TESTING=OFF (toolchain.md §1).
+# CTest must come before CGAL: CGAL's config caches BUILD_TESTING=OFF (README "Toolchain notes": CMake).
 include(CTest)
 include(cmake/Dependencies.cmake)
 

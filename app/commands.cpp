@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -31,6 +33,20 @@ void add_model_options(CLI::App* sub, CommandLine& cl, bool with_defines) {
     sub->add_flag("--timings", cl.timings, "print the time of each stage on stderr");
     sub->add_option("--cds", cl.cds, "also write the CDS (design and analysis topology) to this SQLite file");
   }
+}
+
+/// --size H: a positive finite length. CLI11's PositiveNumber lets nan and inf through.
+void add_size_option(CLI::App* sub, CommandLine& cl) {
+  sub->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double h = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(h) || !(h > 0))
+              return "'" + text + "' is not a positive finite length";
+            return "";
+          },
+          "H > 0"));
 }
 
 int run_params(const CommandLine& cl) {
@@ -100,13 +116,13 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   auto* decompose = app.add_subcommand("decompose", "decompose into hex-meshable cells and solve the meshing recipe");
   add_model_options(decompose, cl, true);
   decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
-  decompose->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
+  add_size_option(decompose, cl);
   decompose->callback([&cl] { cl.command = "decompose"; });
   auto* mesh = app.add_subcommand("mesh", "decompose and mesh the model all-hex; write the run folder");
   add_model_options(mesh, cl, true);
   mesh->add_option("-o", cl.run, "the run folder (written whole, or left as it was)")->required();
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
-  mesh->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
+  add_size_option(mesh, cl);
   mesh->callback([&cl] { cl.command = "mesh"; });
 }
 

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "io/usage_error.h"
 #include "kernel/error.h"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const vtm::InputError& e) {
     std::cerr << "vtmesh: error: " << e.what() << "\n";
     return 1;
+  } catch (const vtm::UsageError& e) {
+    std::cerr << "vtmesh: error: " << e.what() << "\n";
+    return 2;
   } catch (const vtm::IoError& e) {
     std::cerr << "vtmesh: error: " << e.what() << "\n";
     return 3;

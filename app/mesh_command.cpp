@@ -15,6 +15,7 @@
 #include "io/bdf.h"
 #include "io/cds_store.h"
 #include "io/openscad.h"
+#include "io/run_folder.h"
 #include "io/stl.h"
 #include "io/vtu.h"
 #include "kernel/build_model.h"
@@ -27,104 +28,44 @@
 namespace vtm::app {
 namespace {
 
-namespace fs = std::filesystem;
-
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Writes into a fresh folder beside `run`, then puts it in place of `run`.
-class RunFolder {
- public:
-  explicit RunFolder(const fs::path& run) : run_(fs::absolute(run)) {
-    tmp_ = run_.parent_path() / (run_.filename().string() + ".tmp");
-    std::error_code ec;
-    fs::remove_all(tmp_, ec);
-    if (!fs::create_directories(tmp_, ec) || ec) throw IoError("cannot create the folder " + tmp_.string());
-  }
-  ~RunFolder() {
-    std::error_code ec;
-    if (!committed_) fs::remove_all(tmp_, ec);
-  }
-  fs::path file(const std::string& name) const { return tmp_ / name; }
-  void commit() {
-    std::error_code ec;
-    const fs::path old = run_.parent_path() / (run_.filename().string() + ".old");
-    fs::remove_all(old, ec);
-    if (fs::exists(run_)) fs::rename(run_, old);
-    fs::rename(tmp_, run_);
-    fs::remove_all(old, ec);
-    committed_ = true;
-  }
+/// The files of a mesh run (io/run_folder.h: nothing else may be in a run folder).
+const std::set<std::string> kRunFiles = {"mesh.bdf",  "interfaces.bdf", "mesh.vtu",   "model.stl",
+                                         "cds.sqlite", "report.json",   "timings.json"};
 
- private:
-  fs::path run_, tmp_;
-  bool committed_ = false;
-};
+void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
+  std::ofstream out(file, std::ios::binary);
+  out << j.dump(2) << "\n";
+  if (!out.flush()) throw IoError("cannot write " + file.string());
+}
 
-}  // namespace
-
-int run_mesh(const CommandLine& cl) {
-  if (cl.run.empty()) throw InputError("vtmesh mesh: -o RUN is required");
-  const auto t0 = std::chrono::steady_clock::now();
-  Progress progress = Progress::on_terminal(7);
-  const Pipeline p = run_pipeline(cl, &progress);
-  const kernel::Model& m = p.model;
-  const vt::AnalysisTopology& t = p.analysis;
-  const reasoners::Decomposition& d = p.decomposition;
-  if (!d.residual.empty()) {
-    progress.finish();
-    std::string cells;
-    for (vt::ABodyId b : d.residual) cells += (cells.empty() ? "" : ", ") + std::to_string(b.value());
-    std::string why;
-    for (const std::string& n : d.notes) why += "\n  " + n;
-    throw InputError(cl.model + ": no hex-meshing strategy for residual cell(s) " + cells +
-                     "; refusing to write a mesh with holes in it (meshing residual cells is not supported yet)" + why);
-  }
-  const vt::MeshAttributes attrs = p.recipe.attributes(d);
-  progress.stage(fmt::format("meshing {} cells", attrs.sweeps.size()));
-  const auto t_mesh0 = std::chrono::steady_clock::now();
-  const vt::Translator tr(m, t);
-  const auto meshed = hexmesh::mesh_cells(t, tr, attrs);
-  if (!meshed) throw InputError(cl.model + ": meshing: " + meshed.error().message);
-  const hexmesh::CellMeshes& cm = meshed.value();
-  const double t_mesh = since(t_mesh0);
-
-  progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
-  RunFolder run(cl.run);
-  // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
-  std::vector<io::BdfProperty> props;
-  for (std::size_t i = 0; i < cm.cells.size(); ++i)
-    props.push_back({static_cast<std::uint32_t>(i + 1), "PSOLID",
-                     fmt::format("cell {} ({})", cm.cells[i].value(), attrs.sweeps[i].reasoner)});
-  io::write_bdf(run.file("mesh.bdf"), cm.volume, props);
-  // interfaces.bdf: the face meshes, one PID per face.
+/// interfaces.bdf: the face meshes, one PSHELL per face, with only the GRIDs their quads use
+/// (under the ids they have in mesh.bdf).
+hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfProperty>& props) {
   hexmesh::Mesh faces;
-  faces.nodes = cm.volume.nodes;
-  std::vector<io::BdfProperty> fprops;
+  std::vector<bool> used(cm.volume.nodes.size() + 1, false);
   for (std::size_t i = 0; i < cm.faces.size(); ++i) {
     const auto pid = static_cast<std::uint32_t>(i + 1);
-    fprops.push_back({pid, "PSHELL", fmt::format("face {}", cm.faces[i].first.value())});
+    props.push_back({pid, "PSHELL", fmt::format("face {}", cm.faces[i].first.value())});
     for (const auto& q : cm.faces[i].second) {
       hexmesh::Element e;
       e.id = static_cast<std::uint32_t>(faces.elements.size() + 1);
       e.type = hexmesh::ElementType::Quad4;
       e.property = pid;
       std::copy(q.begin(), q.end(), e.nodes.begin());
+      for (std::uint32_t n : q) used[n] = true;
       faces.elements.push_back(e);
     }
   }
-  progress.stage("writing interfaces.bdf");
-  io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
-  progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
-  std::vector<double> cell_id;
-  for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
-  io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"cell_id", cell_id}, {"scaled_jacobian", cm.scaled_jacobian}});
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  for (const auto& tri : m.triangles()) tris.push_back(tri.v);
-  io::write_stl(run.file("model.stl"), m.points(), tris);
-  io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
+  for (const hexmesh::Node& n : cm.volume.nodes)
+    if (used[n.id]) faces.nodes.push_back(n);
+  return faces;
+}
 
+nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMeshes& cm, const vt::MeshAttributes& attrs) {
   nlohmann::ordered_json report;
   report["model"] = cl.model;
   report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
@@ -140,10 +81,70 @@ int run_mesh(const CommandLine& cl) {
   // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
   report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05},
                        {"scaled_jacobian_histogram", {{"from", -1}, {"to", 1}, {"counts", q.histogram}}}};
-  report["timings_s"] = {{"total", since(t0)}, {"brep", p.brep_s}, {"decompose", p.decompose_s}, {"recipe", p.recipe_s}, {"mesh", t_mesh}};
-  std::ofstream(run.file("report.json")) << report.dump(2) << "\n";
-  run.commit();
+  return report;
+}
+
+/// Every file of the run but timings.json, into the open run folder.
+void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
+               const vt::MeshAttributes& attrs, Progress& progress) {
+  progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
+  // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
+  std::vector<io::BdfProperty> props;
+  for (std::size_t i = 0; i < cm.cells.size(); ++i)
+    props.push_back({static_cast<std::uint32_t>(i + 1), "PSOLID",
+                     fmt::format("cell {} ({})", cm.cells[i].value(), attrs.sweeps[i].reasoner)});
+  io::write_bdf(run.file("mesh.bdf"), cm.volume, props);
+  progress.stage("writing interfaces.bdf");
+  std::vector<io::BdfProperty> fprops;
+  const hexmesh::Mesh faces = interface_mesh(cm, fprops);
+  io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
+  progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
+  std::vector<double> cell_id;
+  for (const auto& e : cm.volume.elements) cell_id.push_back(cm.cells[e.property - 1].value());
+  io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"cell_id", cell_id}, {"scaled_jacobian", cm.scaled_jacobian}});
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
+  io::write_stl(run.file("model.stl"), p.model.points(), tris);
+  io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
+  write_json(run.file("report.json"), mesh_report(cl, cm, attrs));
+}
+
+}  // namespace
+
+int run_mesh(const CommandLine& cl) {
+  if (cl.run.empty()) throw UsageError("vtmesh mesh: -o RUN is required");
+  io::RunFolder run(cl.run, kRunFiles);  // refuses a user's folder before any work
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress = Progress::on_terminal(7);
+  const Pipeline p = run_pipeline(cl, &progress);
+  const reasoners::Decomposition& d = p.decomposition;
+  if (!d.residual.empty()) {
+    progress.finish();
+    std::string cells;
+    for (vt::ABodyId b : d.residual) cells += (cells.empty() ? "" : ", ") + std::to_string(b.value());
+    std::string why;
+    for (const std::string& n : d.notes) why += "\n  " + n;
+    throw InputError(cl.model + ": no hex-meshing strategy for residual cell(s) " + cells +
+                     "; refusing to write a mesh with holes in it (meshing residual cells is not supported yet)" + why);
+  }
+  const vt::MeshAttributes attrs = p.recipe.attributes(d);
+  progress.stage(fmt::format("meshing {} cells", attrs.sweeps.size()));
+  const auto t_mesh0 = std::chrono::steady_clock::now();
+  const vt::Translator tr(p.model, p.analysis);
+  const auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
+  if (!meshed) throw InputError(cl.model + ": meshing: " + meshed.error().message);
+  const hexmesh::CellMeshes& cm = meshed.value();
+  const double t_mesh = since(t_mesh0);
+
+  run.start();
+  write_run(run, cl, p, cm, attrs, progress);
+  // timings.json: the one file of the run that differs between two runs of the same input.
+  write_json(run.file("timings.json"), {{"total_s", since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}});
+  const bool replaced = run.commit();
   progress.finish();
+  if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
+  const auto q = hexmesh::summarize(cm.scaled_jacobian);
   std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
                            cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
                            cl.run);

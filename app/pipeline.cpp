@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/pipeline.h"
 
+#include <iostream>
+
 #include "kernel/build_model.h"
 #include "kernel/error.h"
 #include "reasoners/strategy_cds.h"
@@ -36,6 +38,7 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   for (const std::string& d : cl.defines) overrides.push_back(io::parse_override(d));
   Pipeline p;
   p.source = io::load_model(cl.model, overrides);
+  for (const std::string& w : p.source.warnings) std::cerr << "vtmesh: " << cl.model << ": " << w << "\n";
   p.model = kernel::build_model(p.source.csg_text, cl.model).model;
   p.brep_s = since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Every dependency comes from a Debian package installed by scripts/setup.
-# Discovery follows ../shared/design/toolchain.md §1.
+# Discovery follows README.md, "Toolchain notes": CMake.
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # NO_MODULE: CGAL's FindEigen3 defines no target
 find_package(SQLite3 REQUIRED)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 /// Element quality: scaled Jacobians (validity: > 0), signed volumes and a distribution summary.
-/// The corner tables are those of ../shared/tools/meshcheck.py, so a mesh that passes here
-/// passes its "non-positive corner Jacobian" check. Node numbering as in hexmesh/mesh.h:
+/// The corner tables are the usual ones of corner-Jacobian validity checks (each corner with
+/// its three edge neighbours, right-handed for a valid element). Node numbering: hexmesh/mesh.h:
 ///
 ///   Hex8 corner c with its three edge neighbours (e1, e2, e3), det[e1 e2 e3] / (|e1||e2||e3|):
 ///     0:(1,3,4) 1:(2,0,5) 2:(3,1,6) 3:(0,2,7) 4:(7,5,0) 5:(4,6,1) 6:(5,7,2) 7:(6,4,3)

@@ -38,7 +38,7 @@
 /// - The pyramid card is CPYRAM (MSC Nastran's name): Gmsh 4.8.4 reads only CPYRAM, meshio 5
 ///   reads CPYRAM and CPYRA (and writes CPYRA), meshcheck.py reads both. read_bdf reads both.
 ///
-/// Source: paper §3.5, §5, §5.3, §5.4; architecture.md "Mesh files"; house style §10.
+/// Source: paper §3.5, §5, §5.3, §5.4; house style §10 (no time or host in outputs).
 /// Deviations: the paper keeps the material section at the end of the deck; MAT1 and the
 /// properties come first here (Nastran does not care about the order of bulk data).
 #pragma once

@@ -32,7 +32,7 @@
 /// Limitations: -0.0 in a REAL column reads back as +0.0 (equal under ==), because SQLite
 /// stores integral REAL values as integers.
 ///
-/// Source: paper §3.1, §5; architecture.md "CDS", "Failure"; house style §5, §10.
+/// Source: paper §3.1, §5; house style §5 (failure kinds), §10 (deterministic outputs).
 /// Deviations: none.
 #pragma once
 

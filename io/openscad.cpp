@@ -94,9 +94,12 @@ int reported_line(std::string_view message) {
   return n;
 }
 
-void check_overrides(const std::string& file, std::string_view source,
-                     const std::vector<Override>& overrides) {
-  if (overrides.empty()) return;
+/// Throws InputError for an override of an unknown name, a name given twice or a value of
+/// the wrong kind; returns the warnings (values outside the Customizer range or options).
+std::vector<std::string> check_overrides(const std::string& file, std::string_view source,
+                                         const std::vector<Override>& overrides) {
+  std::vector<std::string> warnings;
+  if (overrides.empty()) return warnings;
   const std::vector<ModelParameter> params = parse_parameters(source);
   for (std::size_t i = 0; i < overrides.size(); ++i) {
     const Override& o = overrides[i];
@@ -104,17 +107,24 @@ void check_overrides(const std::string& file, std::string_view source,
       if (overrides[j].name == o.name)
         throw InputError(file + ": -D " + o.name + " is given twice");
     }
-    const bool assigned = std::any_of(params.begin(), params.end(),
-                                      [&](const ModelParameter& p) { return p.name == o.name; });
+    const auto param = std::find_if(params.begin(), params.end(),
+                                    [&](const ModelParameter& p) { return p.name == o.name; });
     const bool special = std::find(kSpecialVariables.begin(), kSpecialVariables.end(), o.name) !=
                          kSpecialVariables.end();
-    if (assigned || special) continue;
+    if (param != params.end()) {
+      const ValueCheck c = check_value(*param, o.value);
+      if (!c.error.empty()) throw InputError(file + ": " + c.error);
+      if (!c.warning.empty()) warnings.push_back(c.warning);
+      continue;
+    }
+    if (special) continue;
     std::vector<std::string> names;
     for (const ModelParameter& p : params) names.push_back(p.name);
     throw InputError(file + ": -D " + o.name + "=" + o.value +
                      ": the model has no top-level assignment to '" + o.name + "'; " +
                      (names.empty() ? "it assigns none" : "it assigns: " + join(names, ", ")));
   }
+  return warnings;
 }
 
 // The InputError message for a failed run, or "" if OpenSCAD succeeded.
@@ -188,7 +198,7 @@ std::vector<std::string> warnings_of(std::string_view output) {
 ModelSource evaluate_scad(const std::filesystem::path& model, const std::string& source,
                           const std::vector<Override>& overrides, const LoadOptions& options) {
   const std::string file = model.string();
-  check_overrides(file, source, overrides);
+  std::vector<std::string> value_warnings = check_overrides(file, source, overrides);
   const TempFolder tmp;
   const std::filesystem::path out = tmp.path() / "model.csg";
   std::vector<std::string> argv = {options.openscad, "-o", out.string()};
@@ -213,7 +223,8 @@ ModelSource evaluate_scad(const std::filesystem::path& model, const std::string&
   }
   ModelSource result;
   result.csg_text = read_input_file(out);
-  result.warnings = warnings_of(run.output);
+  result.warnings = std::move(value_warnings);
+  for (std::string& w : warnings_of(run.output)) result.warnings.push_back(std::move(w));
   return result;
 }
 

@@ -2,7 +2,7 @@
 /// The OpenSCAD front end: evaluates a parametric .scad model (with -D overrides) into its
 /// CSG tree by running OpenSCAD 2021.01 headless, or reads a .csg file directly.
 ///
-/// What OpenSCAD 2021.01 does, and what we do about it (see toolchain.md §8):
+/// What OpenSCAD 2021.01 does, and what we do about it (see README.md, "Toolchain notes": OpenSCAD):
 ///  - A syntax error exits 1 with "ERROR: Parser error: syntax error in file F, line N".
 ///    A runtime error (failed assert(), recursion) prints "ERROR: ..." but exits 0 and
 ///    writes an empty (or partial) tree: we treat every ERROR: line as a failure.
@@ -42,7 +42,8 @@ struct ModelSource {
   std::string csg_text;               // the evaluated CSG tree
   std::string source_hash;            // 16 lowercase hex digits, see model_source_hash()
   std::vector<Override> overrides;    // as given
-  std::vector<std::string> warnings;  // OpenSCAD's "WARNING:" and "DEPRECATED:" lines
+  std::vector<std::string> warnings;  // -D values outside their Customizer range or options,
+                                      // then OpenSCAD's "WARNING:" and "DEPRECATED:" lines
 };
 
 struct LoadOptions {
@@ -58,7 +59,8 @@ struct LoadOptions {
 ///  .csg: read as is; overrides are an error.
 /// Throws vtm::InputError naming the file when it is missing, a directory, has another
 ///   extension, has a .csg with overrides, has an override of a name it does not assign
-///   (the message lists the names it does assign), a name given twice, when OpenSCAD fails
+///   (the message lists the names it does assign), a name given twice, a value of another
+///   kind than the parameter's default (io::check_value: `-D t=abc` for a number), when OpenSCAD fails
 ///   ("<file>: OpenSCAD failed: <its ERROR: lines>") or when the tree holds no primitive.
 /// Throws vtm::IoError when OpenSCAD cannot be run (not on PATH: the message says to run
 ///   scripts/setup), or the temporary folder cannot be made.

@@ -356,6 +356,65 @@ std::vector<ModelParameter> parse_parameters(std::string_view scad_source) {
   return Parser(scad_source, Lexer(scad_source).run()).run();
 }
 
+std::string value_kind(std::string_view expression) {
+  const std::string text = "v = " + std::string(expression) + ";\n";
+  const auto ps = parse_parameters(text);
+  return ps.size() == 1 && ps[0].name == "v" && trim(ps[0].default_value) == trim(expression) ? ps[0].kind
+                                                                                                : "expression";
+}
+
+namespace {
+
+std::string range_text(const Range& r) {
+  auto num = [](double x) {
+    std::string t = std::to_string(x);
+    while (!t.empty() && t.back() == '0') t.pop_back();
+    if (!t.empty() && t.back() == '.') t.pop_back();
+    return t;
+  };
+  return "[" + num(r.min) + (r.step > 0 ? ":" + num(r.step) : "") + ":" + num(r.max) + "]";
+}
+
+bool is_option(const ModelParameter& p, std::string_view value) {
+  const auto v = to_number(value);
+  for (const std::string& o : p.options) {
+    if (trim(o) == trim(value)) return true;
+    if (const auto n = to_number(o); v && n && *n == *v) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+ValueCheck check_value(const ModelParameter& p, std::string_view value) {
+  ValueCheck c;
+  const std::string kind = value_kind(value);
+  const std::string given = p.name + "=" + std::string(trim(value));
+  if (p.kind != "expression" && kind != p.kind) {
+    const std::map<std::string, std::string> kExpected = {
+        {"number", "a number (e.g. -D " + p.name + "=" + p.default_value + ")"},
+        {"bool", "true or false"},
+        {"string", "a quoted string (e.g. -D '" + p.name + "=\"text\"')"},
+        {"vector", "a vector [...]"}};
+    const auto it = kExpected.find(p.kind);
+    c.error = "-D " + given + ": parameter '" + p.name + "' is a " + p.kind + " (its default is " + p.default_value +
+              "); expected " + (it == kExpected.end() ? p.kind : it->second);
+    return c;
+  }
+  std::string compact(trim(value));
+  compact.erase(std::remove(compact.begin(), compact.end(), ' '), compact.end());
+  if (p.range && kind == "number" && to_number(compact)) {
+    const double v = *to_number(compact);
+    if (v < p.range->min || v > p.range->max)
+      c.warning = "-D " + given + " is outside the Customizer range " + range_text(*p.range) + " of '" + p.name + "'";
+  } else if (!p.options.empty() && !is_option(p, value)) {
+    std::string list;
+    for (const std::string& o : p.options) list += (list.empty() ? "" : ", ") + o;
+    c.warning = "-D " + given + " is not among the Customizer options [" + list + "] of '" + p.name + "'";
+  }
+  return c;
+}
+
 std::vector<ModelParameter> read_parameters(const std::filesystem::path& scad) {
   return parse_parameters(read_input_file(scad));
 }

@@ -52,6 +52,20 @@ struct ModelParameter {
 /// Complexity: linear in the text length.
 std::vector<ModelParameter> parse_parameters(std::string_view scad_source);
 
+/// The kind of an OpenSCAD expression as parse_parameters() gives it for a default:
+/// "number" (a literal, optionally signed), "bool", "string", "vector" or "expression".
+std::string value_kind(std::string_view expression);
+
+/// Whether a -D value fits parameter `p`: its kind must be p.kind (a number for a number,
+/// true/false for a bool, a quoted string for a string, a vector for a vector), unless
+/// p.kind is "expression" (any value). A fitting value outside p.range, or not among
+/// p.options, is allowed with a warning that names the range or the options.
+struct ValueCheck {
+  std::string error;    // "" if the value fits; else why, naming p.name and the kind expected
+  std::string warning;  // "" or the range / options note
+};
+ValueCheck check_value(const ModelParameter& p, std::string_view value);
+
 /// parse_parameters() of a .scad file.
 /// Throws vtm::InputError naming the file if it is missing, a directory or unreadable.
 std::vector<ModelParameter> read_parameters(const std::filesystem::path& scad);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// VTK XML UnstructuredGrid (.vtu) for ParaView, written without VTK (toolchain.md §5).
+/// VTK XML UnstructuredGrid (.vtu) for ParaView, written without VTK (README "Toolchain notes": VTK).
 ///
 /// Every DataArray is format="binary": inline base64 of one block, the byte count (UInt32
 /// or UInt64, the header_type) followed by the little-endian values, encoded together
@@ -14,7 +14,7 @@
 ///   Wedge6 -> VTK_WEDGE 13 as (0 2 1 3 5 4): VTK wants the normal of (0,1,2) to point away
 ///             from (3,4,5), the opposite of the Nastran order (vtkWedge documentation;
 ///             meshio's vtk_to_meshio_order applies the same permutation).
-/// Source: "VTK File Formats" (XML formats), vtkCellType.h; toolchain.md §5.
+/// Source: "VTK File Formats" (XML formats), vtkCellType.h; README "Toolchain notes": VTK.
 /// Deviations: none.
 #pragma once
 

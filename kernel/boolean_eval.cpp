@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The CGAL wall: the only translation unit that includes CGAL (toolchain.md §9).
+// The CGAL wall: the only translation unit that includes CGAL (README "Toolchain notes": CGAL wall).
 #include "kernel/boolean_eval.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -26,7 +26,7 @@ constexpr std::uint32_t kNoSource = 0xFFFFFFFF;
 
 SourceMap source_map(Mesh& m) { return m.add_property_map<FaceIndex, std::uint32_t>("f:src", kNoSource).first; }
 
-/// Carries the source id of a split face to its pieces (toolchain.md §2). CGAL copies
+/// Carries the source id of a split face to its pieces (README "Toolchain notes": CGAL booleans). CGAL copies
 /// visitors by value, so the state lives outside and the visitor holds a pointer to it.
 struct ProvenanceState {
   std::vector<std::pair<const Mesh*, SourceMap>> maps;

@@ -2,10 +2,10 @@
 /// Exact evaluation of a SolidProgram with CGAL's corefinement, keeping for every output
 /// triangle the primitive face it came from (its provenance, architecture "Names").
 ///
-/// This is the project's CGAL wall (toolchain.md §9): CGAL is included only by
+/// This is the project's CGAL wall (README "Toolchain notes": CGAL wall): CGAL is included only by
 /// boolean_eval.cpp, and the result is plain arrays. The booleans run on CGAL's exact kernel
 /// (Epeck): OpenSCAD's concentric cylinders with equal $fn leave zero-area triangles on the
-/// inexact kernel (toolchain.md §2). The exact result is then rounded to doubles, which can
+/// inexact kernel (README "Toolchain notes": CGAL booleans). The exact result is then rounded to doubles, which can
 /// make distinct points coincide; build_brep() welds and cleans that (see brep_builder.h).
 #pragma once
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The second CGAL wall (toolchain.md §9): 2D booleans on Epeck and constrained Delaunay
+// The second CGAL wall (README "Toolchain notes": CGAL wall): 2D booleans on Epeck and constrained Delaunay
 // triangulation with refinement on Epick, behind kernel/planar_geometry.h.
 #include "kernel/planar_geometry.h"
 

@@ -2,7 +2,7 @@
 /// Clean-up of the boolean result after rounding to doubles, and the manifold checks the
 /// B-rep builder relies on.
 ///
-/// Tolerance (documented, toolchain.md §2 and §8): points closer than
+/// Tolerance (documented, README "Toolchain notes": CGAL booleans, OpenSCAD): points closer than
 /// `weld_tolerance * diagonal` of the bounding box are one point. The exact booleans give
 /// distinct points that round to the same double (zero-area "needle" triangles next to
 /// concentric cylinders) and, with the 6-digit matrices of the .csg, slivers whose short

@@ -2,7 +2,7 @@
 /// Planar (2D) geometry behind the CGAL wall: polygon booleans for the thin-sheet reasoner
 /// (imprinting a face on its parallel partner, paper §3.6) and a constrained Delaunay
 /// triangulation that keeps a given boundary discretisation, for the quad meshers (paper §3.5).
-/// Only plain arrays cross this header; CGAL lives in kernel/cgal_2d.cpp (toolchain.md §9).
+/// Only plain arrays cross this header; CGAL lives in kernel/cgal_2d.cpp (README "Toolchain notes": CGAL wall).
 ///
 /// Conventions: a Loop2 is a closed polyline without the repeated first vertex. A canonical
 /// Polygon2 has its outer ring counter-clockwise and its holes clockwise, every ring starts at

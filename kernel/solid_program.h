@@ -25,7 +25,7 @@
 /// list are told apart by their order, so removing the first renames the second; the change
 /// reasoner (§4.1.1) then matches them by their geometric attributes.
 ///
-/// Matrix snapping (toolchain.md §8: the .csg has 6 significant digits): a 3x3 part that is
+/// Matrix snapping (README "Toolchain notes": OpenSCAD: the .csg has 6 significant digits): a 3x3 part that is
 /// within 1e-4 (relative) of a scaled rotation is replaced by the exact scaled rotation of its
 /// polar decomposition, and entries within 1e-12 of -1, 0 or 1 are snapped.
 #pragma once

@@ -13,7 +13,7 @@
 ///        sum y + parity - 2 k = 0 per parity row.
 /// The unreduced model is the same with one y per variable (x_i, fixed ones as equal bounds),
 /// every equality and even sum as given.
-/// Source: [Mitchell1997] (sum-even as 2k), toolchain.md §4 (the hull cut). Deviations: a
+/// Source: [Mitchell1997] (sum-even as 2k), README "Toolchain notes": lp_solve (the hull cut). Deviations: a
 /// class keeps one d per distinct goal, so that the reduced objective equals the unreduced one
 /// exactly (the "combined goal" of a class would be a different objective).
 #pragma once

@@ -8,7 +8,7 @@
 ///   subject to sum_k coefficient_k * x_{column_k}  (<= | >= | ==)  rhs     for every row
 ///              lower_j <= x_j <= upper_j,  x_j integer where `integer`
 ///
-/// Source: toolchain.md §4 (lp_solve 5.5 usage and gotchas). Deviations: none.
+/// Source: README "Toolchain notes": lp_solve (lp_solve 5.5 usage and gotchas). Deviations: none.
 #pragma once
 
 #include <cstdint>

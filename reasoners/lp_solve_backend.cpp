@@ -49,7 +49,7 @@ int to_lp(RowSense s) {
   return EQ;
 }
 
-// Gotchas 1 and 2 (toolchain.md §4): fresh arrays per row, duplicate columns summed.
+// Gotchas 1 and 2 (README "Toolchain notes": lp_solve): fresh arrays per row, duplicate columns summed.
 bool add_row(lprec* lp, const IpRow& row) {
   std::vector<IpTerm> terms = row.terms;
   std::sort(terms.begin(), terms.end(),

@@ -7,7 +7,7 @@
 /// Limits: IpLimits::time_limit_s and max_nodes are checked by an abort callback, so they
 /// work below lp_solve's whole-second set_timeout.
 ///
-/// Source: toolchain.md §4. Deviations: the gotchas are handled here, not by callers:
+/// Source: README "Toolchain notes": lp_solve. Deviations: the gotchas are handled here, not by callers:
 /// duplicate columns of a row are summed (lp_solve drops one), and every row is copied before
 /// add_constraintex sorts it in place.
 #pragma once

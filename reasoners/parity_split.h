@@ -20,7 +20,7 @@
 /// Source: none in the paper; the structure is Mitchell's (sum-even constraints couple the
 /// otherwise independent chords) [Mitchell1997]. Deviations: not in the sources; an exact
 /// decomposition added because lp_solve cannot solve the joint 5,000-curve model in
-/// reasonable time (toolchain.md §4).
+/// reasonable time (README "Toolchain notes": lp_solve).
 #pragma once
 
 #include <optional>

@@ -15,7 +15,7 @@
 ///        solution found (status suboptimal).
 /// Post: values satisfy the component's rows; `optimal` iff proven (closed form, or the MILP
 /// optimal and its window certified or full).
-/// Source: paper §3.4 (one LPSolve program per recipe); toolchain.md §4 (split into
+/// Source: paper §3.4 (one LPSolve program per recipe); README "Toolchain notes": lp_solve (split into
 /// components, hull cut, timeouts, LP relaxation + rounding + repair). Deviations: the repair
 /// after rounding is a small MILP around y* instead of a hand-written parity search, so that
 /// equalities are repaired too.

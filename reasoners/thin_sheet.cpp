@@ -18,6 +18,13 @@
 namespace vtm::reasoners {
 namespace {
 
+/// The reasoner declines a pair (the geometry does not allow the cut it plans): the pair is
+/// left residual with this reason. Anything else thrown while cutting — a ContractError of
+/// an operator, InvalidTopology — is a bug and propagates (vtmesh exits 4).
+struct Refusal : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 using kernel::Point2;
 using kernel::Vec3;
 using vt::AEdgeId;
@@ -25,6 +32,26 @@ using vt::AFaceId;
 using vt::AnalysisTopology;
 using vt::AOrientedEdge;
 using vt::AVertexId;
+
+/// split_face(f, a, b) as the reasoner plans it, or a Refusal when the operator's
+/// precondition does not hold for this geometry: both ends on one inner loop of f (a chord of
+/// a hole's ring, which the operator does not split), or a vertex twice on one loop.
+vt::SplitFaceResult split_or_refuse(AnalysisTopology& t, AFaceId f, AVertexId a, AVertexId b, std::vector<Vec3> path = {}) {
+  const auto& loops = t.face(f).loops;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    int na = 0, nb = 0;
+    for (const auto& oe : loops[l].edges) {
+      const vt::AEdge& e = t.edge(oe.edge);
+      const AVertexId start = oe.sense == kernel::Sense::Forward ? e.start : e.end;
+      na += start == a;
+      nb += start == b;
+    }
+    if (na > 1 || nb > 1) throw Refusal("a cut end occurs twice on a loop of face " + std::to_string(f.value()));
+    if (l > 0 && na == 1 && nb == 1)
+      throw Refusal("both ends of a cut lie on an inner loop of face " + std::to_string(f.value()));
+  }
+  return t.split_face(f, a, b, std::move(path));
+}
 
 /// A candidate pair (Step 1).
 struct Pair {
@@ -284,7 +311,7 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     t.imprint_loop(of.face, ring, breaks);
     return;
   }
-  throw ContractError("no face holds a ring to imprint");
+  throw Refusal("no face holds a ring to imprint");
 }
 
 void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector<std::vector<Segment>>& rings,
@@ -315,8 +342,8 @@ void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector
       const Vec3 b = p.frame.to3(segs[(start + j - 1) % segs.size()].b, offset);
       const AVertexId va = ensure_vertex(t, a, tol), vb = ensure_vertex(t, b, tol);
       const auto face = face_through(t, p.cell, plane, va, vb, tol);
-      if (!face) throw ContractError("no face holds both ends of an imprint");
-      t.split_face(*face, va, vb, interior);
+      if (!face) throw Refusal("no face holds both ends of an imprint");
+      split_or_refuse(t, *face, va, vb, interior);
       k = j;
     }
   }
@@ -332,8 +359,8 @@ std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at
   AEdgeId e;
   if (side.valid()) {
     const auto face = face_through(t, p.cell, t.face(side).surface, vf, vg, tol);
-    if (!face) throw ContractError("no side face holds a lateral edge");
-    e = t.split_face(*face, vf, vg).edge;
+    if (!face) throw Refusal("no side face holds a lateral edge");
+    e = split_or_refuse(t, *face, vf, vg).edge;
   } else {
     const auto key = std::pair(at[0], at[1]);
     if (!orphans.count(key)) orphans[key] = t.add_orphan_edge(vf, vg);
@@ -391,7 +418,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
       std::vector<Vec3> back(on_g.rbegin(), on_g.rend());
       const auto loop_f = ring_path(t, on_f, tol), loop_g = ring_path(t, back, tol);
       if (loop_f.empty() || loop_g.empty())
-        throw ContractError(std::string("no closed edge path along a ring cut on the ") +
+        throw Refusal(std::string("no closed edge path along a ring cut on the ") +
                             (loop_f.empty() ? "first" : "second") + " face");
       pieces.push_back({{vt::ALoop{loop_f}, vt::ALoop{loop_g}}, run.surface});
       continue;
@@ -406,7 +433,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     const auto path_f = edge_path(t, f0, f1, on_f, tol);
     std::reverse(on_g.begin(), on_g.end());
     const auto path_g = edge_path(t, g1, g0, on_g, tol);
-    if (path_f.empty() || path_g.empty()) throw ContractError("no edge path along a cut");
+    if (path_f.empty() || path_g.empty()) throw Refusal("no edge path along a cut");
     loop.edges = path_f;
     loop.edges.insert(loop.edges.end(), last.begin(), last.end());
     loop.edges.insert(loop.edges.end(), path_g.begin(), path_g.end());
@@ -456,18 +483,18 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     vt::ABodyId cell;
     for (vt::ABodyId c : t.bodies())
       if (!cell.valid() && holds(c)) cell = c;
-    if (!cell.valid()) throw ContractError("a cutting sheet lies in no cell");
+    if (!cell.valid()) throw Refusal("a cutting sheet lies in no cell");
     if (!t.separates(cell, sheet)) continue;
     const auto split = t.split_body(cell, std::move(sheet));
     sheet.clear();
     touched.insert(touched.end(), split.bodies.begin(), split.bodies.end());
   }
-  if (!sheet.empty()) throw ContractError("the cutting sheets do not separate the overlap from its cell");
+  if (!sheet.empty()) throw Refusal("the cutting sheets do not separate the overlap from its cell");
   const vt::Translator tr(design, t);
   for (vt::ABodyId cell : touched)
     if (t.body(cell).alive)
       if (auto plan = plan_for(t, tr, p, cell, tol, reasoner)) return *plan;
-  throw ContractError("no cell holds the overlap after the cut");
+  throw Refusal("no cell holds the overlap after the cut");
 }
 
 /// Steps 1-4 for every pair of faces that `opt` accepts, under the reasoner's name.
@@ -518,14 +545,12 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
     try {
       if (runs->empty()) {  // nothing to cut: the cell itself is the sheet
         auto plan = plan_for(t, tr, p, p.cell, tol, reasoner);
-        if (!plan) throw ContractError("the cell is not a prism between them");
+        if (!plan) throw Refusal("the cell is not a prism between them");
         out.sweeps.push_back(*plan);
       } else {
         out.sweeps.push_back(extract(t, design, p, rings, *runs, tol, reasoner));
       }
-    } catch (const vt::InvalidTopology&) {
-      throw;  // an operator broke the topology: a bug, not a refusal
-    } catch (const ContractError& e) {
+    } catch (const Refusal& e) {
       t = backup;
       refused.insert({p.f.value(), p.g.value()});
       out.notes.push_back(who + ": " + e.what() + "; left residual");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The module arrows of architecture.md, checked on the #include lines of every source file:
+// The module arrows (README.md, "How it works"), checked on the #include lines of every source file:
 // kernel <- vt <- {reasoners, hexmesh} <- io <- app, reasoners and hexmesh never include each
 // other, and each third-party library with its own wall stays behind it.
 #include <catch2/catch.hpp>
@@ -23,7 +23,7 @@ TEST_CASE("app/layering: includes follow the module arrows", "[app][unit]") {
       {"app", {"kernel", "vt", "reasoners", "hexmesh", "io", "app"}},
   };
   // Library headers and the files allowed to include them (CGAL: one TU per kernel operation
-  // set, toolchain.md §9).
+  // set, README "Toolchain notes": CGAL wall).
   const std::map<std::string, std::set<std::string>> walls = {
       {"CGAL/", {"kernel/boolean_eval.cpp", "kernel/cgal_2d.cpp"}},
       {"sqlite3.h", {"io/sqlite_store.cpp"}},

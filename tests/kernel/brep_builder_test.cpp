@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The B-rep builder on small CSG trees written inline (no OpenSCAD needed): hand-counted
-// topology, validity, names, the degenerate cases of toolchain.md §2 and §8, bad results.
+// topology, validity, names, the degenerate cases of README "Toolchain notes": CGAL booleans, OpenSCAD, bad results.
 #include <catch2/catch.hpp>
 
 #include <set>
@@ -107,7 +107,7 @@ TEST_CASE("kernel/brep_builder: a plate with a through hole has genus 1", "[kern
   CHECK(closed == 2);
 }
 
-// Toolchain.md §2: a hole concentric with a boss, both with the same $fn, leaves zero-area
+// README "Toolchain notes", CGAL booleans: a hole concentric with a boss, both with the same $fn, leaves zero-area
 // triangles after rounding on an inexact kernel; the exact booleans plus the clean-up must
 // give a valid B-rep with no zero-area face.
 TEST_CASE("kernel/brep_builder: concentric boss and hole with the same $fn stay valid", "[kernel][property]") {
@@ -128,7 +128,7 @@ TEST_CASE("kernel/brep_builder: concentric boss and hole with the same $fn stay 
   CHECK(m.shell(ShellId(0)).genus == 3);
 }
 
-// Toolchain.md §8: the .csg prints rotations with 6 digits (cos 7 deg = 0.992546). Two cubes
+// README "Toolchain notes", OpenSCAD: the .csg prints rotations with 6 digits (cos 7 deg = 0.992546). Two cubes
 // under the same frame tilted about x, one on top of the other, must still share a face: the
 // block's corners are transformed on their own and land on the plate's top plane only up to
 // rounding.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 /// Test helpers for the CSG parser and primitive tests: OpenSCAD 2021 as an oracle (export a
-/// snippet to .csg or .off through an absolute path, toolchain.md §8), an OFF vertex reader,
+/// snippet to .csg or .off through an absolute path, README "Toolchain notes": OpenSCAD), an OFF vertex reader,
 /// a vertex-set comparison, and the mesh invariants (closedness, signed volume).
 #pragma once
 

@@ -8,7 +8,7 @@
 namespace vtm::reasoners {
 namespace {
 
-// The toolchain.md §4 case as a raw model: x0..x2 integer, d0..d2 >= |x - g|, x0 = x2,
+// The README "Toolchain notes": lp_solve case as a raw model: x0..x2 integer, d0..d2 >= |x - g|, x0 = x2,
 // x0 + x1 + x2 = 2k.
 IpModel toolchain_model() {
   const double g[3] = {3.2, 5.6, 4.1};
@@ -39,7 +39,7 @@ TEST_CASE("reasoners/lp_solve_backend: the toolchain case solves to (4, 6, 4)", 
 }
 
 TEST_CASE("reasoners/lp_solve_backend: a repeated column is summed, not dropped", "[reasoners][unit]") {
-  // Gotcha 2 (toolchain.md §4): lp_solve would read x + x = 4 as x = 4.
+  // Gotcha 2 (README "Toolchain notes": lp_solve): lp_solve would read x + x = 4 as x = 4.
   IpModel m;
   m.columns = {{0, 10, true, -1}, {0, 10, true, -1}};
   m.rows = {{{{0, 1}, {1, 1}, {0, 1}}, RowSense::Eq, 4}, {{{1, 1}, {1, -1}}, RowSense::Eq, 0}};
