@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/mesh_command.h"
 #include "app/pipeline.h"
+#include "app/mesh_size.h"
 
 #include <fmt/format.h>
 
@@ -132,7 +133,11 @@ int run_mesh(const CommandLine& cl) {
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
   const auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
-  if (!meshed) throw InputError(cl.model + ": meshing: " + meshed.error().message);
+  if (!meshed) {  // "unpaved": the size's fault if a finer one meshes, else vtmesh's
+    progress.stage("looking for a size that meshes");
+    if (auto msg = too_coarse_message(p, meshed.error(), cl.model)) throw InputError(*msg);
+    throw ContractError(cl.model + ": meshing: " + meshed.error().message + " (at every size tried)");
+  }
   const hexmesh::CellMeshes& cm = meshed.value();
   const double t_mesh = since(t_mesh0);
 

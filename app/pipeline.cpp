@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/pipeline.h"
+#include "app/mesh_size.h"
 
 #include <iostream>
 
@@ -40,6 +41,7 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   p.source = io::load_model(cl.model, overrides);
   for (const std::string& w : p.source.warnings) std::cerr << "vtmesh: " << cl.model << ": " << w << "\n";
   p.model = kernel::build_model(p.source.csg_text, cl.model).model;
+  check_element_budget(p.model, cl.size, cl.model);  // before anything is sized by it
   p.brep_s = since(t0);
   t0 = std::chrono::steady_clock::now();
   p.analysis = vt::AnalysisTopology::from_design(p.model);

@@ -11,6 +11,7 @@
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/node_registry.h"
 #include "hexmesh/quality.h"
+#include "hexmesh/sweep.h"
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
 
@@ -22,6 +23,12 @@ using kernel::Vec3;
 struct FaceMesh {
   std::vector<std::uint32_t> nodes;  // node id of each QuadMesh point
   std::vector<std::array<std::uint32_t, 4>> quads;  // node ids
+};
+
+/// A source face the quad mesher could not mesh with the boundary nodes the recipe gave it
+/// (mesh_cells' one anticipated failure).
+struct Unpaved {
+  Diagnostic diagnostic;
 };
 
 class Mesher {
@@ -77,7 +84,7 @@ class Mesher {
   Expected<CellMeshes> run() {
     plan_climbing_edges();
     for (const auto& s : a_.sweeps)
-      if (heights(s).size() < 2) return Diagnostic{"no_layers", "cell " + std::to_string(s.cell.value()) + " has no layers", {}};
+      VTM_REQUIRE(heights(s).size() >= 2, "mesh_cells: cell " + std::to_string(s.cell.value()) + " has no layers");
     try {
       for (const auto& s : a_.sweeps)
         for (vt::AFaceId w : s.walls)
@@ -92,13 +99,13 @@ class Mesher {
       for (const auto& s : a_.sweeps) hexes += faces_.at(s.source).quads.size() * (heights(s).size() - 1);
       out.volume.elements.reserve(hexes);
       out.scaled_jacobian.reserve(hexes);
-      for (std::size_t c = 0; c < a_.sweeps.size(); ++c) sweep(a_.sweeps[c], static_cast<std::uint32_t>(c + 1), out);
+      for (std::size_t c = 0; c < a_.sweeps.size(); ++c) sweep_cell(a_.sweeps[c], static_cast<std::uint32_t>(c + 1), out);
       out.volume.nodes.reserve(nodes_.points().size());
       for (std::uint32_t id = 1; id <= nodes_.points().size(); ++id) out.volume.nodes.push_back({id, nodes_.points()[id - 1]});
       for (const auto& [f, fm] : faces_) out.faces.push_back({f, fm.quads});
       return out;
-    } catch (const ContractError& e) {
-      return Diagnostic{"mesh_failed", e.what(), {}};
+    } catch (const Unpaved& u) {
+      return u.diagnostic;
     }
   }
 
@@ -253,7 +260,8 @@ class Mesher {
     auto q = unstructured_quad(loops, outward, a_.size);
     for (double factor : {0.7, 0.5})
       if (!q.has_value()) q = unstructured_quad(loops, outward, factor * a_.size);
-    VTM_REQUIRE(q.has_value(), "mesh_cells: face " + std::to_string(f.value()) + ": " + q.error().message);
+    if (!q.has_value())
+      throw Unpaved{{"unpaved", "face " + std::to_string(f.value()) + ": " + q.error().message, {std::to_string(f.value())}}};
     faces_[f] = register_mesh(q.value());
   }
 
@@ -296,48 +304,54 @@ class Mesher {
     faces_[s.source] = fm;
   }
 
-  /// Hexes: every source quad swept through the layers; nodes by linear interpolation, which
-  /// on the walls finds the wall meshes' nodes again (the registry merges them).
-  void sweep(const vt::SweepAttributes& s, std::uint32_t pid, CellMeshes& out) {
-    const auto hs = heights(s);
-    const std::size_t k = hs.size() - 1;
+  /// Hexes: the cell's source mesh swept through its layers by hexmesh::sweep; every layer
+  /// node goes through the registry, which finds the wall meshes' nodes again.
+  void sweep_cell(const vt::SweepAttributes& s, std::uint32_t pid, CellMeshes& out) {
     const FaceMesh& src = faces_.at(s.source);
-    // One column of nodes per source node, found once (the registry merges wall nodes), in the
-    // order the quads first reach the source nodes: column c holds ids[c * (k + 1) ...].
+    // The source as a QuadMesh, its points in the order the quads first reach them.
     constexpr std::uint32_t kNone = 0xFFFFFFFF;
-    std::vector<std::uint32_t> column_of(nodes_.points().size() + 1, kNone), ids;
-    for (const auto& q : src.quads)
-      for (std::uint32_t id : q) {
-        if (column_of[id] != kNone) continue;
-        column_of[id] = static_cast<std::uint32_t>(ids.size() / (k + 1));
-        const Vec3 p = nodes_.points()[id - 1];
-        for (double h : hs) ids.push_back(nodes_.at(p + h * s.direction));
-      }
-    const std::vector<Vec3>& points = nodes_.points();
-    for (const auto& q : src.quads) {
-      std::array<Vec3, 4> base;
-      for (int c = 0; c < 4; ++c) base[c] = points[q[c] - 1];
-      // The quad's normal must point into the cell (along the sweep) for positive hexes.
-      const Vec3 n = kernel::cross(base[1] - base[0], base[3] - base[0]);
-      std::array<int, 4> order{0, 1, 2, 3};
-      if (kernel::dot(n, s.direction) < 0) order = {0, 3, 2, 1};
-      std::array<const std::uint32_t*, 4> col;
-      for (int c = 0; c < 4; ++c) col[c] = ids.data() + std::size_t{column_of[q[order[c]]]} * (k + 1);
-      for (std::size_t j = 0; j < k; ++j) {
-        Element e;
-        e.id = static_cast<std::uint32_t>(out.volume.elements.size() + 1);
-        e.type = ElementType::Hex8;
-        e.property = pid;
-        std::array<Vec3, 8> corners;
-        for (int c = 0; c < 4; ++c) {
-          e.nodes[c] = col[c][j];
-          e.nodes[c + 4] = col[c][j + 1];
-          corners[c] = points[col[c][j] - 1];
-          corners[c + 4] = points[col[c][j + 1] - 1];
+    std::vector<std::uint32_t> local(nodes_.points().size() + 1, kNone), ids;
+    QuadMesh q;
+    for (const auto& quad : src.quads) {
+      std::array<std::uint32_t, 4> lq{};
+      for (int c = 0; c < 4; ++c) {
+        if (local[quad[c]] == kNone) {
+          local[quad[c]] = static_cast<std::uint32_t>(q.points.size());
+          q.points.push_back(nodes_.points()[quad[c] - 1]);
         }
-        out.volume.elements.push_back(e);
-        out.scaled_jacobian.push_back(hex_scaled_jacobian(corners));
+        lq[c] = local[quad[c]];
       }
+      q.quads.push_back(lq);
+    }
+    auto swept = hexmesh::sweep(q, s.direction, heights(s));
+    if (!swept) throw ContractError("mesh_cells: cell " + std::to_string(s.cell.value()) + ": " + swept.error().message);
+    const SweptMesh& m = swept.value();
+    // Node ids column by column (a source node, then the layers above it). A layer point the
+    // registry merges into a wall node within its tolerance takes that node's coordinates.
+    std::vector<std::uint32_t> id(m.points.size());
+    std::vector<bool> moved(m.points.size());
+    for (std::size_t i = 0; i < m.n_layer; ++i)
+      for (std::size_t k = 0, j = i; k <= m.layers; ++k, j += m.n_layer) {
+        id[j] = nodes_.at(m.points[j]);
+        moved[j] = !(nodes_.points()[id[j] - 1] == m.points[j]);
+      }
+    for (std::size_t h = 0; h < m.hexes.size(); ++h) {
+      Element e;
+      e.id = static_cast<std::uint32_t>(out.volume.elements.size() + 1);
+      e.type = ElementType::Hex8;
+      e.property = pid;
+      bool any_moved = false;
+      std::array<Vec3, 8> corners;
+      for (int c = 0; c < 8; ++c) {
+        e.nodes[c] = id[m.hexes[h][c]];
+        corners[c] = nodes_.points()[e.nodes[c] - 1];
+        any_moved = any_moved || moved[m.hexes[h][c]];
+      }
+      const double sj = any_moved ? hex_scaled_jacobian(corners) : m.scaled_jacobian[h];
+      VTM_REQUIRE(sj > 0, "mesh_cells: cell " + std::to_string(s.cell.value()) + ": hex " + std::to_string(e.id) +
+                              " is not positive on the merged wall nodes");
+      out.volume.elements.push_back(e);
+      out.scaled_jacobian.push_back(sj);
     }
     out.cells.push_back(s.cell);
   }

@@ -4,8 +4,9 @@
 /// twin across the sweep), then every wall and interface face (mapped quads by transfinite
 /// interpolation; a hole's side as rows between its rings), then the source faces (TFI for a
 /// four-sided patch with equal opposite sides, else unstructured quads keeping their
-/// boundary nodes), then hexes by one-to-one sweeping from each source to its target through
-/// the wall meshes, layer by layer over the cell's bands. Interfaces are meshed once and
+/// boundary nodes), then hexes by hexmesh::sweep (one-to-one, by translation) from each
+/// source to its target, layer by layer over the cell's bands; the layer nodes meet the wall
+/// meshes' nodes in the registry. Interfaces are meshed once and
 /// shared, so neighbouring cells are conformal by construction; every node lives in one
 /// registry that merges points closer than 1e-9 of the model's size (the same node reached
 /// from two faces).
@@ -29,6 +30,14 @@ struct CellMeshes {
   std::vector<double> scaled_jacobian;          // per volume element
 };
 
+/// Pre: every sweep has a band of at least one layer; the divisions fit the topology (the
+///      recipe's constraints hold), else ContractError (a bug upstream or here).
+/// Post: every hex positive (hexmesh::sweep checks each); deterministic.
+/// Errors: "unpaved" when the unstructured quad mesher fails on a source face with the
+///      boundary nodes it was given (e.g. a hole's ring of 4 nodes at a coarse size, or a
+///      loop too coarse for the region between the holes); entities[0] is the analysis face id.
+///      Every other failure (a folded sweep, a wall that is not four-sided along the sweep)
+///      throws ContractError.
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a);
 
 }  // namespace vtm::hexmesh

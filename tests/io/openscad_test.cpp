@@ -108,11 +108,38 @@ TEST_CASE("io/openscad: string overrides and special variables pass through", "[
   CHECK(load_model(scad, {}).csg_text.find("cube(size = [2, 2, 2]") != std::string::npos);
   const auto sphere = load_model(scad, {{"shape", "\"sphere\""}, {"$fn", "12"}});
   CHECK(sphere.csg_text.find("sphere($fn = 12, $fa = 12, $fs = 2, r = 1);") != std::string::npos);
-  // Unquoted, the value is an (unknown) variable: OpenSCAD warns and the `if` takes undef.
-  const auto unquoted = load_model(scad, {{"shape", "sphere"}});
-  REQUIRE(unquoted.warnings.size() == 1);
-  CHECK_THAT(unquoted.warnings[0],
-             Catch::StartsWith("WARNING: Ignoring unknown variable 'sphere'"));
+  // Unquoted, OpenSCAD would read the value as an (unknown) variable, warn, and mesh another
+  // part: the value must be a quoted string like the default (io::check_value).
+  CHECK_THROWS_AS(load_model(scad, {{"shape", "sphere"}}), vtm::InputError);
+  CHECK_THROWS_WITH(load_model(scad, {{"shape", "sphere"}}),
+                    Catch::Contains(scad.string()) && Catch::Contains("'shape' is a string") &&
+                        Catch::Contains("quoted string"));
+  // Not among the Customizer options: allowed, with a warning naming them.
+  const auto other = load_model(scad, {{"shape", "\"cylinder\""}});
+  REQUIRE_FALSE(other.warnings.empty());
+  CHECK_THAT(other.warnings[0], Catch::Contains("not among the Customizer options [cube, sphere]"));
+}
+
+TEST_CASE("io/openscad: a -D value must fit its parameter's kind; out of range warns", "[io][unit]") {
+  vtm::test::TempDir tmp;
+  const auto scad = write_file(tmp.path() / "kinds.scad",
+                               "t = 5; // [2:0.5:10]\nholes = true;\nsize = [1, 2];\nk = 2 * 3;\n"
+                               "cube([t, size[1], k]);\n");
+  vtm::test::TempDir scratch;
+  {
+    const ScopedTmpdir scoped(scratch.path());  // refused before OpenSCAD runs
+    CHECK_THROWS_WITH(load_model(scad, {{"t", "abc"}}),
+                      Catch::Contains(scad.string()) && Catch::Contains("-D t=abc") && Catch::Contains("a number"));
+    CHECK_THROWS_WITH(load_model(scad, {{"holes", "1"}}), Catch::Contains("true or false"));
+    CHECK_THROWS_WITH(load_model(scad, {{"size", "3"}}), Catch::Contains("a vector"));
+    CHECK_THROWS_WITH(load_model(scad, {{"t", "\"5\""}}), Catch::Contains("'t' is a number"));
+  }
+  CHECK(std::filesystem::is_empty(scratch.path()));
+  CHECK(load_model(scad, {{"t", "6"}, {"holes", "false"}, {"size", "[3, 4]"}, {"k", "t + 1"}}).warnings.empty());
+  const auto big = load_model(scad, {{"t", "12"}});
+  REQUIRE(big.warnings.size() == 1);
+  CHECK_THAT(big.warnings[0], Catch::Contains("t=12") && Catch::Contains("outside the Customizer range [2:0.5:10]"));
+  CHECK(load_model(scad, {{"t", "-3"}}).warnings.size() == 1);
 }
 
 TEST_CASE("io/openscad: an unknown override lists the names the model assigns", "[io][unit]") {
@@ -140,8 +167,8 @@ TEST_CASE("io/openscad: OpenSCAD's errors are passed on with the file name", "[i
                     Catch::StartsWith(broken.string() + ": OpenSCAD failed: ") &&
                         Catch::Contains("Parser error: syntax error") && Catch::Contains("line 4"));
 
-  // A bad -D value is a syntax error past the end of the file.
-  const auto ok = write_file(tmp.path() / "ok.scad", "a = 1;\ncube(a);\n");
+  // A bad -D value of an expression parameter is a syntax error past the end of the file.
+  const auto ok = write_file(tmp.path() / "ok.scad", "a = 1 + 0;\ncube(a);\n");
   CHECK_THROWS_WITH(load_model(ok, {{"a", "1+"}}),
                     Catch::Contains("syntax error") && Catch::Contains("past the end of the file"));
 

@@ -147,6 +147,29 @@ TEST_CASE("io/scad_params: kinds, reassignment and broken input", "[io][unit]") 
   CHECK(parse_parameters("cube(1);\n").empty());
 }
 
+TEST_CASE("io/scad_params: value_kind and check_value", "[io][unit]") {
+  using vtm::io::check_value;
+  using vtm::io::value_kind;
+  CHECK(value_kind("5") == "number");
+  CHECK(value_kind("-2.5e3") == "number");
+  CHECK(value_kind("true") == "bool");
+  CHECK(value_kind("\"a;b\"") == "string");
+  CHECK(value_kind("[1, [2, 3]]") == "vector");
+  CHECK(value_kind("abc") == "expression");
+  CHECK(value_kind("1; cube(3)") == "expression");  // not one value
+  const auto params = parse_parameters("t = 5; // [2:0.5:10]\nn = 3; // [2, 3, 4]\ne = t * 2;\ns = \"x\";\n");
+  CHECK(check_value(find(params, "t"), "7").error.empty());
+  CHECK(check_value(find(params, "t"), "7").warning.empty());
+  CHECK_THAT(check_value(find(params, "t"), "abc").error, Catch::Contains("'t' is a number") && Catch::Contains("-D t=5"));
+  CHECK_THAT(check_value(find(params, "t"), "10.5").warning, Catch::Contains("[2:0.5:10]"));
+  CHECK_THAT(check_value(find(params, "t"), "- 1").warning, Catch::Contains("outside"));
+  CHECK(check_value(find(params, "n"), "4").warning.empty());
+  CHECK(check_value(find(params, "n"), "4.0").warning.empty());
+  CHECK_THAT(check_value(find(params, "n"), "5").warning, Catch::Contains("options [2, 3, 4]"));
+  CHECK(check_value(find(params, "e"), "whatever(1)").error.empty());  // an expression takes anything
+  CHECK_THAT(check_value(find(params, "s"), "x").error, Catch::Contains("quoted string"));
+}
+
 TEST_CASE("io/scad_params: read_parameters names the file it cannot read", "[io][unit]") {
   vtm::test::TempDir tmp;
   const auto missing = tmp.path() / "nope.scad";

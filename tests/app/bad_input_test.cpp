@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Bad option values through the real binary: --size out of its domain (exit 2), -D values of
+// the wrong kind (exit 1) or outside their range (a warning), sizes too coarse for a face or
+// so fine the mesh would not fit (exit 1, a message naming the face or the size it needs),
+// and never a file written on the way.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "tests/support/test_paths.h"
+
+using namespace vtm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+test::CommandResult vtmesh(const std::string& args) {
+  return test::run_command("'" + test::vtmesh_binary().string() + "' " + args + " 2>&1");
+}
+
+fs::path model(const std::string& name) { return test::models_dir() / (name + ".scad"); }
+
+}  // namespace
+
+TEST_CASE("app/bad_input: --size must be a positive finite length", "[app][unit]") {
+  test::TempDir dir;
+  for (const std::string cmd : {"mesh", "decompose"})
+    for (const char* size : {"-1", "0", "nan", "inf", "-inf", "abc", "1e999", "3mm", ""}) {
+      INFO("vtmesh " << cmd << " --size=" << size);
+      const std::string out = cmd == "mesh" ? " -o " + q(dir.path() / "run") : "";
+      const auto r = vtmesh(cmd + " " + q(model("l_bracket")) + " --size=" + q(size) + out);
+      CHECK(r.exit_code == 2);
+      CHECK_THAT(r.output, Catch::Contains("--size"));
+    }
+  const auto r = vtmesh("mesh " + q(model("l_bracket")) + " --size -1 -o " + q(dir.path() / "run"));
+  CHECK(r.exit_code == 2);  // a negative number after a space, too
+  CHECK(fs::is_empty(dir.path()));
+  CHECK(vtmesh("decompose " + q(model("l_bracket")) + " --size 2.5").exit_code == 0);
+}
+
+TEST_CASE("app/bad_input: a -D value must fit its parameter; out of range warns", "[app][unit]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  auto r = vtmesh("mesh " + q(model("rib")) + " -D web_t=abc -o " + q(run));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("web_t") && Catch::Contains("number"));
+  r = vtmesh("mesh " + q(model("rib")) + " -D holes=1 -o " + q(run));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("holes") && Catch::Contains("true or false"));
+  CHECK(fs::is_empty(dir.path()));
+  r = vtmesh("decompose " + q(model("rib")) + " -D web_t=9");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("web_t=9 is outside the Customizer range [2:0.5:8]"));
+}
+
+TEST_CASE("app/bad_input: a size too coarse for a face names the face and a size that meshes", "[app][unit]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  for (const char* size : {"50", "200", "1e300"}) {
+    INFO("--size " << size);
+    const auto r = vtmesh("mesh " + q(model("rib")) + " --size " + size + " -o " + q(run));
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    // The web, where the holes are: its design name, and the size the whole model meshes at.
+    CHECK_THAT(r.output, Catch::Contains("too coarse for face difference0/base/cube2:ymax") &&
+                             Catch::Contains("meshes with --size"));
+    CHECK_THAT(r.output, !Catch::Contains("internal error"));
+  }
+  CHECK(fs::is_empty(dir.path()));
+  // The size it names meshes.
+  const auto r = vtmesh("mesh " + q(model("rib")) + " --size 50 -o " + q(run));
+  const auto at = r.output.find("meshes with --size ");
+  REQUIRE(at != std::string::npos);
+  const std::string suggested = r.output.substr(at + 19, r.output.find(' ', at + 19) - at - 19);
+  INFO("suggested --size " << suggested);
+  CHECK(vtmesh("mesh " + q(model("rib")) + " --size " + suggested + " -o " + q(run)).exit_code == 0);
+}
+
+TEST_CASE("app/bad_input: a size that would give more than 1e8 hexes is refused up front", "[app][unit]") {
+  test::TempDir dir;
+  for (const char* size : {"0.05", "1e-6", "1e-300"}) {
+    INFO("--size " << size);
+    for (const std::string cmd : {"mesh", "decompose"}) {
+      const auto r = vtmesh(cmd + " " + q(model("rib")) + " --size " + size +
+                            (cmd == "mesh" ? " -o " + q(dir.path() / "run") : std::string()));
+      INFO(r.output);
+      CHECK(r.exit_code == 1);
+      CHECK_THAT(r.output, Catch::Contains("more than vtmesh meshes") && Catch::Contains("or larger"));
+    }
+  }
+  CHECK(fs::is_empty(dir.path()));
+}
