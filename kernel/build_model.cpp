@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "kernel/build_model.h"
+#include "kernel/mesh_cleanup.h"
 
 #include <chrono>
 #include <string>
@@ -29,7 +30,7 @@ BuildResult build_model(std::string_view csg_text, std::string_view source, cons
     r.primitives = program.leaves.size();
     r.timings.flatten_s = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    const TriangleSoup soup = evaluate_booleans(program);
+    const TriangleSoup soup = canonical_order(evaluate_booleans(program));  // the same bytes every run
     r.timings.boolean_s = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     r.model = build_brep(soup, program, options);

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "kernel/error.h"
 #include "kernel/union_find.h"
@@ -20,6 +21,39 @@ std::string point_text(Vec3 p) {
 }
 
 }  // namespace
+
+TriangleSoup canonical_order(const TriangleSoup& soup) {
+  const auto key = [](Vec3 p) { return std::array<double, 3>{p.x, p.y, p.z}; };
+  std::vector<std::uint32_t> by_point(soup.points.size());
+  std::iota(by_point.begin(), by_point.end(), 0u);
+  std::stable_sort(by_point.begin(), by_point.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return key(soup.points[a]) < key(soup.points[b]); });
+  std::vector<std::uint32_t> new_index(soup.points.size());
+  TriangleSoup out;
+  for (std::uint32_t i = 0; i < by_point.size(); ++i) {
+    new_index[by_point[i]] = i;
+    out.points.push_back(soup.points[by_point[i]]);
+  }
+  struct Tri {
+    std::array<std::uint32_t, 3> v;
+    FaceSource source;
+  };
+  std::vector<Tri> tris;
+  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+    std::array<std::uint32_t, 3> v{};
+    for (int k = 0; k < 3; ++k) v[k] = new_index[soup.triangles[t][k]];
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());  // keeps the orientation
+    tris.push_back({v, soup.source[t]});
+  }
+  std::stable_sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) {
+    return std::tie(a.v, a.source.leaf, a.source.face) < std::tie(b.v, b.source.leaf, b.source.face);
+  });
+  for (const Tri& t : tris) {
+    out.triangles.push_back(t.v);
+    out.source.push_back(t.source);
+  }
+  return out;
+}
 
 TriangleSoup clean_soup(const TriangleSoup& soup, const CleanupOptions& options) {
   const std::size_t n = soup.points.size();

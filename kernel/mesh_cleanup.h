@@ -22,6 +22,13 @@ struct CleanupOptions {
   double weld_tolerance = 1e-9;  // relative to the bounding-box diagonal
 };
 
+/// The same soup in a canonical order that depends only on its geometry, not on the order in
+/// which the booleans happened to produce it (CGAL's corefinement lists its output faces in
+/// an order that varies between runs): points sorted by (x, y, z); each triangle rotated to
+/// start at its smallest point index, orientation kept; triangles sorted by their point
+/// indices, then by source. Two soups holding the same triangles come out identical.
+TriangleSoup canonical_order(const TriangleSoup& soup);
+
 /// Post: no triangle repeats a point; no point is unused; order of survivors is kept.
 TriangleSoup clean_soup(const TriangleSoup& soup, const CleanupOptions& options = {});
 

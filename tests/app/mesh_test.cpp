@@ -210,16 +210,18 @@ TEST_CASE("app/mesh: the decks read back in Gmsh with the same counts", "[app][u
 TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folder is left alone", "[app][unit]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
-  fs::create_directories(run);
-  std::ofstream(run / "keep.txt") << "previous run";
-  // A plate with a dome on it: the plate is a thin sheet, the dome no reasoner claims.
+  // An earlier run in RUN (a user's folder would be refused before meshing: run_folder_test).
   test::TempDir models;
+  std::ofstream(models.path() / "plate.scad") << "cube([20, 12, 2]);\n";
+  REQUIRE(mesh(models.path() / "plate.scad", run).exit_code == 0);
+  const std::string previous = test::read_bytes(run / "mesh.bdf");
+  // A plate with a dome on it: the plate is a thin sheet, the dome no reasoner claims.
   const fs::path dome = models.path() / "dome.scad";
   std::ofstream(dome) << "union() { cube([40, 40, 4]); translate([20, 20, 4]) sphere(r = 8, $fn = 16); }\n";
   const Run r = mesh(dome, run);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("dome.scad") && Catch::Contains("residual"));
-  CHECK(fs::exists(run / "keep.txt"));
-  CHECK(std::distance(fs::directory_iterator(run), fs::directory_iterator()) == 1);
+  CHECK(test::read_bytes(run / "mesh.bdf") == previous);
+  CHECK(std::distance(fs::directory_iterator(run), fs::directory_iterator()) == 8);
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no leftovers
 }

@@ -57,7 +57,8 @@ std::vector<std::string> outside_references(const fs::path& file, const std::str
   static const std::regex note(R"(([A-Za-z0-9_-]+)\.md\b)");
   std::vector<std::string> bad;
   if (std::regex_search(line, shared)) bad.push_back("refers to the shared folder beside the checkout");
-  const auto depth = static_cast<long>(std::distance(file.parent_path().begin(), file.parent_path().end()));
+  const fs::path folder = file.parent_path();
+  const auto depth = static_cast<long>(std::distance(folder.begin(), folder.end()));
   for (std::sregex_iterator it(line.begin(), line.end(), climb), end; it != end; ++it) {
     const long ups = static_cast<long>((*it)[2].length() / 3);
     if (ups > depth) bad.push_back("a relative path climbs " + std::to_string(ups) + " folders up, out of the repository");
