@@ -329,7 +329,7 @@ class Mesher {
     // Node ids column by column (a source node, then the layers above it). A layer point the
     // registry merges into a wall node within its tolerance takes that node's coordinates.
     std::vector<std::uint32_t> id(m.points.size());
-    std::vector<bool> moved(m.points.size());
+    std::vector<char> moved(m.points.size());
     for (std::size_t i = 0; i < m.n_layer; ++i)
       for (std::size_t k = 0, j = i; k <= m.layers; ++k, j += m.n_layer) {
         id[j] = nodes_.at(m.points[j]);
@@ -341,13 +341,16 @@ class Mesher {
       e.type = ElementType::Hex8;
       e.property = pid;
       bool any_moved = false;
-      std::array<Vec3, 8> corners;
       for (int c = 0; c < 8; ++c) {
         e.nodes[c] = id[m.hexes[h][c]];
-        corners[c] = nodes_.points()[e.nodes[c] - 1];
         any_moved = any_moved || moved[m.hexes[h][c]];
       }
-      const double sj = any_moved ? hex_scaled_jacobian(corners) : m.scaled_jacobian[h];
+      double sj = m.scaled_jacobian[h];
+      if (any_moved) {
+        std::array<Vec3, 8> corners;
+        for (int c = 0; c < 8; ++c) corners[c] = nodes_.points()[e.nodes[c] - 1];
+        sj = hex_scaled_jacobian(corners);
+      }
       VTM_REQUIRE(sj > 0, "mesh_cells: cell " + std::to_string(s.cell.value()) + ": hex " + std::to_string(e.id) +
                               " is not positive on the merged wall nodes");
       out.volume.elements.push_back(e);

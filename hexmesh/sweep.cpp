@@ -28,6 +28,8 @@ void check_input(const QuadMesh& source, Vec3 direction, const std::vector<doubl
 std::pair<std::size_t, std::size_t> build_hexes(SweptMesh& m, const QuadMesh& source, bool flip) {
   m.hexes.clear();
   m.scaled_jacobian.clear();
+  m.hexes.reserve(source.quads.size() * m.layers);
+  m.scaled_jacobian.reserve(source.quads.size() * m.layers);
   std::pair<std::size_t, std::size_t> bad{0, 0};
   const auto n = static_cast<std::uint32_t>(m.n_layer);
   for (const auto& q : source.quads) {
@@ -59,15 +61,26 @@ Expected<SweptMesh> sweep(const QuadMesh& source, Vec3 direction, const std::vec
   m.points.reserve(m.n_layer * heights.size());
   for (double h : heights)
     for (const Vec3& p : source.points) m.points.push_back(p + h * direction);
-  // Orientation: one node order for the whole sweep, the one that makes every hex positive.
-  const auto bad = build_hexes(m, source, false);
-  if (bad.first == 0) return m;
-  const auto bad_flipped = build_hexes(m, source, true);
-  if (bad_flipped.first == 0) {
-    m.flipped = true;
+  // Orientation: one node order for the whole sweep, the one that makes every hex positive;
+  // the first quad's hex tells which to try first (the other is built only if that fails).
+  bool flip = false;
+  if (!source.quads.empty()) {
+    const auto& q = source.quads.front();
+    std::array<Vec3, 8> p;
+    for (int c = 0; c < 4; ++c) p[c] = m.points[q[c]], p[c + 4] = m.points[m.n_layer + q[c]];
+    flip = !(hex_scaled_jacobian(p) > 0);
+  }
+  const auto bad = build_hexes(m, source, flip);
+  if (bad.first == 0) {
+    m.flipped = flip;
     return m;
   }
-  const auto& worst = bad_flipped.first < bad.first ? bad_flipped : bad;
+  const auto bad_other = build_hexes(m, source, !flip);
+  if (bad_other.first == 0) {
+    m.flipped = !flip;
+    return m;
+  }
+  const auto& worst = bad_other.first < bad.first ? bad_other : bad;
   return Diagnostic{"not_positive",
                     "sweep: " + std::to_string(worst.first) + " of " + std::to_string(m.hexes.size()) +
                         " hexes have a non-positive corner in either node order; first: hex " +
