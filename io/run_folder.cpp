@@ -49,7 +49,8 @@ Kind kind_of(const fs::path& p, const std::set<std::string>& files) {
 
 UsageError refused(const fs::path& p, const std::string& role) {
   return UsageError(p.string() + ": " + role +
-                    " exists and is not a vtmesh run folder (it holds other files, or is not a folder); "
+                    " exists and is not a vtmesh run folder (no " + kRunMarker +
+                    " marker, files of other names in it, or not a folder); "
                     "vtmesh leaves it untouched: move it away or choose another -o");
 }
 
@@ -80,8 +81,15 @@ RunFolder::RunFolder(const fs::path& run, std::set<std::string> files)
   tmp_ = run_.parent_path() / (run_.filename().string() + ".tmp");
   old_ = run_.parent_path() / (run_.filename().string() + ".old");
   if (kind_of(run_, files_) == Kind::foreign) throw refused(run, "the run folder");
-  if (kind_of(tmp_, files_) == Kind::foreign) throw refused(tmp_, "the temporary run folder");
-  if (kind_of(old_, files_) == Kind::foreign) throw refused(old_, "the previous run folder");
+  check_beside();
+}
+
+void RunFolder::check_beside() const {
+  // An empty RUN.tmp or RUN.old is not known to be ours either: it is left alone too.
+  for (const auto& [p, role] : {std::pair{tmp_, "the temporary run folder"}, std::pair{old_, "the previous run folder"}}) {
+    const Kind k = kind_of(p, files_);
+    if (k == Kind::foreign || k == Kind::empty) throw refused(p, role);
+  }
 }
 
 RunFolder::~RunFolder() {
@@ -91,6 +99,7 @@ RunFolder::~RunFolder() {
 
 void RunFolder::start() {
   VTM_REQUIRE(!started_, "RunFolder::start: called twice");
+  check_beside();  // again: a folder may have appeared since the constructor looked
   // What a crash left: an unfinished RUN.tmp goes; RUN.old is the earlier run if RUN is gone.
   if (kind_of(tmp_, files_) != Kind::absent) remove_folder(tmp_);
   if (kind_of(old_, files_) != Kind::absent) {

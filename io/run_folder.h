@@ -15,8 +15,9 @@
 ///
 /// A crash can leave RUN.tmp (an unfinished run: removed when ours) or RUN.old (ours: if RUN
 /// is missing, the crash came between the renames and RUN.old is put back as RUN; else it is
-/// removed). A RUN, RUN.tmp or RUN.old that is not ours — or is not a folder — is refused with
-/// UsageError (vtmesh exits 2) naming it, and nothing on disk is changed.
+/// removed). A RUN, RUN.tmp or RUN.old that is not ours — or is not a folder; for RUN.tmp and
+/// RUN.old, an empty folder too — is refused with UsageError (vtmesh exits 2) naming it, and
+/// nothing on disk is changed.
 #pragma once
 
 #include <filesystem>
@@ -44,7 +45,8 @@ class RunFolder {
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
-  /// Repairs what a crash left (above), then creates RUN.tmp with the marker in it.
+  /// Checks RUN.tmp and RUN.old again (UsageError as above), repairs what a crash left
+  /// (above), then creates RUN.tmp with the marker in it.
   /// Throws IoError if a folder cannot be created, renamed or removed.
   void start();
   /// The path of one run file inside RUN.tmp. Pre: start() was called; `name` is in `files`.
@@ -55,6 +57,8 @@ class RunFolder {
   bool commit();
 
  private:
+  void check_beside() const;  // RUN.tmp, RUN.old: absent or ours, else UsageError
+
   std::filesystem::path run_, tmp_, old_;
   std::set<std::string> files_;
   bool started_ = false, committed_ = false;

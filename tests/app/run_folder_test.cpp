@@ -150,6 +150,11 @@ TEST_CASE("app/run_folder: what a crash left beside RUN", "[app][unit]") {
       CHECK_THAT(r.output, Catch::Contains(p.string()));
       CHECK(snapshot(dir.path()) == before);
       fs::remove_all(p);
+      // An empty one is not known to be ours either.
+      fs::create_directories(p);
+      CHECK(mesh(model, run).exit_code == 2);
+      CHECK(fs::is_directory(p));
+      fs::remove_all(p);
     }
   }
 }
