@@ -40,7 +40,7 @@ TEST_CASE("app/bad_input: --size must be a positive finite length", "[app][unit]
   CHECK(vtmesh("decompose " + q(model("l_bracket")) + " --size 2.5").exit_code == 0);
 }
 
-TEST_CASE("app/bad_input: a -D value must fit its parameter; out of range warns", "[app][unit]") {
+TEST_CASE("app/bad_input: a -D value must fit its parameter, out of range warns", "[app][unit]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
   auto r = vtmesh("mesh " + q(model("rib")) + " -D web_t=abc -o " + q(run));
@@ -93,7 +93,7 @@ TEST_CASE("app/bad_input: a size that would give more than 1e8 hexes is refused 
   CHECK(fs::is_empty(dir.path()));
 }
 
-TEST_CASE("app/bad_input: a reasoner's planned refusal is a note; the part is still claimed", "[app][unit]") {
+TEST_CASE("app/bad_input: a reasoner's planned refusal is a note and the part is still claimed", "[app][unit]") {
   // box_stiffened: the thin-sheet reasoner would split a face along a chord of its hole's ring,
   // which split_face does not do. It declines that pair (a note) instead of calling the
   // operator; before, the operator's ContractError was caught and turned into the same note.

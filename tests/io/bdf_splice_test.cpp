@@ -188,7 +188,7 @@ TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card",
   CHECK(j["elements"]["added"] == 8);
 }
 
-TEST_CASE("io/bdf_splice: other lines survive byte for byte; splicing in place works",
+TEST_CASE("io/bdf_splice: other lines survive byte for byte, splicing in place works",
           "[io][unit]") {
   Decks d;
   const std::string head = "SOL 101\nCEND\nTITLE = spliced\n  DISP = ALL\n";

@@ -120,7 +120,7 @@ TEST_CASE("io/openscad: string overrides and special variables pass through", "[
   CHECK_THAT(other.warnings[0], Catch::Contains("not among the Customizer options [cube, sphere]"));
 }
 
-TEST_CASE("io/openscad: a -D value must fit its parameter's kind; out of range warns", "[io][unit]") {
+TEST_CASE("io/openscad: a -D value must fit its parameter's kind, out of range warns", "[io][unit]") {
   vtm::test::TempDir tmp;
   const auto scad = write_file(tmp.path() / "kinds.scad",
                                "t = 5; // [2:0.5:10]\nholes = true;\nsize = [1, 2];\nk = 2 * 3;\n"
