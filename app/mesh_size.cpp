@@ -69,9 +69,11 @@ std::optional<std::string> too_coarse_message(const Pipeline& p, const Diagnosti
   const double h0 = p.recipe.size;
   const auto [lo, hi] = p.model.bounding_box();
   double h = std::min(h0, kernel::norm(hi - lo));
+  // Finer sizes cost more: the search stops at 8 times the hexes of the size given (or 1e6).
+  const double budget = std::min(kMaxElements, std::max(8 * estimated_hexes(p.model, h), 1e6));
   for (int k = 0; k < 40; ++k) {
     h /= 1.25;
-    if (estimated_hexes(p.model, h) > kMaxElements) break;
+    if (estimated_hexes(p.model, h) > budget) break;
     if (mesh_at(p, h, model).has_value())
       return fmt::format("{}: the element size {:g} is too coarse for {}: the quad mesher cannot fill it with the "
                          "nodes its edges get at that size ({}); the model meshes with --size {:.3g} (or finer)",

@@ -31,9 +31,9 @@ void check_element_budget(const kernel::Model& m, double size, const std::string
 Expected<hexmesh::CellMeshes> mesh_at(const Pipeline& p, double size, const std::string& model);
 
 /// The InputError message for an "unpaved" face of `p` at the recipe's size: the face's
-/// design name, the quad mesher's reason and the largest size h / 1.25^k (k <= 40) that
-/// meshes; or std::nullopt if no such size meshes (then the failure is vtmesh's, not the
-/// size's).
+/// design name, the quad mesher's reason and the largest size h / 1.25^k (k <= 40, while the
+/// estimate stays within 8 times that of h, or 1e6 hexes) that meshes; or std::nullopt if no
+/// such size meshes (then the failure is vtmesh's, not the size's).
 std::optional<std::string> too_coarse_message(const Pipeline& p, const Diagnostic& d, const std::string& model);
 
 }  // namespace vtm::app
