@@ -230,7 +230,7 @@ TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card",
   CHECK(j.touched_pids.count(2) == 0);
 }
 
-TEST_CASE("io/bdf_splice: other lines survive byte for byte; splicing in place works",
+TEST_CASE("io/bdf_splice: other lines survive byte for byte, splicing in place works",
           "[io][unit]") {
   Decks d;
   const std::string head = "SOL 101\nCEND\nTITLE = spliced\n  DISP = ALL\n";
