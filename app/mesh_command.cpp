@@ -34,9 +34,10 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The files of a mesh run (io/run_folder.h: nothing else may be in a run folder).
-const std::set<std::string> kRunFiles = {"mesh.bdf",  "interfaces.bdf", "mesh.vtu",   "model.stl",
-                                         "cds.sqlite", "report.json",   "timings.json"};
+/// The files of a mesh run (io/run_folder.h: nothing else may be in a run folder), and
+/// mesh.png, the picture `vtmesh render RUN` writes into it by default.
+const std::set<std::string> kRunFiles = {"mesh.bdf",    "interfaces.bdf", "mesh.vtu",     "model.stl",
+                                         "cds.sqlite",  "report.json",    "timings.json", "mesh.png"};
 
 void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
   std::ofstream out(file, std::ios::binary);
