@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/commands.h"
 #include "app/decompose_command.h"
+#include "app/diff_command.h"
+#include "app/fuzz_command.h"
 #include "app/mesh_command.h"
 
 #include <fmt/format.h>
@@ -108,6 +110,8 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   mesh->add_option("--size", cl.size, "target element size (default: bounding-box diagonal / 40)");
   mesh->callback([&cl] { cl.command = "mesh"; });
+  add_diff_command(app, cl);
+  add_fuzz_command(app, cl);
 }
 
 int run(const CommandLine& cl) {
@@ -115,6 +119,8 @@ int run(const CommandLine& cl) {
   if (cl.command == "inspect") return run_inspect(cl);
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
+  if (cl.command == "diff") return run_diff(cl);
+  if (cl.command == "fuzz") return run_fuzz(cl);
   throw ContractError("run: unknown command " + cl.command);
 }
 

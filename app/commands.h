@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,15 @@ struct CommandLine {
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
+  // diff OLD NEW [--tol T] [--json FILE] (app/diff_command.h)
+  std::string old_deck, new_deck;
+  std::optional<double> tol;
+  std::string json_file;
+  // fuzz (app/fuzz_command.h): also model, defines, size, run (-o DIR)
+  int samples = 10, jobs = 1;
+  std::uint64_t seed = 1;
+  double timeout_s = 600;
+  std::string check_command;        // hidden: the program run as `vtmesh check` (tests)
 };
 
 void add_commands(CLI::App& app, CommandLine& cl);

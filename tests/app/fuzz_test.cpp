@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// vtmesh fuzz as a user runs it: samples, outcomes, fuzz.json, the campaign folder, and the
+// process management (a crashing, a hanging and an invalid check step, through the hidden
+// --check-command option and helper scripts written here).
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_paths.h"
+
+using namespace vtm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string vtmesh(const std::string& args) { return "'" + test::vtmesh_binary().string() + "' " + args; }
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+nlohmann::json fuzz_json(const fs::path& dir) { return nlohmann::json::parse(test::read_bytes(dir / "fuzz.json")); }
+
+// An executable shell script standing in for `vtmesh check DECK --ref STL --json FILE`.
+fs::path script(const fs::path& dir, const std::string& name, const std::string& body) {
+  const fs::path file = dir / name;
+  std::ofstream(file) << "#!/bin/sh\ntest -f \"$1\" || exit 2\n" << body << "\n";
+  fs::permissions(file, fs::perms::owner_all);
+  return file;
+}
+
+// A model every sample of which is refused (2D only), quickly: OpenSCAD runs, no meshing.
+fs::path flat_model(const fs::path& dir) {
+  const fs::path file = dir / "flat.scad";
+  std::ofstream(file) << "a = 5; // [1:1:9]\nb = 2; // [0.5:3]\nflag = true;\n/* [Hidden] */\nh = 1; // [1:1:3]\n"
+                         "square([a, flag ? b : 1]);\n";
+  return file;
+}
+
+const fs::path kSection = test::models_dir() / "t_section.scad";
+
+}  // namespace
+
+TEST_CASE("app/fuzz: refused samples, the same seed gives the same samples", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path model = flat_model(tmp.path()), dir = tmp.path() / "campaign";
+  const std::string cmd = "fuzz " + quoted(model) + " -n 5 --jobs 2 --seed 9 -o " + quoted(dir);
+  const auto r = test::run_command(vtmesh(cmd));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);  // refused is an accepted outcome
+  CHECK(r.output.find("refused      5") != std::string::npos);
+  const auto j = fuzz_json(dir);
+  CHECK(j.at("seed") == 9);
+  CHECK(j.at("n") == 5);
+  CHECK(j.at("summary").at("refused").at("count") == 5);
+  REQUIRE(j.at("samples").size() == 5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto& s = j.at("samples")[i];
+    CHECK(s.at("index") == i);  // by index, whatever finished first
+    CHECK(s.at("outcome") == "refused");
+    CHECK(s.at("exit_codes").at("mesh") == 1);
+    CHECK(s.at("reason").get<std::string>().find("2D") != std::string::npos);
+    CHECK(s.at("defines").size() == 3);  // a, b, flag; not the hidden h
+    CHECK(fs::exists(dir / "samples" / fmt::format("{:04d}", i) / "mesh.log"));  // kept
+    CHECK(s.at("command").get<std::string>().find(" mesh ") != std::string::npos);
+  }
+  SECTION("a rerun replaces the campaign and draws the same samples; other files stay") {
+    std::ofstream(dir / "notes.txt") << "mine";
+    const auto again = test::run_command(vtmesh(cmd));
+    REQUIRE(again.exit_code == 0);
+    CHECK(again.output.find("replacing") != std::string::npos);
+    CHECK(test::read_bytes(dir / "notes.txt") == "mine");
+    const auto k = fuzz_json(dir);
+    for (std::size_t i = 0; i < 5; ++i) CHECK(k.at("samples")[i].at("defines") == j.at("samples")[i].at("defines"));
+  }
+  SECTION("a pin holds in every sample") {
+    REQUIRE(test::run_command(vtmesh(cmd + " -D a=3")).exit_code == 0);
+    for (const auto& s : fuzz_json(dir).at("samples")) CHECK(s.at("defines")[0] == "a=3");
+  }
+}
+
+TEST_CASE("app/fuzz: bad pins, options and folders are refused, user files kept", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path model = flat_model(tmp.path());
+  const auto pin = test::run_command(vtmesh("fuzz " + quoted(model) + " -D wdith=3 -o " + quoted(tmp.path() / "c")));
+  CHECK(pin.exit_code == 1);
+  CHECK(pin.output.find("wdith") != std::string::npos);
+  CHECK_FALSE(fs::exists(tmp.path() / "c"));
+  const fs::path user = tmp.path() / "user";
+  fs::create_directories(user);
+  std::ofstream(user / "thesis.tex") << "keep";
+  const auto folder = test::run_command(vtmesh("fuzz " + quoted(model) + " -n 1 -o " + quoted(user)));
+  CHECK(folder.exit_code == 2);
+  CHECK(folder.output.find("not a vtmesh fuzz campaign") != std::string::npos);
+  CHECK(test::read_bytes(user / "thesis.tex") == "keep");
+  CHECK_FALSE(fs::exists(user / "samples"));
+  for (const char* bad : {"--jobs 0", "--timeout 0", "--size -1", "--size nan", "-n -1"}) {
+    INFO(bad);
+    CHECK(test::run_command(vtmesh("fuzz " + quoted(model) + " " + bad + " -o " + quoted(tmp.path() / "d"))).exit_code == 2);
+  }
+}
+
+TEST_CASE("app/fuzz: a crashing, a hanging and an invalid check step", "[app][unit]") {
+  test::TempDir tmp;
+  struct Case {
+    std::string name, body, outcome, reason;
+  };
+  const std::vector<Case> cases = {
+      {"segv.sh", "kill -SEGV $$", "crashed", "SIGSEGV"},
+      {"hang.sh", "sleep 60", "crashed", "timeout"},
+      {"invalid.sh", "echo '{\"valid\": false, \"checks\": {\"jacobian\": {\"ok\": true}, \"closed_boundary\": "
+                     "{\"ok\": false}}, \"used_nodes\": 7}' > \"$5\"; exit 1",
+       "invalid", "closed_boundary"},
+      {"valid.sh", "echo '{\"valid\": true, \"checks\": {}, \"used_nodes\": 7}' > \"$5\"", "valid", ""},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path check = script(tmp.path(), c.name, c.body), dir = tmp.path() / ("campaign-" + c.name);
+    const auto r = test::run_command(vtmesh("fuzz " + quoted(kSection) + " -n 1 --timeout 5 -D flange_holes=false"
+                                            " --check-command " + quoted(check) + " -o " + quoted(dir)));
+    INFO(r.output);
+    CHECK(r.exit_code == (c.outcome == "valid" ? 0 : 1));
+    const auto s = fuzz_json(dir).at("samples").at(0);
+    CHECK(s.at("outcome") == c.outcome);
+    CHECK(s.at("exit_codes").at("mesh") == 0);
+    CHECK(s.at("reason").get<std::string>().find(c.reason) != std::string::npos);
+    CHECK(s.at("counts").at("hexes").get<int>() > 0);
+    if (c.outcome == "crashed") CHECK(s.at("exit_codes").at("check").is_null());
+    if (c.name == "segv.sh") CHECK(s.at("signal") == "SIGSEGV");
+    if (c.name == "hang.sh") CHECK(s.at("times_s").at("check").get<double>() < 6);
+    if (c.outcome == "invalid") CHECK(s.at("failed_checks") == nlohmann::json::array({"closed_boundary"}));
+    if (c.outcome != "valid") {
+      CHECK(r.output.find("reproduce") != std::string::npos);
+      CHECK(fs::exists(dir / "samples" / "0000" / "run" / "mesh.bdf"));  // kept to reproduce
+    } else {
+      CHECK_FALSE(fs::exists(dir / "samples" / "0000" / "run"));  // heavy files dropped
+      CHECK(fs::exists(dir / "samples" / "0000" / "report.json"));
+    }
+  }
+}
