@@ -56,8 +56,7 @@ Json read_json(const fs::path& file) {
   }
 }
 
-// Runs one step; false (and `r` crashed or an environment failure) unless it ended with an
-// exit code the caller handles.
+// Runs one step with what is left of the sample's time; `seconds` gets its wall time.
 io::ProgramResult run_step(const std::vector<std::string>& argv, double timeout_s, double& seconds) {
   const auto t0 = std::chrono::steady_clock::now();
   io::ProgramResult p = io::run_program(argv, {.unset_env = {}, .timeout_s = std::max(timeout_s, 1e-3)});
@@ -86,7 +85,7 @@ void classify_mesh(const io::ProgramResult& p, SampleResult& r) {
   const std::string msg = error_message(p.output);
   switch (p.exit_code) {
     case 1: r.outcome = "refused", r.reason = msg; break;
-    case 3: r.environment_failure = msg; break;
+    case 3: r.environment_failure = msg, r.reason = "environment failure: " + msg; break;
     case 4: r.outcome = "crashed", r.reason = "mesh: internal error: " + msg; break;
     default: r.outcome = "crashed", r.reason = fmt::format("mesh exited {}: {}", p.exit_code, msg); break;
   }
@@ -103,7 +102,7 @@ void classify_check(const io::ProgramResult& p, const Json& report, SampleResult
       r.reason = "failed checks: " + fmt::format("{}", fmt::join(r.failed_checks, ", "));
       break;
     case 2: r.outcome = "crashed", r.reason = "check: unusable input (exit 2): " + error_message(p.output); break;
-    case 3: r.environment_failure = error_message(p.output); break;
+    case 3: r.environment_failure = error_message(p.output), r.reason = "environment failure: " + r.environment_failure; break;
     default:
       r.outcome = "crashed", r.reason = fmt::format("check exited {}: {}", p.exit_code, error_message(p.output));
   }

@@ -159,10 +159,10 @@ int run_fuzz(const CommandLine& cl) {
   cfg.program = fs::read_symlink("/proc/self/exe").string();
   cfg.check_program = cl.check_command.empty() ? std::vector<std::string>{cfg.program, "check"}
                                                : std::vector<std::string>{cl.check_command};
-  cfg.model = cl.model;
+  cfg.model = fs::absolute(cl.model).lexically_normal().string();  // commands that run from anywhere
   if (cl.size > 0) cfg.size = cl.size;
   cfg.timeout_s = cl.timeout_s;
-  cfg.dir = cl.run;
+  cfg.dir = fs::absolute(cl.run).lexically_normal();
   cfg.jobs = cl.jobs;
   write_json(cfg.dir / "fuzz.json", campaign_json(cl, pins, "running"));
 

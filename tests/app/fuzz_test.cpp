@@ -100,6 +100,20 @@ TEST_CASE("app/fuzz: bad pins, options and folders are refused, user files kept"
   }
 }
 
+TEST_CASE("app/fuzz: an environment failure stops the campaign with exit 3", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path model = flat_model(tmp.path()), dir = tmp.path() / "campaign";
+  // Without openscad on PATH every `vtmesh mesh` exits 3.
+  const auto r = test::run_command("PATH=/vtm-no-such-folder " + vtmesh("fuzz " + quoted(model) + " -n 6 -o " + quoted(dir)));
+  INFO(r.output);
+  CHECK(r.exit_code == 3);
+  CHECK(r.output.find("campaign stopped") != std::string::npos);
+  CHECK(r.output.find("openscad") != std::string::npos);
+  const auto j = fuzz_json(dir);
+  CHECK(j.at("status").get<std::string>().rfind("stopped", 0) == 0);
+  CHECK(j.at("samples").size() == 1);  // one job: nothing after the first sample
+}
+
 TEST_CASE("app/fuzz: a crashing, a hanging and an invalid check step", "[app][unit]") {
   test::TempDir tmp;
   struct Case {
