@@ -113,6 +113,8 @@ Json counts_of(const Json& mesh_report, const Json& check_report) {
   if (mesh_report.contains("elements")) c["hexes"] = mesh_report["elements"].value("CHEXA", 0);
   if (mesh_report.contains("nodes")) c["nodes"] = mesh_report["nodes"];
   if (mesh_report.contains("cells")) c["cells"] = mesh_report["cells"].size();
+  if (mesh_report.contains("quality"))
+    c["scaled_jacobian_min"] = mesh_report["quality"].value("scaled_jacobian_min", 0.0);
   if (check_report.contains("used_nodes")) c["used_nodes"] = check_report["used_nodes"];
   if (check_report.contains("elements")) c["elements"] = check_report["elements"];
   return c;
