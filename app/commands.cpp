@@ -112,6 +112,8 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->callback([&cl] { cl.command = "mesh"; });
   add_diff_command(app, cl);
   add_fuzz_command(app, cl);
+  // vtmesh check
+  add_check_command(app, cl.check, cl.command);
 }
 
 int run(const CommandLine& cl) {
@@ -121,6 +123,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "mesh") return run_mesh(cl);
   if (cl.command == "diff") return run_diff(cl);
   if (cl.command == "fuzz") return run_fuzz(cl);
+  if (cl.command == "check") return run_check(cl.check);
   throw ContractError("run: unknown command " + cl.command);
 }
 

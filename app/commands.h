@@ -5,6 +5,7 @@
 ///                                                         the design topology (and its CDS)
 ///   vtmesh decompose MODEL [-D NAME=VALUE]... [--reasoners LIST] [--size H] [--json] [--cds FILE]
 ///                                                         cells, strategies, meshing recipe
+///   vtmesh check DECK [--ref STL] [--tol T] [--json FILE]   verify a deck (app/check_command.h)
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "app/check_command.h"
 
 namespace vtm::app {
 
@@ -35,6 +38,8 @@ struct CommandLine {
   std::uint64_t seed = 1;
   double timeout_s = 600;
   std::string check_command;        // hidden: the program run as `vtmesh check` (tests)
+  // vtmesh check
+  CheckArgs check;
 };
 
 void add_commands(CLI::App& app, CommandLine& cl);

@@ -152,3 +152,31 @@ TEST_CASE("app/fuzz: a crashing, a hanging and an invalid check step", "[app][un
     }
   }
 }
+
+TEST_CASE("app/fuzz: the T-section end to end with vtmesh check", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path dir = tmp.path() / "campaign";
+  const auto r = test::run_command(vtmesh("fuzz " + quoted(kSection) + " -n 4 --jobs 2 -o " + quoted(dir)));
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  const auto j = fuzz_json(dir);
+  CHECK(j.at("jobs") == 2);
+  CHECK(j.at("timeout_s") == 600);
+  CHECK(j.at("status") == "done");
+  REQUIRE(j.at("samples").size() == 4);
+  int valid = 0;
+  for (const auto& s : j.at("samples")) {
+    INFO(s.dump());
+    CHECK((s.at("outcome") == "valid" || s.at("outcome") == "refused"));
+    if (s.at("outcome") != "valid") continue;
+    ++valid;
+    CHECK(s.at("exit_codes").at("check") == 0);
+    // The check's figures agree with the mesher's report.
+    CHECK(s.at("counts").at("elements").at("CHEXA") == s.at("counts").at("hexes"));
+    CHECK(s.at("counts").at("used_nodes") == s.at("counts").at("nodes"));
+    const fs::path sample = dir / "samples" / fmt::format("{:04d}", s.at("index").get<int>());
+    CHECK(nlohmann::json::parse(test::read_bytes(sample / "check.json")).at("valid") == true);
+  }
+  CHECK(valid + j.at("summary").at("refused").at("count").get<int>() == 4);
+  CHECK(j.at("summary").at("valid").at("count") == valid);
+}
