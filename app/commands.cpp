@@ -4,6 +4,7 @@
 #include "app/diff_command.h"
 #include "app/fuzz_command.h"
 #include "app/mesh_command.h"
+#include "app/render_command.h"
 
 #include <fmt/format.h>
 
@@ -114,6 +115,7 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   add_fuzz_command(app, cl);
   // vtmesh check
   add_check_command(app, cl.check, cl.command);
+  add_render_command(app, cl);
 }
 
 int run(const CommandLine& cl) {
@@ -124,6 +126,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "diff") return run_diff(cl);
   if (cl.command == "fuzz") return run_fuzz(cl);
   if (cl.command == "check") return run_check(cl.check);
+  if (cl.command == "render") return run_render(cl);
   throw ContractError("run: unknown command " + cl.command);
 }
 
