@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/commands.h"
 #include "app/decompose_command.h"
+#include "app/diff_command.h"
+#include "app/fuzz_command.h"
 #include "app/mesh_command.h"
 #include "app/render_command.h"
 
@@ -125,6 +127,8 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   add_size_option(mesh, cl);
   mesh->callback([&cl] { cl.command = "mesh"; });
+  add_diff_command(app, cl);
+  add_fuzz_command(app, cl);
   // vtmesh check
   add_check_command(app, cl.check, cl.command);
   add_render_command(app, cl);
@@ -135,6 +139,8 @@ int run(const CommandLine& cl) {
   if (cl.command == "inspect") return run_inspect(cl);
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
+  if (cl.command == "diff") return run_diff(cl);
+  if (cl.command == "fuzz") return run_fuzz(cl);
   if (cl.command == "check") return run_check(cl.check);
   if (cl.command == "render") return run_render(cl);
   throw ContractError("run: unknown command " + cl.command);
