@@ -79,7 +79,7 @@ std::vector<Distribution> quality(const hexmesh::Mesh& mesh, const hexmesh::Mesh
       }
       if (found) values.push_back(hexmesh::scaled_jacobian(t, {p.data(), static_cast<std::size_t>(hexmesh::node_count(t))}));
     }
-    out.push_back({hexmesh::card_of(t), "corner_scaled_jacobian", "vtmesh", hexmesh::summarize(std::move(values), kBins)});
+    out.push_back({hexmesh::card_name(t), "corner_scaled_jacobian", "vtmesh", hexmesh::summarize(std::move(values), kBins)});
   }
   return out;
 }
@@ -102,7 +102,7 @@ json report_json(const CheckArgs& args, const io::BdfLenientDeck& deck, const he
   j["nodes"] = mc.nodes;
   j["used_nodes"] = mc.used_nodes;
   json& el = j["elements"] = json::object();
-  for (ElementType t : kTypes) el[hexmesh::card_of(t)] = mc.elements[static_cast<std::size_t>(t)];
+  for (ElementType t : kTypes) el[hexmesh::card_name(t)] = mc.elements[static_cast<std::size_t>(t)];
   j["volume"] = mc.volume;
   j["boundary_area"] = mc.boundary_area;
   j["boundary"] = {{"quads", mc.boundary_quads}, {"triangles", mc.boundary_triangles}};
@@ -147,7 +147,7 @@ void print_text(const CheckArgs& args, const io::BdfLenientDeck& deck, const hex
   out += fmt::format("GRIDs {}, used {}; elements:", mc.nodes, mc.used_nodes);
   for (ElementType t : kTypes)
     if (mc.elements[static_cast<std::size_t>(t)] > 0)
-      out += fmt::format(" {} {}", hexmesh::card_of(t), mc.elements[static_cast<std::size_t>(t)]);
+      out += fmt::format(" {} {}", hexmesh::card_name(t), mc.elements[static_cast<std::size_t>(t)]);
   const double n_solid = static_cast<double>(mc.solids());
   out += fmt::format("\nvolume {:.6g}, boundary area {:.6g} ({} quads, {} triangles), hex share {:.4g} by count, {:.4g} by volume\n",
                      mc.volume, mc.boundary_area, mc.boundary_quads, mc.boundary_triangles,

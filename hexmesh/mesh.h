@@ -41,6 +41,19 @@ constexpr int node_count(ElementType t) {
   return 0;
 }
 
+/// The Nastran bulk-data card of an element type (CPYRAM is MSC Nastran's pyramid card).
+constexpr const char* card_name(ElementType t) {
+  switch (t) {
+    case ElementType::Hex8: return "CHEXA";
+    case ElementType::Wedge6: return "CPENTA";
+    case ElementType::Pyramid5: return "CPYRAM";
+    case ElementType::Tet4: return "CTETRA";
+    case ElementType::Quad4: return "CQUAD4";
+    case ElementType::Tri3: return "CTRIA3";
+  }
+  return "?";
+}
+
 struct Node {
   std::uint32_t id = 0;  // >= 1
   kernel::Vec3 point;

@@ -104,7 +104,7 @@ void Checker::ids() {
   for (std::size_t i = 1; i < es.size(); ++i) {
     VTM_REQUIRE(es[i - 1].id <= es[i].id, "check_mesh: elements not sorted by id");
     if (es[i - 1].id == es[i].id && (i < 2 || es[i - 2].id != es[i].id))
-      fail(elements, [&] { return fmt::format("{} {}", card_of(es[i].type), es[i].id); });
+      fail(elements, [&] { return fmt::format("{} {}", card_name(es[i].type), es[i].id); });
   }
   elements.summary = fmt::format("{} element id(s) used by more than one element card", elements.failures);
   add(std::move(grids));
@@ -133,9 +133,9 @@ void Checker::references() {
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) twice = twice || e.nodes[a] == e.nodes[b];
     if (twice)
-      fail(repeated, [&] { return fmt::format("{} {} (PID {})", card_of(e.type), e.id, e.property); });
+      fail(repeated, [&] { return fmt::format("{} {} (PID {})", card_name(e.type), e.id, e.property); });
     if (absent != 0) {
-      fail(missing, [&] { return fmt::format("{} {} (PID {}) -> GRID {}", card_of(e.type), e.id, e.property, absent); });
+      fail(missing, [&] { return fmt::format("{} {} (PID {}) -> GRID {}", card_name(e.type), e.id, e.property, absent); });
       continue;
     }
     ++out_.elements[static_cast<std::size_t>(e.type)];
@@ -244,18 +244,6 @@ MeshCheck Checker::run(const std::vector<std::string>& parse_errors) {
 }
 
 }  // namespace
-
-const char* card_of(ElementType type) {
-  switch (type) {
-    case ElementType::Hex8: return "CHEXA";
-    case ElementType::Wedge6: return "CPENTA";
-    case ElementType::Pyramid5: return "CPYRAM";
-    case ElementType::Tet4: return "CTETRA";
-    case ElementType::Quad4: return "CQUAD4";
-    case ElementType::Tri3: return "CTRIA3";
-  }
-  return "?";
-}
 
 bool MeshCheck::valid() const {
   return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.ok(); });

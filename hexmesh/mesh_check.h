@@ -119,7 +119,5 @@ MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_err
 MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_errors,
                      const MeshCheckOptions& options, const ReferenceSurface& reference);
 
-/// "CHEXA", "CPENTA", "CPYRAM", "CTETRA", "CQUAD4", "CTRIA3".
-const char* card_of(ElementType type);
 
 }  // namespace vtm::hexmesh

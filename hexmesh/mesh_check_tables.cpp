@@ -15,7 +15,7 @@ std::string NodeTable::label(std::uint32_t row) const {
 }
 
 std::string Solids::label(std::size_t s) const {
-  return fmt::format("{} {} (PID {})", card_of(type[s]), eid[s], pid[s]);
+  return fmt::format("{} {} (PID {})", card_name(type[s]), eid[s], pid[s]);
 }
 
 Vec3 centroid(const BoundaryFace& f, const NodeTable& nodes) {

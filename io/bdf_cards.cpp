@@ -132,18 +132,6 @@ void require_properties(const hexmesh::Mesh& mesh, const std::vector<BdfProperty
   }
 }
 
-std::string_view card_name(ElementType type) {
-  switch (type) {
-    case ElementType::Hex8: return "CHEXA";
-    case ElementType::Wedge6: return "CPENTA";
-    case ElementType::Pyramid5: return "CPYRAM";
-    case ElementType::Tet4: return "CTETRA";
-    case ElementType::Quad4: return "CQUAD4";
-    case ElementType::Tri3: return "CTRIA3";
-  }
-  VTM_REQUIRE(false, "card_name: unknown element type");
-  return {};
-}
 
 std::optional<ElementType> element_type_of(std::string_view card) {
   if (card == "CHEXA") return ElementType::Hex8;

@@ -18,8 +18,7 @@ namespace vtm::io::detail {
 /// Largest id of an 8-character field.
 inline constexpr std::uint32_t kMaxBdfId = 99'999'999;
 
-/// CHEXA, CPENTA, CPYRAM, CTETRA, CQUAD4, CTRIA3.
-std::string_view card_name(hexmesh::ElementType type);
+using hexmesh::card_name;  // CHEXA, CPENTA, CPYRAM, CTETRA, CQUAD4, CTRIA3 (hexmesh/mesh.h)
 /// The element type of a card name (upper case, CPYRA included), or nullopt.
 std::optional<hexmesh::ElementType> element_type_of(std::string_view card);
 /// Quad4 and Tri3 (PSHELL collectors).
