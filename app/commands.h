@@ -31,17 +31,18 @@ struct CommandLine {
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
-  // diff OLD NEW [--tol T] [--json FILE] (app/diff_command.h)
-  std::string old_deck, new_deck;
-  std::optional<double> tol;
-  std::string json_file;
-  // fuzz (app/fuzz_command.h): also model, defines, size, run (-o DIR)
-  int samples = 10, jobs = 1;
-  std::uint64_t seed = 1;
-  double timeout_s = 600;
-  std::string check_command;        // hidden: the program run as `vtmesh check` (tests)
-  // vtmesh check
-  CheckArgs check;
+  CheckArgs check;                  // check DECK [--ref STL] ... (app/check_command.h)
+  struct Diff {                     // diff OLD NEW [--tol T] [--json FILE] (app/diff_command.h)
+    std::string old_deck, new_deck;
+    std::optional<double> tol;
+    std::string json_file;
+  } diff;
+  struct Fuzz {                     // fuzz MODEL ... -o DIR (app/fuzz_command.h); also uses
+    int samples = 10, jobs = 1;     // model, defines, size and run above
+    std::uint64_t seed = 1;
+    double timeout_s = 600;
+    std::string check_command;      // hidden: the program run as `vtmesh check` (tests)
+  } fuzz;
   struct Render {                   // render RUN (in run above), app/render_command.h
     std::string picture;            // -o PICTURE.png ("" : RUN/mesh.png)
     std::string color = "cell";     // --color cell|quality

@@ -34,10 +34,10 @@ Json pid_json(const io::PidDiff& p) {
 
 void add_diff_command(CLI::App& app, CommandLine& cl) {
   auto* diff = app.add_subcommand("diff", "compare two bulk-data decks by GRID and element id (what of OLD survives in NEW)");
-  diff->add_option("OLD", cl.old_deck, "the old deck (.bdf)")->required();
-  diff->add_option("NEW", cl.new_deck, "the new deck (.bdf)")->required();
-  diff->add_option("--tol", cl.tol, "coordinate tolerance (default 1e-6 x the bounding-box diagonal of OLD)");
-  diff->add_option("--json", cl.json_file, "also write every figure to this JSON file");
+  diff->add_option("OLD", cl.diff.old_deck, "the old deck (.bdf)")->required();
+  diff->add_option("NEW", cl.diff.new_deck, "the new deck (.bdf)")->required();
+  diff->add_option("--tol", cl.diff.tol, "coordinate tolerance (default 1e-6 x the bounding-box diagonal of OLD)");
+  diff->add_option("--json", cl.diff.json_file, "also write every figure to this JSON file");
   diff->callback([&cl] { cl.command = "diff"; });
 }
 
@@ -96,13 +96,13 @@ std::string diff_json(const io::BdfDiff& d, const std::string& old_deck, const s
 }
 
 int run_diff(const CommandLine& cl) {
-  if (cl.tol && !(std::isfinite(*cl.tol) && *cl.tol >= 0)) {
-    std::cerr << fmt::format("vtmesh diff: error: --tol {} is not a finite number >= 0\n", *cl.tol);
+  if (cl.diff.tol && !(std::isfinite(*cl.diff.tol) && *cl.diff.tol >= 0)) {
+    std::cerr << fmt::format("vtmesh diff: error: --tol {} is not a finite number >= 0\n", *cl.diff.tol);
     return 2;
   }
   io::BdfDiff d;
   try {
-    d = io::diff_bdf(cl.old_deck, cl.new_deck, {.tol = cl.tol});
+    d = io::diff_bdf(cl.diff.old_deck, cl.diff.new_deck, {.tol = cl.diff.tol});
   } catch (const InputError& e) {
     std::cerr << "vtmesh diff: error: " << e.what() << "\n";
     return 2;
@@ -110,12 +110,12 @@ int run_diff(const CommandLine& cl) {
     std::cerr << "vtmesh diff: error: " << e.what() << "\n";
     return 2;
   }
-  if (!cl.json_file.empty()) {
-    std::ofstream out(cl.json_file);
-    out << diff_json(d, cl.old_deck, cl.new_deck);
-    if (!out.flush()) throw IoError("vtmesh diff: cannot write '" + cl.json_file + "'");
+  if (!cl.diff.json_file.empty()) {
+    std::ofstream out(cl.diff.json_file);
+    out << diff_json(d, cl.diff.old_deck, cl.diff.new_deck);
+    if (!out.flush()) throw IoError("vtmesh diff: cannot write '" + cl.diff.json_file + "'");
   }
-  std::cout << diff_text(d, cl.old_deck, cl.new_deck);
+  std::cout << diff_text(d, cl.diff.old_deck, cl.diff.new_deck);
   return 0;
 }
 

@@ -32,10 +32,10 @@ int usage_error(const std::string& message) {
 }
 
 std::optional<std::string> bad_arguments(const CommandLine& cl) {
-  if (cl.samples < 0) return fmt::format("-n {}: the number of samples must be >= 0", cl.samples);
-  if (cl.jobs < 1) return fmt::format("--jobs {}: must be >= 1", cl.jobs);
-  if (!(std::isfinite(cl.timeout_s) && cl.timeout_s > 0))
-    return fmt::format("--timeout {}: must be a positive number of seconds", cl.timeout_s);
+  if (cl.fuzz.samples < 0) return fmt::format("-n {}: the number of samples must be >= 0", cl.fuzz.samples);
+  if (cl.fuzz.jobs < 1) return fmt::format("--jobs {}: must be >= 1", cl.fuzz.jobs);
+  if (!(std::isfinite(cl.fuzz.timeout_s) && cl.fuzz.timeout_s > 0))
+    return fmt::format("--timeout {}: must be a positive number of seconds", cl.fuzz.timeout_s);
   if (cl.size != 0 && !(std::isfinite(cl.size) && cl.size > 0))
     return fmt::format("--size {}: must be a positive finite length", cl.size);
   return std::nullopt;
@@ -91,12 +91,12 @@ Json campaign_json(const CommandLine& cl, const std::vector<io::Override>& pins,
   return {{"vtmesh_fuzz", 1},
           {"status", status},
           {"model", cl.model},
-          {"seed", cl.seed},
-          {"n", cl.samples},
+          {"seed", cl.fuzz.seed},
+          {"n", cl.fuzz.samples},
           {"size", cl.size > 0 ? Json(cl.size) : Json(nullptr)},
           {"pins", pin_list},
-          {"jobs", cl.jobs},
-          {"timeout_s", cl.timeout_s}};
+          {"jobs", cl.fuzz.jobs},
+          {"timeout_s", cl.fuzz.timeout_s}};
 }
 
 void write_json(const fs::path& file, const Json& j) {
@@ -134,14 +134,14 @@ std::string summary_lines(const std::vector<SampleResult>& results) {
 void add_fuzz_command(CLI::App& app, CommandLine& cl) {
   auto* fuzz = app.add_subcommand("fuzz", "a perturbation campaign: mesh and check samples of the model's parameter ranges");
   fuzz->add_option("MODEL", cl.model, "an OpenSCAD model (.scad)")->required();
-  fuzz->add_option("-n", cl.samples, "number of samples (default 10)");
-  fuzz->add_option("--seed", cl.seed, "seed of the random samples (default 1)");
+  fuzz->add_option("-n", cl.fuzz.samples, "number of samples (default 10)");
+  fuzz->add_option("--seed", cl.fuzz.seed, "seed of the random samples (default 1)");
   fuzz->add_option("-D", cl.defines, "pin a parameter: -D NAME=VALUE")->type_name("NAME=VALUE")->allow_extra_args(false);
-  fuzz->add_option("--jobs", cl.jobs, "samples run at a time (default 1)");
+  fuzz->add_option("--jobs", cl.fuzz.jobs, "samples run at a time (default 1)");
   fuzz->add_option("--size", cl.size, "target element size passed to vtmesh mesh");
-  fuzz->add_option("--timeout", cl.timeout_s, "seconds after which a sample is killed (default 600)");
+  fuzz->add_option("--timeout", cl.fuzz.timeout_s, "seconds after which a sample is killed (default 600)");
   fuzz->add_option("-o", cl.run, "the campaign folder")->required();
-  fuzz->add_option("--check-command", cl.check_command, "program run instead of `vtmesh check` (tests)")->group("");
+  fuzz->add_option("--check-command", cl.fuzz.check_command, "program run instead of `vtmesh check` (tests)")->group("");
   fuzz->callback([&cl] { cl.command = "fuzz"; });
 }
 
@@ -152,21 +152,21 @@ int run_fuzz(const CommandLine& cl) {
   std::vector<io::Override> pins;
   for (const std::string& d : cl.defines) pins.push_back(io::parse_override(d));
   io::validate_pins(params, pins, cl.model);
-  const auto samples = io::draw_samples(params, pins, cl.seed, static_cast<std::size_t>(cl.samples));
+  const auto samples = io::draw_samples(params, pins, cl.fuzz.seed, static_cast<std::size_t>(cl.fuzz.samples));
   if (const auto bad = prepare_folder(cl.run)) return usage_error(*bad);
 
   FuzzConfig cfg;
   cfg.program = fs::read_symlink("/proc/self/exe").string();
-  cfg.check_program = cl.check_command.empty() ? std::vector<std::string>{cfg.program, "check"}
-                                               : std::vector<std::string>{cl.check_command};
+  cfg.check_program = cl.fuzz.check_command.empty() ? std::vector<std::string>{cfg.program, "check"}
+                                               : std::vector<std::string>{cl.fuzz.check_command};
   cfg.model = fs::absolute(cl.model).lexically_normal().string();  // commands that run from anywhere
   if (cl.size > 0) cfg.size = cl.size;
-  cfg.timeout_s = cl.timeout_s;
+  cfg.timeout_s = cl.fuzz.timeout_s;
   cfg.dir = fs::absolute(cl.run).lexically_normal();
-  cfg.jobs = cl.jobs;
+  cfg.jobs = cl.fuzz.jobs;
   write_json(cfg.dir / "fuzz.json", campaign_json(cl, pins, "running"));
 
-  Progress progress = Progress::on_terminal(cl.samples);
+  Progress progress = Progress::on_terminal(cl.fuzz.samples);
   std::map<std::string, int> tally;
   const auto results = run_campaign(cfg, samples, [&](const SampleResult& r, std::size_t) {
     ++tally[r.outcome];
@@ -196,8 +196,8 @@ int run_fuzz(const CommandLine& cl) {
   write_json(cfg.dir / "fuzz.json", j);
   if (!environment.empty()) throw IoError("vtmesh fuzz: campaign stopped: " + environment);
 
-  std::cout << fmt::format("{}: {} samples (seed {}), {} at a time, {:.1f} s; {}\n", cl.model, results.size(), cl.seed,
-                           cl.jobs, total, (cfg.dir / "fuzz.json").string())
+  std::cout << fmt::format("{}: {} samples (seed {}), {} at a time, {:.1f} s; {}\n", cl.model, results.size(), cl.fuzz.seed,
+                           cl.fuzz.jobs, total, (cfg.dir / "fuzz.json").string())
             << summary_lines(results);
   return summary["invalid"]["count"].get<int>() + summary["crashed"]["count"].get<int>() > 0 ? 1 : 0;
 }
