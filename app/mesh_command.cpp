@@ -148,11 +148,12 @@ int run_mesh(const CommandLine& cl) {
   const hexmesh::CellMeshes& cm = meshed.value();
   const double t_mesh = since(t_mesh0);
 
+  const auto t_write0 = std::chrono::steady_clock::now();
   run.start();
   write_run(run, cl, p, cm, attrs, progress);
   // timings.json: the one file of the run that differs between two runs of the same input.
   write_json(run.file("timings.json"), {{"total_s", since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"write_s", since(t_write0)}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
