@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kernel/error.h"
 
@@ -16,6 +17,10 @@ using Quad = std::array<std::uint32_t, 4>;
 constexpr double kSearchResolution = 1e-2;
 // A node that moves less than this (same unit) does not reactivate its neighbours.
 constexpr double kMoveResolution = 1e-3;
+
+struct StarQuality {
+  double jacobian, edge_ratio;
+};
 
 // std::hypot guards against overflow at several times the cost; mesh coordinates do not need it.
 double length(double x, double y) { return std::sqrt(x * x + y * y); }
@@ -50,7 +55,7 @@ class Smoother {
         if (!active[v] || neighbours_[v].empty()) continue;
         const Point2 old = p_[v];
         laplacian(v);
-        if (dirty[v] && local_min(v) < options_.quality_floor) {
+        if (dirty[v] && score(local(v)) < options_.quality_floor) {
           optimise(v);
           dirty[v] = 0;
         }
@@ -73,13 +78,34 @@ class Smoother {
   }
 
  private:
-  double local_min(std::size_t v) const {
-    double q = 1;
+  /// The worst scaled Jacobian and the worst edge ratio of the node's quads.
+  StarQuality local(std::size_t v) const {
+    StarQuality m{1, 1};
     for (std::uint32_t f : star_[v]) {
       const Quad& c = quads_[f];
-      q = std::min(q, planar_quad_quality({p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]}));
+      const std::array<Point2, 4> q{p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]};
+      m.jacobian = std::min(m.jacobian, planar_quad_quality(q));
+      m.edge_ratio = std::min(m.edge_ratio, planar_quad_edge_ratio(q));
     }
-    return q;
+    return m;
+  }
+
+  /// A move from `before` to `after` is kept if it untangles (the worst Jacobian rises where it
+  /// was <= 0), or else keeps the worst Jacobian > 0 and >= min(before, quality_floor); in both
+  /// cases the worst edge ratio must stay >= min(before, edge_ratio_floor).
+  bool acceptable(StarQuality before, StarQuality after) const {
+    if (after.edge_ratio < std::min(before.edge_ratio, options_.edge_ratio_floor)) return false;
+    if (before.jacobian <= 0) return after.jacobian > before.jacobian;
+    return after.jacobian > 0 && after.jacobian >= std::min(before.jacobian, options_.quality_floor);
+  }
+
+  /// The compass search's objective: the worst Jacobian, or the worst edge ratio scaled so
+  /// that edge_ratio_floor counts as quality_floor, whichever is lower (the Jacobian alone
+  /// while tangled). The scaled Jacobian alone would let a quad collapse an edge: a thin
+  /// rectangle has right angles.
+  double score(StarQuality m) const {
+    if (m.jacobian <= 0) return m.jacobian;
+    return std::min(m.jacobian, m.edge_ratio * options_.quality_floor / options_.edge_ratio_floor);
   }
 
   double edge_length(std::size_t v) const {
@@ -93,28 +119,28 @@ class Smoother {
     for (std::uint32_t w : neighbours_[v]) target = {target[0] + p_[w][0], target[1] + p_[w][1]};
     const auto k = static_cast<double>(neighbours_[v].size());
     const Point2 old = p_[v];
-    const double before = local_min(v);
+    const StarQuality before = local(v);
     p_[v] = {target[0] / k, target[1] / k};
-    const double after = local_min(v);
-    const bool keep = before <= 0 ? after > before : after > 0 && after >= std::min(before, options_.quality_floor);
-    if (!keep) p_[v] = old;
+    if (!acceptable(before, local(v))) p_[v] = old;
   }
 
-  /// Compass search on the node's worst quality.
+  /// Compass search on score(), every step acceptable() from the start.
   void optimise(std::size_t v) {
     constexpr double kDirs[8][2] = {{1, 0}, {0.7071067811865476, 0.7071067811865476}, {0, 1},
                                     {-0.7071067811865476, 0.7071067811865476}, {-1, 0},
                                     {-0.7071067811865476, -0.7071067811865476}, {0, -1},
                                     {0.7071067811865476, -0.7071067811865476}};
     const double h = edge_length(v);
-    double step = 0.25 * h, best = local_min(v);
+    const StarQuality start = local(v);
+    double step = 0.25 * h, best = score(start);
     for (int round = 0; round < 40 && step > kSearchResolution * h; ++round) {
       const Point2 centre = p_[v];
       Point2 best_point = centre;
       for (const auto& d : kDirs) {
         p_[v] = {centre[0] + step * d[0], centre[1] + step * d[1]};
-        const double q = local_min(v);
-        if (q > best) {
+        const StarQuality m = local(v);
+        const double q = score(m);
+        if (q > best && acceptable(start, m)) {
           best = q;
           best_point = p_[v];
         }
@@ -144,9 +170,20 @@ double planar_quad_quality(const std::array<Point2, 4>& q) {
   return m;
 }
 
+double planar_quad_edge_ratio(const std::array<Point2, 4>& q) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double dx = q[(i + 1) % 4][0] - q[i][0], dy = q[(i + 1) % 4][1] - q[i][1], l = dx * dx + dy * dy;
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  return hi > 0 ? std::sqrt(lo / hi) : 0.0;
+}
+
 std::vector<Point2> smooth_planar_quads(std::vector<Point2> points, const std::vector<Quad>& quads, std::size_t n_fixed,
                                         const QuadSmoothingOptions& options) {
   VTM_REQUIRE(n_fixed <= points.size(), "smooth_planar_quads: n_fixed exceeds the point count");
+  VTM_REQUIRE(options.edge_ratio_floor > 0, "smooth_planar_quads: edge_ratio_floor must be > 0");
   return Smoother(std::move(points), quads, n_fixed, options).run();
 }
 

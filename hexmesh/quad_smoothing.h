@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 /// Smoothing and untangling of a planar quad mesh with fixed boundary nodes, in the plane's 2D
-/// coordinates (used by unstructured_quad; quality is the signed quad scaled Jacobian).
+/// coordinates (used by unstructured_quad). Quality is the signed quad scaled Jacobian q and the
+/// edge ratio r (shortest / longest edge of a quad). The scaled Jacobian alone does not see a
+/// collapsing edge (a thin rectangle has four right angles), and maximising it alone drives
+/// nodes onto each other, hence r.
 ///
 /// Each pass visits free nodes in index order (Gauss-Seidel) and
 ///   1. tries the Laplacian position (mean of the edge neighbours); the move is kept if the
-///      worst scaled Jacobian q of the node's quads rises where it was <= 0 (untangling), or
-///      else stays > 0 and does not fall below min(q_before, quality_floor) ("smart" Laplacian);
-///   2. for a node whose worst q is still below quality_floor, maximises that worst q by a
-///      compass (pattern) search: 8 directions, the step halves when none improves.
+///      worst r of the node's quads does not fall below min(r_before, edge_ratio_floor) and the
+///      worst q rises where it was <= 0 (untangling), or else stays > 0 and does not fall below
+///      min(q_before, quality_floor) ("smart" Laplacian);
+///   2. for a node whose score min(q, r * quality_floor / edge_ratio_floor) (q alone while
+///      <= 0) is still below quality_floor, maximises that score by a compass (pattern)
+///      search over moves kept by the rule of 1: 8 directions, the step halves when none
+///      improves.
 /// A pass visits only nodes next to a node that moved by more than 1e-3 of its mean edge length
 /// in the previous pass (all nodes in the first); a node is searched again only after its star
 /// moved by more than the search resolution (1e-2). Passes stop after `iterations`, or when no
@@ -31,11 +37,13 @@ namespace vtm::hexmesh {
 struct QuadSmoothingOptions {
   int iterations = 30;
   double quality_floor = 0.6;
+  double edge_ratio_floor = 0.1;  // > 0
 };
 
-/// Pre: every quad index < points.size(); n_fixed <= points.size().
+/// Pre: every quad index < points.size(); n_fixed <= points.size(); edge_ratio_floor > 0.
 /// Post: points[0, n_fixed) unchanged; the mesh's worst scaled Jacobian ends >= min(its start
-///       value, quality_floor) (every accepted move keeps that bound on the node's quads);
+///       value, quality_floor) and its worst edge ratio >= min(its start value,
+///       edge_ratio_floor) (every accepted move keeps these bounds on the node's quads);
 ///       deterministic. Complexity: O(iterations * quads).
 std::vector<kernel::Point2> smooth_planar_quads(std::vector<kernel::Point2> points,
                                                 const std::vector<std::array<std::uint32_t, 4>>& quads,
@@ -44,5 +52,8 @@ std::vector<kernel::Point2> smooth_planar_quads(std::vector<kernel::Point2> poin
 /// Signed scaled Jacobian of a planar quad (counter-clockwise positive): quality.h's value with
 /// the normal +z.
 double planar_quad_quality(const std::array<kernel::Point2, 4>& q);
+
+/// Shortest over longest edge of a quad, in [0, 1]; 0 if all four nodes coincide.
+double planar_quad_edge_ratio(const std::array<kernel::Point2, 4>& q);
 
 }  // namespace vtm::hexmesh

@@ -20,6 +20,12 @@ using kernel::Loop2;
 using kernel::Vec3;
 using Quad = std::array<std::uint32_t, 4>;
 
+// A quad whose shortest edge is below this fraction of its longest is refused ("collapsed_edge"):
+// its scaled Jacobian may look fine, but the edge is a near-coincident node pair in the mesh.
+// The smoother keeps the worst ratio >= min(start, edge_ratio_floor), so this fires only when
+// the split itself leaves such a sliver.
+constexpr double kMinEdgeRatio = 0.05;
+
 /// Orthonormal frame of the plane with u x v = normal.
 struct Frame {
   Vec3 origin, u, v, n;
@@ -199,9 +205,15 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
                                                      tri.error().message + ")");
   PlanarQuads m = TriangleSplitter(tri.value(), fine, parity).run();
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
-  for (std::size_t f = 0; f < m.quads.size(); ++f)
-    if (!(quad_quality(m, m.quads[f]) > 0))
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    const Quad& q = m.quads[f];
+    if (!(quad_quality(m, q) > 0))
       return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
+    const double ratio = planar_quad_edge_ratio({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]});
+    if (!(ratio >= kMinEdgeRatio))
+      return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
+                                              " times its longest after smoothing");
+  }
   return m;
 }
 

@@ -18,8 +18,8 @@
 ///          a--m_ab---b
 ///   3. interior nodes are untangled and smoothed (hexmesh/quad_smoothing.h: smart Laplacian,
 ///      then a max-min compass search where quads stay below the quality floor).
-///   If a parity choice yields an invalid coarse boundary or a non-positive quad, the opposite
-///   parity is tried once.
+///   If a parity choice yields an invalid coarse boundary, a non-positive quad or a collapsed
+///   edge, the opposite parity is tried once.
 ///
 /// Output numbering: points[0, n_boundary) are the input nodes, loop by loop in input order,
 /// bit for bit; then coarse interior nodes, edge midpoints, centroids. Quads are counter-
@@ -51,11 +51,14 @@ struct UnstructuredQuadOptions {
 /// Pre: target_size > 0; plane.normal != 0.
 /// Post: an all-quad conforming mesh of the region (loops[0] outer, the others holes, any
 ///       orientation) whose boundary nodes are the input nodes; every quad has a positive
-///       scaled Jacobian with respect to plane.normal; deterministic.
+///       scaled Jacobian with respect to plane.normal and, unless it is the single quad of a
+///       four-node loop, a shortest edge >= 1/20 of its longest; deterministic.
 /// Errors (Diagnostic codes): "bad_loop" (no loops, or a loop with < 4 nodes, or a hole with
 ///       4 nodes), "odd_loop", "not_planar", the kernel::triangulate_region codes for an
 ///       invalid region ("self_intersection", "bad_nesting", "duplicate_point"),
-///       "coarse_boundary", "inverted".
+///       "coarse_boundary", "inverted", "collapsed_edge" (a quad's shortest edge below 1/20 of
+///       its longest: a scaled Jacobian cannot see it, but the edge is two nearly coincident
+///       nodes).
 /// Complexity: O(n log n) for the triangulation plus O(iterations * n) smoothing.
 /// Source: the split of triangles into three quads is the classic all-quad conversion
 ///         (e.g. Owen 1998, "A survey of unstructured mesh generation technology");

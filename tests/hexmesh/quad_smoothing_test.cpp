@@ -66,6 +66,12 @@ double worst(const std::vector<Point2>& p, const std::vector<Quad>& quads) {
   return q;
 }
 
+double worst_ratio(const std::vector<Point2>& p, const std::vector<Quad>& quads) {
+  double r = 1;
+  for (const Quad& c : quads) r = std::min(r, planar_quad_edge_ratio({p[c[0]], p[c[1]], p[c[2]], p[c[3]]}));
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("hexmesh/quad_smoothing: quad quality", "[hexmesh][unit]") {
@@ -73,6 +79,11 @@ TEST_CASE("hexmesh/quad_smoothing: quad quality", "[hexmesh][unit]") {
   CHECK(planar_quad_quality({Point2{0, 0}, {0, 1}, {2, 1}, {2, 0}}) == -1);
   CHECK(planar_quad_quality({Point2{0, 0}, {2, 0}, {0.5, 0.5}, {0, 2}}) < 0);  // a dart
   CHECK(planar_quad_quality({Point2{0, 0}, {1, 0}, {1, 0}, {0, 1}}) == 0);    // a repeated node
+  // A thin rectangle has right angles (scaled Jacobian 1) but a collapsing edge ratio.
+  CHECK(planar_quad_quality({Point2{0, 0}, {1e-4, 0}, {1e-4, 1}, {0, 1}}) == Approx(1));
+  CHECK(planar_quad_edge_ratio({Point2{0, 0}, {1e-4, 0}, {1e-4, 1}, {0, 1}}) == Approx(1e-4));
+  CHECK(planar_quad_edge_ratio({Point2{0, 0}, {2, 0}, {2, 1}, {0, 1}}) == Approx(0.5));
+  CHECK(planar_quad_edge_ratio({Point2{1, 1}, {1, 1}, {1, 1}, {1, 1}}) == 0);
 }
 
 TEST_CASE("hexmesh/quad_smoothing: untangles a folded grid", "[hexmesh][unit]") {
@@ -105,6 +116,7 @@ TEST_CASE("hexmesh/quad_smoothing: never below min(start, floor)", "[hexmesh][pr
       const auto s = smooth_planar_quads(p, g.quads, n_fixed, {.iterations = 30, .quality_floor = floor});
       CHECK(worst(s, g.quads) >= std::min(before, floor) - 1e-12);
       CHECK(worst(s, g.quads) > before);
+      CHECK(worst_ratio(s, g.quads) >= std::min(worst_ratio(p, g.quads), 0.1) - 1e-12);
     }
     // No passes: nothing moves.
     CHECK(smooth_planar_quads(p, g.quads, n_fixed, {.iterations = 0}) == p);

@@ -55,6 +55,22 @@ Loop polyline_loop(const std::vector<Vec3>& corners, const std::vector<int>& per
   return loop;
 }
 
+/// Shortest over longest edge, the worst over the quads: a scaled Jacobian does not see an edge
+/// collapsing (a thin rectangle has right angles), this does.
+double worst_edge_ratio(const QuadMesh& m) {
+  double worst = 1;
+  for (const auto& q : m.quads) {
+    double lo = 1e300, hi = 0;
+    for (int i = 0; i < 4; ++i) {
+      const double l = distance(m.points[q[i]], m.points[q[(i + 1) % 4]]);
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    worst = std::min(worst, lo / hi);
+  }
+  return worst;
+}
+
 double region_area(const std::vector<Loop>& loops, Vec3 normal) {
   double a = std::abs(vtm::test::loop_area(loops[0], normal));
   for (std::size_t l = 1; l < loops.size(); ++l) a -= std::abs(vtm::test::loop_area(loops[l], normal));
@@ -78,8 +94,11 @@ void check_mesh(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal, 
   for (std::size_t v = m.n_boundary; v < m.points.size(); ++v)
     CHECK(std::abs(dot(m.points[v] - m.points[0], normalized(normal))) < 1e-9);
   const QualitySummary s = summarize(vtm::test::quad_jacobians(m, normal));
-  std::cout << "  quads " << m.quads.size() << ", points " << m.points.size() << ": " << describe(s) << "\n";
+  const double ratio = worst_edge_ratio(m);
+  std::cout << "  quads " << m.quads.size() << ", points " << m.points.size() << ": " << describe(s)
+            << ", worst edge ratio " << ratio << "\n";
   CHECK(s.min >= min_quality);
+  CHECK(ratio >= 0.05);
 }
 
 }  // namespace
@@ -96,6 +115,21 @@ TEST_CASE("hexmesh/unstructured_quad: plates with circular holes", "[hexmesh][un
     check_mesh(m.value(), plate.loops, {0, 0, 1}, 0.3);
     CHECK(unstructured_quad(plate.loops, Plane{{0, 0, 0}, {0, 0, 1}}, plate.target_size).value() == m.value());
   }
+}
+
+TEST_CASE("hexmesh/unstructured_quad: small bolt holes in a coarse plate, no collapsed edge", "[hexmesh][unit]") {
+  // A flange-like plate: outer spacing ~ the target size, holes of radius 1.5 with 32 nodes
+  // (spacing 0.3, 1/20 of the target). Maximising the scaled Jacobian alone drove interior
+  // nodes onto each other here (shortest/longest edge of a quad ~0.003, nodes 1e-4 apart in
+  // a flange of the t_section model), which the scaled Jacobian does not see.
+  using vtm::test::circle_loop;
+  const std::vector<Loop> loops{vtm::test::rectangle_loop(0, 0, 60, 25, 10, 4), circle_loop(15, 15, 1.5, 32),
+                                circle_loop(45, 15, 1.5, 32)};
+  const auto m = unstructured_quad(loops, Plane{{0, 0, 0}, {0, 0, 1}}, 5.75);
+  INFO(m.error().message);
+  REQUIRE(m.has_value());
+  std::cout << "unstructured_quad bolt holes\n";
+  check_mesh(m.value(), loops, {0, 0, 1}, 0.3);
 }
 
 TEST_CASE("hexmesh/unstructured_quad: L- and T-shapes, corners on either parity", "[hexmesh][unit]") {
@@ -169,6 +203,7 @@ TEST_CASE("hexmesh/unstructured_quad: random plates with holes", "[hexmesh][prop
     CHECK(area == Approx(region_area(loops, {0, 0, 1})).epsilon(1e-9));
     const double q = summarize(vtm::test::quad_jacobians(m.value(), {0, 0, 1})).min;
     CHECK(q >= 0.3);
+    CHECK(worst_edge_ratio(m.value()) >= 0.05);
     worst = std::min(worst, q);
   }
   std::cout << "unstructured_quad random plates: worst min scaled Jacobian " << worst << "\n";
