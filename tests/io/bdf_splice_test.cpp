@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/bdf.h"
+#include "io/bdf_diff.h"
 #include "io/stl.h"
 #include "kernel/error.h"
 #include "tests/support/external_tools.h"
@@ -88,52 +89,12 @@ std::size_t count_of(const std::string& text, const std::string& needle) {
   return n;
 }
 
-// The two decks compared by id, as read_bdf reads them (what `vtmesh diff` will report):
-// nodes kept (same coordinates), moved, removed, added; elements kept (same type, PID,
-// nodes, and every node kept), removed (or changed), added (or changed). A PID is untouched
-// when every old element of it is kept and no new element joined it.
-struct DeckDiff {
-  struct Counts {
-    int kept = 0, moved = 0, removed = 0, added = 0;
-  } nodes, elements;
-  std::set<std::uint32_t> touched_pids;
-};
-
-DeckDiff diff_decks(const fs::path& a, const fs::path& b) {
-  const hexmesh::Mesh old_mesh = read_bdf(a).mesh, new_mesh = read_bdf(b).mesh;
-  DeckDiff d;
-  std::map<std::uint32_t, kernel::Vec3> old_nodes, new_nodes;
-  for (const auto& n : old_mesh.nodes) old_nodes[n.id] = n.point;
-  for (const auto& n : new_mesh.nodes) new_nodes[n.id] = n.point;
-  std::set<std::uint32_t> kept_nodes;
-  for (const auto& [id, p] : old_nodes) {
-    const auto it = new_nodes.find(id);
-    if (it == new_nodes.end()) ++d.nodes.removed;
-    else if (it->second == p) ++d.nodes.kept, kept_nodes.insert(id);
-    else ++d.nodes.moved;
-  }
-  for (const auto& [id, p] : new_nodes) d.nodes.added += old_nodes.count(id) == 0;
-  std::map<std::uint32_t, hexmesh::Element> new_elements;
-  for (const auto& e : new_mesh.elements) new_elements[e.id] = e;
-  std::set<std::uint32_t> kept_elements;
-  for (const auto& e : old_mesh.elements) {
-    const auto it = new_elements.find(e.id);
-    bool kept = it != new_elements.end() && it->second == e;
-    for (int k = 0; kept && k < hexmesh::node_count(e.type); ++k) kept = kept_nodes.count(e.nodes[k]) > 0;
-    if (kept) {
-      ++d.elements.kept;
-      kept_elements.insert(e.id);
-    } else {
-      ++d.elements.removed;
-      d.touched_pids.insert(e.property);
-    }
-  }
-  for (const auto& e : new_mesh.elements)
-    if (!kept_elements.count(e.id)) {
-      ++d.elements.added;
-      d.touched_pids.insert(e.property);
-    }
-  return d;
+/// The PIDs that `vtmesh diff` (io/bdf_diff.h) does not find untouched.
+std::set<std::uint32_t> touched_pids(const BdfDiff& d) {
+  std::set<std::uint32_t> out;
+  for (const auto& [pid, p] : d.pids)
+    if (!p.untouched()) out.insert(pid);
+  return out;
 }
 
 struct Decks {
@@ -180,14 +141,15 @@ TEST_CASE("io/bdf_splice: a re-meshed collector replaces the old one in place", 
                                                      shell_quoted(d.dir.path() / "block.stl"));
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  const DeckDiff j = diff_decks(d.old_deck, d.new_deck);
+  const BdfDiff j = diff_bdf(d.old_deck, d.new_deck);
   CHECK(j.nodes.removed == 9);
   CHECK(j.nodes.added == 18);
   CHECK(j.nodes.moved == 0);
   CHECK(j.elements.kept == 8);
   CHECK(j.elements.removed == 8);
   CHECK(j.elements.added == 12);
-  CHECK(j.touched_pids == std::set<std::uint32_t>{2});  // PIDs 1 and 3 untouched; the control: 2 changed
+  CHECK(j.elements.changed() == 0);
+  CHECK(touched_pids(j) == std::set<std::uint32_t>{2});  // PIDs 1 and 3 untouched; the control: 2 changed
 }
 
 TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card", "[io][slow]") {
@@ -223,11 +185,10 @@ TEST_CASE("io/bdf_splice: moved GRIDs, a new collector and a new property card",
   const auto r = test::vtmesh_check(d.dir.path(), shell_quoted(d.new_deck));
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  const DeckDiff j = diff_decks(d.old_deck, d.new_deck);
+  const BdfDiff j = diff_bdf(d.old_deck, d.new_deck);
   CHECK(j.nodes.moved == 1);
   CHECK(j.elements.added == 8);
-  CHECK(j.touched_pids.count(1) == 0);
-  CHECK(j.touched_pids.count(2) == 0);
+  CHECK(touched_pids(j) == std::set<std::uint32_t>{3, 7});
 }
 
 TEST_CASE("io/bdf_splice: other lines survive byte for byte, splicing in place works",
