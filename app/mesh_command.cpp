@@ -68,7 +68,8 @@ hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfP
   return faces;
 }
 
-nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMeshes& cm, const vt::MeshAttributes& attrs) {
+nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMeshes& cm, const vt::MeshAttributes& attrs,
+                                   const hexmesh::QualitySummary& q) {
   nlohmann::ordered_json report;
   report["model"] = cl.model;
   report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
@@ -80,7 +81,6 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMes
     report["cells"].push_back({{"id", cm.cells[i].value()}, {"name", fmt::format("cell {}", cm.cells[i].value())},
                                {"strategy", "sweep"}, {"reasoner", attrs.sweeps[i].reasoner},
                                {"property_id", i + 1}, {"elements", per[i]}});
-  const auto q = hexmesh::summarize(cm.scaled_jacobian);
   // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
   report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05},
                        {"scaled_jacobian_histogram", {{"from", -1}, {"to", 1}, {"counts", q.histogram}}}};
@@ -89,7 +89,7 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMes
 
 /// Every file of the run but timings.json, into the open run folder.
 void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
-               const vt::MeshAttributes& attrs, Progress& progress) {
+               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress& progress) {
   progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
@@ -114,7 +114,7 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
   io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
-  write_json(run.file("report.json"), mesh_report(cl, cm, attrs));
+  write_json(run.file("report.json"), mesh_report(cl, cm, attrs, q));
 }
 
 }  // namespace
@@ -149,15 +149,15 @@ int run_mesh(const CommandLine& cl) {
   const double t_mesh = since(t_mesh0);
 
   const auto t_write0 = std::chrono::steady_clock::now();
+  const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
   run.start();
-  write_run(run, cl, p, cm, attrs, progress);
+  write_run(run, cl, p, cm, attrs, q, progress);
   // timings.json: the one file of the run that differs between two runs of the same input.
   write_json(run.file("timings.json"), {{"total_s", since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
                                         {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"write_s", since(t_write0)}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
-  const auto q = hexmesh::summarize(cm.scaled_jacobian);
   std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
                            cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
                            cl.run);
