@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +12,7 @@
 #include <algorithm>
 #include <array>
 
+#include "app/progress.h"
 #include "hexmesh/mesh_check.h"
 #include "hexmesh/quality.h"
 #include "io/atomic_write.h"
@@ -42,9 +42,6 @@ struct Input {
   std::optional<io::StlSurface> reference;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string issue_text(const io::BdfIssue& i) {
   return fmt::format("line {}: {}", i.line, i.cause);
@@ -230,11 +227,7 @@ int run_check(const CheckArgs& args) {
   print_text(args, in.deck, mc, dists);
   if (!args.json.empty()) {
     const std::string text = report_json(args, in.deck, mc, dists, quality_s, read_s).dump(2) + "\n";
-    io::write_atomically(args.json, "vtmesh check --json", [&](const std::filesystem::path& tmp) {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      if (!out.flush()) throw IoError("vtmesh check: cannot write '" + tmp.string() + "'");
-    });
+    io::write_text_atomically(args.json, text, "vtmesh check --json");
   }
   return mc.valid() ? 0 : 1;
 }

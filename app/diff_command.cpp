@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_write.h"
 #include "kernel/error.h"
 
 namespace vtm::app {
@@ -111,9 +111,7 @@ int run_diff(const CommandLine& cl) {
     return 2;
   }
   if (!cl.diff.json_file.empty()) {
-    std::ofstream out(cl.diff.json_file);
-    out << diff_json(d, cl.diff.old_deck, cl.diff.new_deck);
-    if (!out.flush()) throw IoError("vtmesh diff: cannot write '" + cl.diff.json_file + "'");
+    io::write_text_atomically(cl.diff.json_file, diff_json(d, cl.diff.old_deck, cl.diff.new_deck), "vtmesh diff --json");
   }
   std::cout << diff_text(d, cl.diff.old_deck, cl.diff.new_deck);
   return 0;

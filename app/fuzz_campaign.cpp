@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/fuzz_campaign.h"
+#include "app/progress.h"
 
 #include <fmt/format.h>
 
@@ -11,6 +12,7 @@
 #include <string.h>
 #include <thread>
 
+#include "io/atomic_write.h"
 #include "io/run_program.h"
 #include "kernel/error.h"
 
@@ -20,9 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string signal_name(int sig) {
   const char* abbrev = ::sigabbrev_np(sig);
@@ -44,7 +43,7 @@ std::string error_message(const std::string& output) {
   return s.substr(s.rfind('\n') == std::string::npos ? 0 : s.rfind('\n') + 1);
 }
 
-void write_text(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+void write_text(const fs::path& file, const std::string& text) { io::write_text_atomically(file, text, "vtmesh fuzz"); }
 
 Json read_json(const fs::path& file) {
   std::ifstream in(file);
@@ -60,7 +59,7 @@ Json read_json(const fs::path& file) {
 io::ProgramResult run_step(const std::vector<std::string>& argv, double timeout_s, double& seconds) {
   const auto t0 = std::chrono::steady_clock::now();
   io::ProgramResult p = io::run_program(argv, {.unset_env = {}, .timeout_s = std::max(timeout_s, 1e-3)});
-  seconds = since(t0);
+  seconds = seconds_since(t0);
   return p;
 }
 

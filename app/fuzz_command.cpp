@@ -11,6 +11,7 @@
 
 #include "app/fuzz_campaign.h"
 #include "app/progress.h"
+#include "io/atomic_write.h"
 #include "io/fuzz_sampler.h"
 #include "io/openscad.h"
 #include "io/scad_params.h"
@@ -99,15 +100,7 @@ Json campaign_json(const CommandLine& cl, const std::vector<io::Override>& pins,
           {"timeout_s", cl.fuzz.timeout_s}};
 }
 
-void write_json(const fs::path& file, const Json& j) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << j.dump(1) << "\n";
-    if (!out.flush()) throw IoError("vtmesh fuzz: cannot write '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, file);
-}
+void write_json(const fs::path& file, const Json& j) { io::write_text_atomically(file, j.dump(1) + "\n", "vtmesh fuzz"); }
 
 std::string summary_lines(const std::vector<SampleResult>& results) {
   std::string out;
@@ -191,7 +184,7 @@ int run_fuzz(const CommandLine& cl) {
     }
   }
   j["summary"] = summary;
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = seconds_since(t0);
   j["time_s"] = total;
   write_json(cfg.dir / "fuzz.json", j);
   if (!environment.empty()) throw IoError("vtmesh fuzz: campaign stopped: " + environment);

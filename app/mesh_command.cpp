@@ -7,13 +7,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <future>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "hexmesh/cell_mesher.h"
 #include "hexmesh/quality.h"
+#include "io/atomic_write.h"
 #include "io/bdf.h"
 #include "io/cds_store.h"
 #include "io/openscad.h"
@@ -30,19 +30,13 @@
 namespace vtm::app {
 namespace {
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 /// The files of a mesh run (io/run_folder.h: nothing else may be in a run folder), and
 /// mesh.png, the picture `vtmesh render RUN` writes into it by default.
 const std::set<std::string> kRunFiles = {"mesh.bdf",    "interfaces.bdf", "mesh.vtu",     "model.stl",
                                          "cds.sqlite",  "report.json",    "timings.json", "mesh.png"};
 
 void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
-  std::ofstream out(file, std::ios::binary);
-  out << j.dump(2) << "\n";
-  if (!out.flush()) throw IoError("cannot write " + file.string());
+  io::write_text_atomically(file, j.dump(2) + "\n", "vtmesh mesh");
 }
 
 /// interfaces.bdf: the face meshes, one PSHELL per face, with only the GRIDs their quads use
@@ -146,15 +140,15 @@ int run_mesh(const CommandLine& cl) {
     throw ContractError(cl.model + ": meshing: " + meshed.error().message + " (at every size tried)");
   }
   const hexmesh::CellMeshes& cm = meshed.value();
-  const double t_mesh = since(t_mesh0);
+  const double t_mesh = seconds_since(t_mesh0);
 
   const auto t_write0 = std::chrono::steady_clock::now();
   const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
   run.start();
   write_run(run, cl, p, cm, attrs, q, progress);
   // timings.json: the one file of the run that differs between two runs of the same input.
-  write_json(run.file("timings.json"), {{"total_s", since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"write_s", since(t_write0)}});
+  write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"write_s", seconds_since(t_write0)}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";

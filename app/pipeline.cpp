@@ -12,9 +12,6 @@
 namespace vtm::app {
 namespace {
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -42,13 +39,13 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   for (const std::string& w : p.source.warnings) std::cerr << "vtmesh: " << cl.model << ": " << w << "\n";
   p.model = kernel::build_model(p.source.csg_text, cl.model).model;
   check_element_budget(p.model, cl.size, cl.model);  // before anything is sized by it
-  p.brep_s = since(t0);
+  p.brep_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   p.analysis = vt::AnalysisTopology::from_design(p.model);
   if (!cl.reasoners.empty()) p.options.sequence = split_list(cl.reasoners);
   stage("decomposing");
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);
-  p.decompose_s = since(t0);
+  p.decompose_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   stage("solving the meshing recipe (lp_solve)");
   reasoners::RecipeOptions ropt;
@@ -56,7 +53,7 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
   if (!recipe) throw InputError(cl.model + ": meshing recipe: " + recipe.error().message);
   p.recipe = std::move(recipe).value();
-  p.recipe_s = since(t0);
+  p.recipe_s = seconds_since(t0);
   return p;
 }
 

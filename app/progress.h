@@ -10,6 +10,11 @@
 
 namespace vtm::app {
 
+/// Seconds of wall time since `t0` (the stage times of timings.json and the JSON reports).
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class Progress {
  public:
   /// Writes to `out` when `enabled`; `stages` is the number of stage() calls to expect.

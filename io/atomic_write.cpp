@@ -2,6 +2,7 @@
 #include "io/atomic_write.h"
 
 #include <fcntl.h>
+#include <fstream>
 #include <unistd.h>
 
 #include "kernel/error.h"
@@ -65,6 +66,14 @@ void write_atomically(const fs::path& file, const std::string& operation,
     throw IoError(context + "cannot rename '" + tmp.string() + "' to it: " + ec.message());
   }
   sync_folder(folder);
+}
+
+void write_text_atomically(const fs::path& file, std::string_view text, const std::string& operation) {
+  write_atomically(file, operation, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!out.flush()) throw IoError(operation + ": cannot write '" + tmp.string() + "'");
+  });
 }
 
 }  // namespace vtm::io

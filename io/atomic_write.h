@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vtm::io {
@@ -22,5 +23,10 @@ namespace vtm::io {
 void write_atomically(const std::filesystem::path& file, const std::string& operation,
                       const std::function<void(const std::filesystem::path& tmp)>& write,
                       const std::vector<std::string>& companions = {});
+
+/// write_atomically of a text file holding exactly `text` (e.g. a JSON report).
+/// Throws IoError naming `operation` and `file` if it cannot be written; `file` is then
+/// untouched.
+void write_text_atomically(const std::filesystem::path& file, std::string_view text, const std::string& operation);
 
 }  // namespace vtm::io
