@@ -120,6 +120,7 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   add_model_options(decompose, cl, true);
   decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   add_size_option(decompose, cl);
+  decompose->add_flag("--faces", cl.faces, "list every face of every cell: its role, area, centroid and the cell across it");
   decompose->callback([&cl] { cl.command = "decompose"; });
   auto* mesh = app.add_subcommand("mesh", "decompose and mesh the model all-hex; write the run folder");
   add_model_options(mesh, cl, true);

@@ -27,6 +27,7 @@ struct CommandLine {
   std::vector<std::string> defines;  // -D NAME=VALUE, in the order given
   bool json = false;
   bool timings = false;             // stage times on stderr (for scripts/bench)
+  bool faces = false;               // decompose: every face of every cell (role, place, neighbour)
   std::string cds;                  // inspect/decompose --cds FILE: also write the CDS there
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)

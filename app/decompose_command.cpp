@@ -17,6 +17,7 @@
 #include "reasoners/recipe.h"
 #include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
+#include "vt/translator.h"
 
 namespace vtm::app {
 namespace {
@@ -41,6 +42,21 @@ CellExtent extent_of(const vt::AnalysisTopology& t, vt::ABodyId b) {
         points.insert(points.end(), t.edge(oe.edge).polyline.begin(), t.edge(oe.edge).polyline.end());
   const auto [lo, hi] = kernel::bounding_box(points);
   return {t.body(b).faces.size(), lo, hi};
+}
+
+/// The faces of a swept cell, one line each: role, label, area, centroid, the cell across.
+void print_faces(const kernel::Model& m, const vt::AnalysisTopology& t, const reasoners::SweepPlan& s) {
+  const vt::Translator tr(m, t);
+  for (const vt::AOrientedFace& of : t.body(s.cell).faces) {
+    const vt::AFaceId f = of.face;
+    const char* role = f == s.source ? "source" : f == s.target ? "target" : "wall";
+    const auto& c = t.face(f).cells;
+    const vt::ABodyId across = c[0] == s.cell ? c[1] : c[0];
+    const kernel::Vec3 g = tr.face_centroid(f);
+    std::cout << fmt::format("      {:<6} {:<28} area {:>9.4g}  centroid ({:.4g}, {:.4g}, {:.4g})  {}\n", role,
+                             face_label(m, t, f), tr.face_area(f), g.x + 0.0, g.y + 0.0, g.z + 0.0,
+                             across.valid() ? fmt::format("cell {}", across.value()) : std::string("boundary"));
+  }
 }
 
 }  // namespace
@@ -84,6 +100,11 @@ int run_decompose(const CommandLine& cl) {
     std::cout << fmt::format("  cell {:3}  sweep ({:<10})  {:>8.4g} along ({:+.3g}, {:+.3g}, {:+.3g})  from {}  to {}  {} walls\n",
                              s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,
                              s.direction.z + 0.0, face_label(m, t, s.source), face_label(m, t, s.target), s.walls.size());
+  if (cl.faces)
+    for (const auto& s : d.sweeps) {
+      std::cout << fmt::format("  cell {} faces:\n", s.cell.value());
+      print_faces(m, t, s);
+    }
   for (vt::ABodyId b : d.residual) {
     const CellExtent e = extent_of(t, b);
     std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hexmesh/mapped_quad.h"
+#include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
 #include "hexmesh/quality.h"
 #include "hexmesh/sweep.h"
@@ -89,11 +90,7 @@ class Mesher {
       for (const auto& s : a_.sweeps)
         for (vt::AFaceId w : s.walls)
           if (!faces_.count(w)) mesh_wall(s, w);
-      for (const auto& s : a_.sweeps) {
-        if (faces_.count(s.source)) continue;
-        if (faces_.count(s.target)) copy_target(s);  // the target is a mapped wall of a neighbour
-        else mesh_paved(s.source);
-      }
+      mesh_sources();
       CellMeshes out;
       std::size_t hexes = 0;
       for (const auto& s : a_.sweeps) hexes += faces_.at(s.source).quads.size() * (heights(s).size() - 1);
@@ -287,21 +284,87 @@ class Mesher {
     return mapped_quad(sides);
   }
 
-  /// The source meshed as the image of its (already meshed) target, moved back along the sweep.
-  void copy_target(const vt::SweepAttributes& s) {
-    const FaceMesh& tgt = faces_.at(s.target);
+  /// The sources (and the targets other sweeps start from): a face meshed already (a mapped
+  /// wall of a neighbour) is copied across its sweep onto the face at the other end when that
+  /// one has no mesh yet; when nothing is left to copy, the first unmeshed source is paved,
+  /// and its mesh is copied on in turn (a chain of sweeps: a strip swept onto a face that
+  /// another cell sweeps from gets that cell's mesh, not a second paving).
+  void mesh_sources() {
+    std::set<vt::AFaceId> ends;  // faces some sweep starts or ends on
+    for (const auto& s : a_.sweeps) ends.insert(s.source), ends.insert(s.target);
+    auto shared = [&](const vt::SweepAttributes& s, vt::AFaceId f) {
+      for (const auto& o : a_.sweeps)
+        if (o.cell != s.cell && (o.source == f || o.target == f)) return true;
+      return false;
+    };
+    for (;;) {
+      bool changed = false;
+      for (const auto& s : a_.sweeps) {
+        const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
+        if (!src && tgt) {
+          copy_across(s.target, s.source, -s.length * s.direction);
+          translated_.insert(s.cell), changed = true;
+        } else if (src && !tgt && shared(s, s.target)) {
+          copy_across(s.source, s.target, s.length * s.direction);
+          translated_.insert(s.cell), changed = true;
+        }
+      }
+      if (changed) continue;
+      const auto next = std::find_if(a_.sweeps.begin(), a_.sweeps.end(), [&](const auto& s) { return !faces_.count(s.source); });
+      if (next == a_.sweeps.end()) return;
+      mesh_paved(next->source);
+      // A source paved on its own sweeps by translation unless its target was meshed apart.
+      if (!faces_.count(next->target)) translated_.insert(next->cell);
+    }
+  }
+
+  /// Face `to` meshed as the image of face `from` (meshed already) moved by `shift`.
+  void copy_across(vt::AFaceId from, vt::AFaceId to, Vec3 shift) {
+    const FaceMesh& src = faces_.at(from);
     FaceMesh fm;
     std::map<std::uint32_t, std::uint32_t> image;
-    for (const auto& q : tgt.quads) {
+    for (const auto& q : src.quads) {
       std::array<std::uint32_t, 4> r{};
       for (int c = 0; c < 4; ++c) {
         auto [it, fresh] = image.try_emplace(q[c], 0);
-        if (fresh) it->second = nodes_.at(nodes_.points()[q[c] - 1] - s.length * s.direction);
+        if (fresh) it->second = nodes_.at(nodes_.points()[q[c] - 1] + shift);
         r[c] = it->second;
       }
       fm.quads.push_back(r);
     }
-    faces_[s.source] = fm;
+    faces_[to] = fm;
+  }
+
+  /// Where the sweep of s takes each source point: nullopt when its target is the source
+  /// moved along the sweep (a copy, or nothing meshed there yet), else the target mesh's node
+  /// for each point, found through the edge twins of the sweep and the quad structure
+  /// (hexmesh/mesh_correspondence.h). The two end meshes were made for different cells (the
+  /// mapped walls of two neighbours whose layers differ): the sweep blends between them.
+  std::optional<std::vector<Vec3>> target_points(const vt::SweepAttributes& s, const FaceMesh& src,
+                                                 const std::vector<std::uint32_t>& ids) {
+    const auto it = faces_.find(s.target);
+    if (translated_.count(s.cell) || it == faces_.end()) return std::nullopt;
+    std::map<std::uint32_t, std::uint32_t> seeds;
+    for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) {
+      const auto from = edge_points(tw.edge), to = edge_points(tw.image);
+      VTM_REQUIRE(from.size() == to.size(), "mesh_cells: cell " + std::to_string(s.cell.value()) + ": edge " +
+                                                std::to_string(tw.edge.value()) + " and its twin have other divisions");
+      for (std::size_t k = 0; k < from.size(); ++k)
+        seeds[nodes_.at(from[k])] = nodes_.at(to[tw.same_sense ? k : to.size() - 1 - k]);
+    }
+    const auto map = quad_correspondence(src.quads, it->second.quads, seeds);
+    if (!map)
+      throw ContractError("mesh_cells: cell " + std::to_string(s.cell.value()) + ": its source and target meshes differ: " +
+                          map.error().message);
+    std::vector<Vec3> out;
+    bool moved = true;
+    for (std::uint32_t id : ids) {
+      const Vec3 p = nodes_.points()[id - 1], q = nodes_.points()[map.value().at(id) - 1];
+      out.push_back(q);
+      moved = moved && kernel::distance(p + s.length * s.direction, q) <= tol_;
+    }
+    if (moved) return std::nullopt;  // a translation after all: the exact translation sweep
+    return out;
   }
 
   /// Hexes: the cell's source mesh swept through its layers by hexmesh::sweep; every layer
@@ -318,12 +381,14 @@ class Mesher {
         if (local[quad[c]] == kNone) {
           local[quad[c]] = static_cast<std::uint32_t>(q.points.size());
           q.points.push_back(nodes_.points()[quad[c] - 1]);
+          ids.push_back(quad[c]);
         }
         lq[c] = local[quad[c]];
       }
       q.quads.push_back(lq);
     }
-    auto swept = hexmesh::sweep(q, s.direction, heights(s));
+    const auto onto = target_points(s, src, ids);
+    auto swept = onto ? hexmesh::sweep(q, *onto, heights(s)) : hexmesh::sweep(q, s.direction, heights(s));
     if (!swept) throw ContractError("mesh_cells: cell " + std::to_string(s.cell.value()) + ": " + swept.error().message);
     const SweptMesh& m = swept.value();
     // Node ids column by column (a source node, then the layers above it). A layer point the
@@ -366,6 +431,7 @@ class Mesher {
   double tol_;
   std::map<vt::AFaceId, FaceMesh> faces_;
   std::map<vt::AEdgeId, std::vector<double>> climbing_;
+  std::set<vt::ABodyId> translated_;  // cells whose target is their source moved (a copy)
 };
 
 }  // namespace

@@ -51,6 +51,10 @@ std::pair<std::size_t, std::size_t> build_hexes(SweptMesh& m, const QuadMesh& so
   return bad;
 }
 
+/// The hexes between the layers in m.points (filled by the caller), in the node order that
+/// makes every hex positive.
+Expected<SweptMesh> connect_layers(SweptMesh m, const QuadMesh& source);
+
 }  // namespace
 
 Expected<SweptMesh> sweep(const QuadMesh& source, Vec3 direction, const std::vector<double>& heights) {
@@ -61,6 +65,28 @@ Expected<SweptMesh> sweep(const QuadMesh& source, Vec3 direction, const std::vec
   m.points.reserve(m.n_layer * heights.size());
   for (double h : heights)
     for (const Vec3& p : source.points) m.points.push_back(p + h * direction);
+  return connect_layers(std::move(m), source);
+}
+
+Expected<SweptMesh> sweep(const QuadMesh& source, const std::vector<Vec3>& target, const std::vector<double>& heights) {
+  VTM_REQUIRE(target.size() == source.points.size(), "sweep: the target has another number of points than the source");
+  check_input(source, Vec3{0, 0, 1}, heights);
+  SweptMesh m;
+  m.n_layer = source.points.size();
+  m.layers = heights.size() - 1;
+  m.points.reserve(m.n_layer * heights.size());
+  const double top = heights.back();
+  for (std::size_t k = 0; k < heights.size(); ++k)
+    for (std::size_t i = 0; i < m.n_layer; ++i) {
+      const Vec3& p = source.points[i];
+      m.points.push_back(k == 0 ? p : k == m.layers ? target[i] : p + (heights[k] / top) * (target[i] - p));
+    }
+  return connect_layers(std::move(m), source);
+}
+
+namespace {
+
+Expected<SweptMesh> connect_layers(SweptMesh m, const QuadMesh& source) {
   // Orientation: one node order for the whole sweep, the one that makes every hex positive;
   // the first quad's hex tells which to try first (the other is built only if that fails).
   bool flip = false;
@@ -87,5 +113,7 @@ Expected<SweptMesh> sweep(const QuadMesh& source, Vec3 direction, const std::vec
                         std::to_string(worst.second),
                     {}};
 }
+
+}  // namespace
 
 }  // namespace vtm::hexmesh

@@ -20,8 +20,9 @@
 ///
 /// Hexes are listed column by column: the K hexes above source quad 0 (bottom to top), then
 /// those above quad 1, and so on.
-/// Limitations: translation only (a cell whose target is not its source moved, e.g. a
-/// rotational sweep or a tapered cell, needs interpolated layers; Roca & Sarrate 2010).
+/// Limitations: the layers are translated copies of the source, or (second form) linear
+/// blends of the source and a given target; a rotational sweep or a sweep along curved walls
+/// needs layers projected from the walls (Roca & Sarrate 2010).
 #pragma once
 
 #include <array>
@@ -56,5 +57,17 @@ struct SweptMesh {
 /// Source: one-to-one sweeping as in Blacker 1996, "The Cooper Tool" (5th International
 ///      Meshing Roundtable); paper §3.5. Deviation: translation sweeps only.
 Expected<SweptMesh> sweep(const QuadMesh& source, kernel::Vec3 direction, const std::vector<double>& heights);
+
+/// Sweeps `source` onto `target`, target[i] being the image of source.points[i] (a target
+/// meshed before the sweep, as the mapped wall of a neighbour whose layers differ from this
+/// cell's, hexmesh/mesh_correspondence.h): node i of layer k is source[i] + (h_k / h_K) *
+/// (target[i] - source[i]), layer K is the target itself. The walls' mapped meshes (TFI
+/// between the same rows) have their nodes there, so they are met again. With target[i] =
+/// source[i] + h_K * direction this is the translation sweep above, up to rounding.
+/// Pre: as above, and target.size() == source.points.size(), all finite.
+/// Post, Errors: as above. Source: linear layer interpolation between source and target, the
+///      simplest of the projections of Roca & Sarrate 2010.
+Expected<SweptMesh> sweep(const QuadMesh& source, const std::vector<kernel::Vec3>& target,
+                          const std::vector<double>& heights);
 
 }  // namespace vtm::hexmesh

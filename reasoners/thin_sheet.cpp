@@ -146,7 +146,9 @@ AFaceId extension(const AnalysisTopology& t, const Pair& p, AEdgeId e, AFaceId f
   return {};
 }
 
-std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const Pair& p, double tol) {
+Point2 mid(Point2 a, Point2 b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
+
+std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::Translator& tr, const Pair& p, double tol) {
   std::vector<kernel::Loop2> rings{p.overlap.outer};
   rings.insert(rings.end(), p.overlap.holes.begin(), p.overlap.holes.end());
   std::vector<std::vector<Segment>> out;
@@ -166,7 +168,14 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const Pair
       // g, or two faces of the cell on one plane meet between them (a stack of side faces).
       const bool stacked = nf.valid() && ng.valid() && nf != ng && within_slab(nf) && within_slab(ng) &&
                            kernel::same_surface(t.face(nf).surface, t.face(ng).surface, 1e-9, tol);
-      if (nf.valid() && (nf == ng || stacked)) {
+      // One face on both sides is the lateral boundary only where it covers the strip
+      // between them: the face of a wall that a rib runs into touches both of the rib's
+      // faces, but the strip between them is the rib's end, inside the material. (A curved
+      // face, a hole's side or a fillet, is taken to span: the translator tests planes only.)
+      const bool spans = nf.valid() && nf == ng &&
+                         (!std::holds_alternative<kernel::Plane>(t.face(nf).surface) ||
+                          tr.face_contains(nf, p.frame.to3(mid(s.a, s.b), -0.5 * p.d)));
+      if (spans || stacked) {
         s.neighbor = nf;
       } else {
         s.cut = true;
@@ -396,9 +405,18 @@ std::optional<SweepPlan> plan_for(const AnalysisTopology& t, const vt::Translato
     const auto* pl = std::get_if<kernel::Plane>(&t.face(f).surface);
     const double h = pl ? kernel::dot(pl->origin - p.frame.o, p.frame.n) : 1e300;
     const bool parallel = pl && std::abs(std::abs(kernel::dot(pl->normal, p.frame.n)) - 1) < 1e-9;
-    if (parallel && std::abs(h) <= tol && face_within(tr, f, p.frame, p.overlap, tol)) plan.source = f;
-    else if (parallel && std::abs(h + p.d) <= tol && face_within(tr, f, p.frame, p.overlap, tol)) plan.target = f;
-    else plan.walls.push_back(f);
+    // A second face on the source's or target's plane (the end of a rib that runs into a
+    // wall, beside the wall's own face) makes the sweep many-to-one: not this plan. The
+    // pair is cut again once that face has a cell of its own.
+    if (parallel && std::abs(h) <= tol && face_within(tr, f, p.frame, p.overlap, tol)) {
+      if (plan.source.valid()) return std::nullopt;
+      plan.source = f;
+    } else if (parallel && std::abs(h + p.d) <= tol && face_within(tr, f, p.frame, p.overlap, tol)) {
+      if (plan.target.valid()) return std::nullopt;
+      plan.target = f;
+    } else {
+      plan.walls.push_back(f);
+    }
   }
   if (!plan.source.valid() || !plan.target.valid() || !walls_contain(t, plan)) return std::nullopt;
   return plan;
@@ -521,7 +539,7 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
     std::optional<Pair> chosen;
     std::vector<std::vector<Segment>> rings;
     for (const Pair& c : candidates) {
-      rings = classify(t, c, tol);
+      rings = classify(t, tr, c, tol);
       if (!reaches_into_slab(t, c, rings, tol)) {
         chosen = c;
         break;

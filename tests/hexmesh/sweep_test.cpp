@@ -132,3 +132,36 @@ TEST_CASE("hexmesh/sweep: contract violations and folded sources", "[hexmesh][un
   REQUIRE_FALSE(s.has_value());
   CHECK(s.error().code == "not_positive");
 }
+
+// The blended sweep: source and target with the same structure, the target's nodes laid out
+// for another cell's layers (its rows at other heights). Layer k is the blend at h_k / h_K.
+//
+//   target (x = 4)   rows at z = 0, 1, 3      source (x = 0)   rows at z = 0, 2, 3
+TEST_CASE("sweep onto a given target blends the layers between source and target", "[sweep]") {
+  QuadMesh src;
+  src.points = {{0, 0, 0}, {0, 1, 0}, {0, 0, 2}, {0, 1, 2}, {0, 0, 3}, {0, 1, 3}};
+  src.quads = {{0, 1, 3, 2}, {2, 3, 5, 4}};
+  std::vector<Vec3> target;
+  for (const Vec3& p : src.points) target.push_back({4, p.y, p.z == 2 ? 1.0 : p.z});
+  const auto s = sweep(src, target, {0, 1, 4});
+  REQUIRE(s.has_value());
+  const SweptMesh& m = s.value();
+  CHECK(m.hexes.size() == 4);
+  CHECK(m.points[2 * 6 + 2] == target[2]);                 // layer K is the target itself
+  CHECK(m.points[1 * 6 + 2].x == Approx(1));               // h_1 / h_K = 1/4 of the way
+  CHECK(m.points[1 * 6 + 2].z == Approx(2 - 0.25));        // 2 + (1 - 2) / 4
+  for (double sj : m.scaled_jacobian) CHECK(sj > 0);
+  SECTION("a target folded against the source is refused") {
+    std::vector<Vec3> folded = target;
+    std::swap(folded[2], folded[4]);
+    CHECK_FALSE(sweep(src, folded, {0, 1, 4}).has_value());
+  }
+  SECTION("a translated target gives the translation sweep's points") {
+    std::vector<Vec3> moved;
+    for (const Vec3& p : src.points) moved.push_back(p + Vec3{4, 0, 0});
+    const SweptMesh a = sweep(src, moved, {0, 1, 4}).value(), b = sweep(src, Vec3{1, 0, 0}, {0, 1, 4}).value();
+    REQUIRE(a.points.size() == b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) CHECK(vtm::kernel::distance(a.points[i], b.points[i]) < 1e-12);
+    CHECK(a.hexes == b.hexes);
+  }
+}
