@@ -15,6 +15,7 @@
 #include "hexmesh/sweep.h"
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
+#include "kernel/polyline.h"
 
 namespace vtm::hexmesh {
 namespace {
@@ -129,10 +130,19 @@ class Mesher {
     const int n = a_.edge_divisions.at(e.value());
     VTM_REQUIRE(n > 0, "mesh_cells: edge " + std::to_string(e.value()) + " has no divisions");
     std::vector<Vec3> pts;
-    if (const auto it = climbing_.find(e); it != climbing_.end())
+    const auto& poly = t_.edge(e).polyline;
+    const auto corners = kernel::polyline_corners(poly);
+    if (const auto it = climbing_.find(e); it != climbing_.end()) {
       for (double f : it->second) pts.push_back(tr_.edge_point(e, f));
-    else
+    } else if (!corners.empty() && corners.size() + 1 == static_cast<std::size_t>(n)) {
+      // A curved edge divided at its corners (the recipe fixes it so): the nodes are the
+      // corners, also where the booleans cut a facet short (two holes meeting).
+      pts.push_back(poly.front());
+      for (std::size_t i : corners) pts.push_back(poly[i]);
+      pts.push_back(poly.back());
+    } else {
       for (int k = 0; k <= n; ++k) pts.push_back(tr_.edge_point(e, static_cast<double>(k) / n));
+    }
     pts.front() = t_.vertex(t_.edge(e).start).point;
     pts.back() = t_.vertex(t_.edge(e).end).point;
     return pts;

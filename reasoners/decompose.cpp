@@ -60,7 +60,7 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
         if (dist_to_polyline(q, poly) > tol) continue;
         // A faceted curve is divided at its corners (the recipe fixes it to its facet count):
         // split it at a corner only, or the facets of a closed loop no longer add up even.
-        const auto corners = polyline_corners(poly);
+        const auto corners = kernel::polyline_corners(poly);
         if (!corners.empty() &&
             std::none_of(corners.begin(), corners.end(), [&](std::size_t c) { return kernel::distance(poly[c], q) <= tol; }))
           return false;

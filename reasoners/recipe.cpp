@@ -63,7 +63,7 @@ class Builder {
   }
 
   /// Segments between the polyline's corners (points where it turns), 1 for a straight edge.
-  int polygon_corners(vt::AEdgeId e) const { return static_cast<int>(polyline_corners(t_.edge(e).polyline).size()) + 1; }
+  int polygon_corners(vt::AEdgeId e) const { return static_cast<int>(kernel::polyline_corners(t_.edge(e).polyline).size()) + 1; }
 
   /// A point of the source's plane: height 0.
   Vec3 source_point(const SweepPlan& s) const { return tr_.point(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start); }

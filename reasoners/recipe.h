@@ -23,7 +23,7 @@
 ///  - Goals. Soft goal length / size for every edge and band; a thin sheet's band (its layers
 ///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a
 ///    curved edge (the polygon OpenSCAD faceted it into) is divided exactly at its corners
-///    (reasoners/sheet_geometry.h polyline_corners), so that the mesh's boundary is the
+///    (kernel/polyline.h polyline_corners), so that the mesh's boundary is the
 ///    model's boundary.
 #pragma once
 

@@ -49,24 +49,6 @@ double model_tolerance(const kernel::Model& m) {
   return 1e-6 * kernel::norm(hi - lo);
 }
 
-std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {
-  double length = 0;
-  for (std::size_t i = 1; i < poly.size(); ++i) length += kernel::distance(poly[i - 1], poly[i]);
-  const double tiny = 1e-9 * length;
-  std::vector<std::size_t> out;
-  // Direction into each point from the last point not within `tiny` of it, and out of it to
-  // the next such point.
-  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-    std::size_t a = i - 1, b = i + 1;
-    while (a > 0 && kernel::distance(poly[a], poly[i]) <= tiny) --a;
-    while (b + 1 < poly.size() && kernel::distance(poly[b], poly[i]) <= tiny) ++b;
-    if (kernel::distance(poly[a], poly[i]) <= tiny || kernel::distance(poly[b], poly[i]) <= tiny) continue;
-    const Vec3 u = kernel::normalized(poly[i] - poly[a]), v = kernel::normalized(poly[b] - poly[i]);
-    if (kernel::norm(kernel::cross(u, v)) > 1e-3 || kernel::dot(u, v) < 0) out.push_back(i);
-  }
-  return out;
-}
-
 Frame frame_of(Vec3 origin, Vec3 normal) {
   const Vec3 n = kernel::normalized(normal);
   const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);

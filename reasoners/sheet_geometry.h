@@ -9,6 +9,7 @@
 
 #include "kernel/model.h"
 #include "kernel/planar_geometry.h"
+#include "kernel/polyline.h"
 #include "kernel/vec3.h"
 #include "vt/analysis_topology.h"
 #include "vt/translator.h"
@@ -36,11 +37,6 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
 
 /// The reasoners' geometric tolerance: 1e-6 of the model's bounding-box diagonal.
 double model_tolerance(const kernel::Model& m);
-
-/// The interior points where a polyline turns by more than 1e-3 rad: the corners of the
-/// polygon OpenSCAD faceted a curve into. Points the booleans left on a straight run (off it
-/// by rounding only) are not corners; segments shorter than 1e-9 of the length are skipped.
-std::vector<std::size_t> polyline_corners(const std::vector<kernel::Vec3>& poly);
 
 /// Distance from p to the polyline (to its point if it has one, 1e300 if none).
 double dist_to_polyline(kernel::Vec3 p, const std::vector<kernel::Vec3>& poly);

@@ -295,7 +295,7 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     std::vector<Vec3> closed{ring.back()};
     closed.insert(closed.end(), ring.begin(), ring.end());
     closed.push_back(ring.front());
-    const auto corners = polyline_corners(closed);  // indices into `closed`: ring index + 1
+    const auto corners = kernel::polyline_corners(closed);  // indices into `closed`: ring index + 1
     is_break[corners.empty() ? 0 : corners.front() - 1] = true;
   }
   // imprint_loop wants the ring counter-clockwise seen from the face's outside.

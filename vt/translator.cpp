@@ -2,6 +2,7 @@
 #include "vt/translator.h"
 
 #include "kernel/planar_geometry.h"
+#include "kernel/polyline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +11,6 @@ namespace vtm::vt {
 namespace {
 
 using kernel::Vec3;
-
-double polyline_length(const std::vector<Vec3>& p) {
-  double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += kernel::distance(p[i - 1], p[i]);
-  return l;
-}
 
 Vec3 newell(const std::vector<Vec3>& ring) {
   Vec3 n;
@@ -31,11 +26,11 @@ bool Translator::is_design_face(AFaceId f) const {
   return fc.kind == Kind::Original && fc.host.design;
 }
 
-double Translator::edge_length(AEdgeId e) const { return polyline_length(t_.edge(e).polyline); }
+double Translator::edge_length(AEdgeId e) const { return kernel::polyline_length(t_.edge(e).polyline); }
 
 Vec3 Translator::edge_point(AEdgeId e, double s) const {
   const auto& p = t_.edge(e).polyline;
-  const double target = s * polyline_length(p);
+  const double target = s * kernel::polyline_length(p);
   double walked = 0;
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double d = kernel::distance(p[i - 1], p[i]);

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "kernel/polyline.h"
+
+namespace vtm::kernel {
+
+double polyline_length(const std::vector<Vec3>& p) {
+  double l = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += distance(p[i - 1], p[i]);
+  return l;
+}
+
+std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {
+  const double tiny = 1e-9 * polyline_length(poly);
+  std::vector<std::size_t> out;
+  // Direction into each point from the last point not within `tiny` of it, and out of it to
+  // the next such point.
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    std::size_t a = i - 1, b = i + 1;
+    while (a > 0 && distance(poly[a], poly[i]) <= tiny) --a;
+    while (b + 1 < poly.size() && distance(poly[b], poly[i]) <= tiny) ++b;
+    if (distance(poly[a], poly[i]) <= tiny || distance(poly[b], poly[i]) <= tiny) continue;
+    const Vec3 u = normalized(poly[i] - poly[a]), v = normalized(poly[b] - poly[i]);
+    if (norm(cross(u, v)) > 1e-3 || dot(u, v) < 0) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace vtm::kernel

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/// Polylines: the geometry of the B-rep's edges, a curve being the polygon OpenSCAD faceted it
+/// into. The reasoners divide a curved edge at its corners (reasoners/recipe.h) and the mesher
+/// puts its nodes there (hexmesh/cell_mesher.h), so that the mesh's boundary lies on the
+/// model's facets exactly.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "kernel/vec3.h"
+
+namespace vtm::kernel {
+
+/// Sum of the segment lengths. O(n).
+double polyline_length(const std::vector<Vec3>& poly);
+
+/// The interior points where a polyline turns by more than 1e-3 rad: the corners of the
+/// polygon OpenSCAD faceted a curve into. Points the booleans left on a straight run (off it
+/// by rounding only) are not corners; segments shorter than 1e-9 of the length are skipped.
+/// O(n) (a run of points within that length of one another is walked past).
+std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly);
+
+}  // namespace vtm::kernel
