@@ -473,22 +473,47 @@ SplitBodyResult AnalysisTopology::split_body(ABodyId b, std::vector<CutPiece> pi
               "split_body: the cutting sheet does not separate the faces of body " + std::to_string(b.value()));
 
   // Orientation of each piece: in the closed shell of side 0 plus the pieces, every edge is
-  // used once each way; a side-0 face sharing an edge with the piece fixes its sense.
-  std::vector<bool> forward_in_side0;
-  for (const CutPiece& piece : pieces) {
-    std::optional<bool> fwd;
-    for (const ALoop& loop : piece.loops)
+  // used once each way. A side-0 face sharing an edge with the piece fixes its sense; so does
+  // a side-1 face (which sees the piece the other way round), or a piece oriented already
+  // (a piece between other pieces and side-1 faces only).
+  std::vector<std::optional<bool>> fwd(pieces.size());
+  auto sense_in = [&](std::size_t k, AEdgeId e) -> std::optional<Sense> {
+    for (const ALoop& loop : pieces[k].loops)
+      for (const AOrientedEdge& pe : loop.edges)
+        if (pe.edge == e) return pe.sense;
+    return std::nullopt;
+  };
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    for (const ALoop& loop : pieces[k].loops)
       for (const AOrientedEdge& pe : loop.edges)
         for (std::size_t i : users[pe.edge])
-          if (!fwd && side[i] == 0)
-            for (const ALoop& l : face(old.faces[i].face).loops)
-              for (const AOrientedEdge& oe : l.edges)
-                if (!fwd && oe.edge == pe.edge) {
-                  const Sense used = old.faces[i].sense == Sense::Forward ? oe.sense : flip(oe.sense);
-                  fwd = used != pe.sense;
-                }
-    VTM_REQUIRE(fwd.has_value(), "split_body: a cutting piece touches no face of body " + std::to_string(b.value()));
-    forward_in_side0.push_back(*fwd);
+          for (const ALoop& l : face(old.faces[i].face).loops)
+            for (const AOrientedEdge& oe : l.edges)
+              if (!fwd[k] && oe.edge == pe.edge) {
+                const Sense used = old.faces[i].sense == Sense::Forward ? oe.sense : flip(oe.sense);
+                fwd[k] = side[i] == 0 ? used != pe.sense : used == pe.sense;
+              }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      for (std::size_t j = 0; j < pieces.size() && !fwd[k]; ++j) {
+        if (j == k || !fwd[j]) continue;
+        for (const ALoop& loop : pieces[k].loops)
+          for (const AOrientedEdge& pe : loop.edges)
+            if (const auto other = sense_in(j, pe.edge); other && !fwd[k]) {
+              // In side 0, piece j runs along e as `other` (flipped if j is reversed there);
+              // piece k must run the other way.
+              const Sense j_in_side0 = *fwd[j] ? *other : flip(*other);
+              fwd[k] = pe.sense != j_in_side0;
+              changed = true;
+            }
+      }
+  }
+  std::vector<bool> forward_in_side0;
+  for (const auto& f : fwd) {
+    VTM_REQUIRE(f.has_value(), "split_body: a cutting piece touches no face of body " + std::to_string(b.value()) +
+                                   " and no other piece");
+    forward_in_side0.push_back(*f);
   }
 
   ++operations_;
