@@ -134,12 +134,17 @@ class Mesher {
     const auto corners = kernel::polyline_corners(poly);
     if (const auto it = climbing_.find(e); it != climbing_.end()) {
       for (double f : it->second) pts.push_back(tr_.edge_point(e, f));
-    } else if (!corners.empty() && corners.size() + 1 == static_cast<std::size_t>(n)) {
-      // A curved edge divided at its corners (the recipe fixes it so): the nodes are the
-      // corners, also where the booleans cut a facet short (two holes meeting).
-      pts.push_back(poly.front());
-      for (std::size_t i : corners) pts.push_back(poly[i]);
-      pts.push_back(poly.back());
+    } else if (!corners.empty() && n % (corners.size() + 1) == 0) {
+      // A curved edge divided at its corners, each facet in m (the recipe fixes it so): the
+      // corners are nodes, also where the booleans cut a facet short (two holes meeting).
+      const std::size_t m = static_cast<std::size_t>(n) / (corners.size() + 1);
+      std::vector<Vec3> ends{poly.front()};
+      for (std::size_t i : corners) ends.push_back(poly[i]);
+      ends.push_back(poly.back());
+      for (std::size_t k = 0; k + 1 < ends.size(); ++k)
+        for (std::size_t j = 0; j < m; ++j)
+          pts.push_back(ends[k] + (static_cast<double>(j) / static_cast<double>(m)) * (ends[k + 1] - ends[k]));
+      pts.push_back(ends.back());
     } else {
       for (int k = 0; k <= n; ++k) pts.push_back(tr_.edge_point(e, static_cast<double>(k) / n));
     }

@@ -56,8 +56,10 @@ class Builder {
     const double len = tr_.edge_length(e);
     IntervalVariable v{"edge " + std::to_string(e.value()), len, std::max(len / size_, 1e-3), {}, 1, 1 << 20};
     // A curved edge is the polygon OpenSCAD made of it: divided at its corners, the mesh's
-    // boundary is the model's boundary exactly (no chord cutting across facets).
-    if (const int corners = polygon_corners(e); corners > 1) v.fixed = corners;
+    // boundary is the model's boundary exactly (no chord cutting across facets). An odd
+    // number of facets is divided twice as finely (each facet in two): a hole of 23 facets
+    // alone in its loop would otherwise leave that loop odd, and a paved loop must be even.
+    if (const int segments = polygon_corners(e); segments > 1) v.fixed = segments % 2 == 0 ? segments : 2 * segments;
     p_.vars.push_back(v);
     return edge_var_[e] = static_cast<int>(p_.vars.size() - 1);
   }

@@ -24,7 +24,8 @@
 ///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a
 ///    curved edge (the polygon OpenSCAD faceted it into) is divided exactly at its corners
 ///    (kernel/polyline.h polyline_corners), so that the mesh's boundary is the
-///    model's boundary.
+///    model's boundary; an odd number of facets is divided twice as finely (each facet in
+///    two), so that a paved loop holding only such an edge (a hole of 23 facets) can be even.
 #pragma once
 
 #include <string>
