@@ -126,6 +126,8 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("-o", cl.run, "the run folder (written whole, or left as it was)")->required();
   mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence (default thin-sheet,sweepable,prism)");
   add_size_option(mesh, cl);
+  mesh->add_option("--keep-invalid", cl.keep_invalid,
+                   "if the mesh fails its self-check, write it into this run folder (still exit 4)");
   mesh->callback([&cl] { cl.command = "mesh"; });
   add_diff_command(app, cl);
   add_fuzz_command(app, cl);

@@ -31,6 +31,7 @@ struct CommandLine {
   std::string reasoners;            // decompose --reasoners thin-sheet,sweepable,prism
   double size = 0;                  // decompose/mesh --size H (0: diagonal / 40)
   std::string run;                  // mesh -o RUN
+  std::string keep_invalid;         // mesh --keep-invalid DIR: where an invalid mesh goes
   CheckArgs check;                  // check DECK [--ref STL] ... (app/check_command.h)
   struct Diff {                     // diff OLD NEW [--tol T] [--json FILE] (app/diff_command.h)
     std::string old_deck, new_deck;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/decompose_command.h"
+#include "app/cell_labels.h"
 #include "app/pipeline.h"
 
 #include <fmt/format.h>
@@ -19,31 +20,6 @@
 #include "vt/analysis_cds.h"
 
 namespace vtm::app {
-namespace {
-
-/// A face as a reader knows it: its design face's name, or "parasite face N".
-std::string face_label(const kernel::Model& m, const vt::AnalysisTopology& t, vt::AFaceId f) {
-  const vt::Host h = t.design_host(2, f.value());
-  const std::string base = h.design && h.dim == 2 ? m.face(kernel::FaceId(h.id)).name : "parasite face";
-  return fmt::format("{} [{}]", base, f.value());
-}
-
-/// A residual cell as a reader can find it: its face count and bounding box.
-struct CellExtent {
-  std::size_t faces = 0;
-  kernel::Vec3 lo, hi;
-};
-CellExtent extent_of(const vt::AnalysisTopology& t, vt::ABodyId b) {
-  std::vector<kernel::Vec3> points;
-  for (const vt::AOrientedFace& of : t.body(b).faces)
-    for (const vt::ALoop& l : t.face(of.face).loops)
-      for (const vt::AOrientedEdge& oe : l.edges)
-        points.insert(points.end(), t.edge(oe.edge).polyline.begin(), t.edge(oe.edge).polyline.end());
-  const auto [lo, hi] = kernel::bounding_box(points);
-  return {t.body(b).faces.size(), lo, hi};
-}
-
-}  // namespace
 
 int run_decompose(const CommandLine& cl) {
   const Pipeline p = run_pipeline(cl);
@@ -67,7 +43,7 @@ int run_decompose(const CommandLine& cl) {
                             {"length", s.length}});
     }
     for (vt::ABodyId b : d.residual) {
-      const CellExtent e = extent_of(t, b);
+      const CellExtent e = cell_extent(t, b);
       j["cells"].push_back({{"id", b.value()}, {"strategy", "residual"}, {"faces", e.faces},
                             {"box", {{e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0}, {e.hi.x + 0.0, e.hi.y + 0.0, e.hi.z + 0.0}}}});
     }
@@ -85,7 +61,7 @@ int run_decompose(const CommandLine& cl) {
                              s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,
                              s.direction.z + 0.0, face_label(m, t, s.source), face_label(m, t, s.target), s.walls.size());
   for (vt::ABodyId b : d.residual) {
-    const CellExtent e = extent_of(t, b);
+    const CellExtent e = cell_extent(t, b);
     std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",
                              b.value(), e.faces, e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0, e.hi.x + 0.0, e.hi.y + 0.0,
                              e.hi.z + 0.0);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/mesh_command.h"
-#include "app/pipeline.h"
+#include "app/cell_labels.h"
 #include "app/mesh_size.h"
+#include "app/mesh_verification.h"
+#include "app/pipeline.h"
 
 #include <fmt/format.h>
 
@@ -10,6 +12,7 @@
 #include <future>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "hexmesh/cell_mesher.h"
 #include "hexmesh/quality.h"
@@ -62,8 +65,9 @@ hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfP
   return faces;
 }
 
+/// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.
 nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMeshes& cm, const vt::MeshAttributes& attrs,
-                                   const hexmesh::QualitySummary& q) {
+                                   const hexmesh::QualitySummary& q, const MeshVerdict* check) {
   nlohmann::ordered_json report;
   report["model"] = cl.model;
   report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
@@ -78,12 +82,14 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMes
   // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
   report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05},
                        {"scaled_jacobian_histogram", {{"from", -1}, {"to", 1}, {"counts", q.histogram}}}};
+  if (check) report["check"] = verdict_json(*check);
   return report;
 }
 
-/// Every file of the run but timings.json, into the open run folder.
+/// Every file of the run but timings.json, into the open run folder (`check`: see mesh_report).
 void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
-               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress& progress) {
+               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress& progress,
+               const MeshVerdict* check = nullptr) {
   progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
@@ -108,7 +114,51 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
   io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
-  write_json(run.file("report.json"), mesh_report(cl, cm, attrs, q));
+  write_json(run.file("report.json"), mesh_report(cl, cm, attrs, q, check));
+}
+
+/// The refusal of a model with residual cells: the region no strategy covers, cell by cell.
+[[noreturn]] void refuse_residual(const CommandLine& cl, const Pipeline& p) {
+  std::string cells;
+  for (vt::ABodyId b : p.decomposition.residual) cells += "\n  " + cell_region(p.model, p.analysis, b);
+  std::string why;
+  for (const std::string& n : p.decomposition.notes) why += "\n  note: " + n;
+  throw InputError(cl.model + ": no hex-meshing strategy for residual cell(s); refusing to write a mesh with holes in it " +
+                   "(meshing residual cells is not supported yet). The region no strategy covers:" + cells + why);
+}
+
+/// The self-check (app/mesh_verification.h) against the model's own surface.
+MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
+  hexmesh::ReferenceSurface ref{p.model.points(), {}};
+  for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
+  return verify_mesh(cm, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+}
+
+/// An invalid mesh: written into --keep-invalid DIR if given, then refused as an internal
+/// error (vtmesh exits 4); RUN is never started.
+[[noreturn]] void refuse_invalid(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
+                                 const vt::MeshAttributes& attrs, const MeshVerdict& v, std::optional<io::RunFolder>& keep,
+                                 Progress& progress) {
+  std::string kept = "; run with --keep-invalid DIR to keep the invalid mesh for inspection";
+  if (keep) {
+    keep->start();
+    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), progress, &v);
+    write_json(keep->file("timings.json"), {{"check_s", v.seconds}});
+    keep->commit();
+    kept = fmt::format("; the invalid mesh was written to {} (report.json has the check)", cl.keep_invalid);
+  }
+  progress.finish();
+  throw ContractError(fmt::format("{}: vtmesh mesh produced an invalid mesh (a bug in vtmesh), nothing was written to {}{}\n{}",
+                                  cl.model, cl.run, kept, v.message));
+}
+
+/// --keep-invalid DIR: a run folder of its own (io/run_folder.h), checked before any work.
+std::optional<io::RunFolder> keep_folder(const CommandLine& cl) {
+  if (cl.keep_invalid.empty()) return std::nullopt;
+  namespace fs = std::filesystem;
+  if (fs::weakly_canonical(fs::absolute(cl.keep_invalid)) == fs::weakly_canonical(fs::absolute(cl.run)))
+    throw UsageError("vtmesh mesh: --keep-invalid " + cl.keep_invalid + " must not be the run folder -o " + cl.run);
+  return std::optional<io::RunFolder>(std::in_place, cl.keep_invalid, kRunFiles);
 }
 
 }  // namespace
@@ -116,18 +166,14 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
 int run_mesh(const CommandLine& cl) {
   if (cl.run.empty()) throw UsageError("vtmesh mesh: -o RUN is required");
   io::RunFolder run(cl.run, kRunFiles);  // refuses a user's folder before any work
+  std::optional<io::RunFolder> keep = keep_folder(cl);
   const auto t0 = std::chrono::steady_clock::now();
-  Progress progress = Progress::on_terminal(7);
+  Progress progress = Progress::on_terminal(8);
   const Pipeline p = run_pipeline(cl, &progress);
   const reasoners::Decomposition& d = p.decomposition;
   if (!d.residual.empty()) {
     progress.finish();
-    std::string cells;
-    for (vt::ABodyId b : d.residual) cells += (cells.empty() ? "" : ", ") + std::to_string(b.value());
-    std::string why;
-    for (const std::string& n : d.notes) why += "\n  " + n;
-    throw InputError(cl.model + ": no hex-meshing strategy for residual cell(s) " + cells +
-                     "; refusing to write a mesh with holes in it (meshing residual cells is not supported yet)" + why);
+    refuse_residual(cl, p);
   }
   const vt::MeshAttributes attrs = p.recipe.attributes(d);
   progress.stage(fmt::format("meshing {} cells", attrs.sweeps.size()));
@@ -141,6 +187,9 @@ int run_mesh(const CommandLine& cl) {
   }
   const hexmesh::CellMeshes& cm = meshed.value();
   const double t_mesh = seconds_since(t_mesh0);
+  progress.stage(fmt::format("checking {} hexes", cm.volume.elements.size()));
+  const MeshVerdict verdict = verify(p, cm);
+  if (!verdict.valid()) refuse_invalid(cl, p, cm, attrs, verdict, keep, progress);
 
   const auto t_write0 = std::chrono::steady_clock::now();
   const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
@@ -148,7 +197,8 @@ int run_mesh(const CommandLine& cl) {
   write_run(run, cl, p, cm, attrs, q, progress);
   // timings.json: the one file of the run that differs between two runs of the same input.
   write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"write_s", seconds_since(t_write0)}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"check_s", verdict.seconds},
+                                        {"write_s", seconds_since(t_write0)}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";

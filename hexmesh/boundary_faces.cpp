@@ -85,15 +85,26 @@ FaceMatch match_faces(const Solids& solids, const NodeTable& nodes) {
       m.boundary.push_back(first);
     } else if (j - i == 2) {
       const std::uint32_t g = order[i + 1];
-      if (winding(first) == winding(face_of(solids, g / kSlots, g % kSlots)))
-        fail(m.orientation, [&] {
-          return fmt::format("{} / {} face {}", solids.label(f / kSlots), solids.label(g / kSlots),
-                             face_grids(first, nodes));
-        });
+      const BoundaryFace second = face_of(solids, g / kSlots, g % kSlots);
+      if (winding(first) == winding(second))
+        fail(
+            m.orientation,
+            [&] {
+              return fmt::format("{} / {} face {}", solids.label(f / kSlots), solids.label(g / kSlots),
+                                 face_grids(first, nodes));
+            },
+            [&] { return face_site(first, solids, nodes, &second); });
     } else {
-      fail(m.multiplicity, [&] {
-        return fmt::format("{} face {} in {} elements", solids.label(f / kSlots), face_grids(first, nodes), j - i);
-      });
+      fail(
+          m.multiplicity,
+          [&] {
+            return fmt::format("{} face {} in {} elements", solids.label(f / kSlots), face_grids(first, nodes), j - i);
+          },
+          [&] {
+            CheckSite site = face_site(first, solids, nodes);
+            for (std::size_t k = i + 1; k < j; ++k) site.elements.push_back(solids.eid[order[k] / kSlots]);
+            return site;
+          });
     }
     i = j;
   }
@@ -105,7 +116,7 @@ FaceMatch match_faces(const Solids& solids, const NodeTable& nodes) {
   return m;
 }
 
-CheckResult boundary_manifold(const std::vector<BoundaryFace>& boundary, const NodeTable& nodes) {
+CheckResult boundary_manifold(const std::vector<BoundaryFace>& boundary, const Solids& solids, const NodeTable& nodes) {
   struct Edge {
     std::uint64_t key;
     std::uint32_t face;
@@ -134,12 +145,19 @@ CheckResult boundary_manifold(const std::vector<BoundaryFace>& boundary, const N
       open += n == 1;
       touching += n > 2;
       same_way += flipped;
-      fail(r, [&] {
-        const auto a = static_cast<std::uint32_t>(edges[i].key >> 32), b = static_cast<std::uint32_t>(edges[i].key);
-        return fmt::format("edge {} - {} {}", nodes.label(a), nodes.label(b),
-                           flipped ? "traversed the same way by its two boundary faces"
-                                   : fmt::format("in {} boundary face(s)", n));
-      });
+      const auto a = static_cast<std::uint32_t>(edges[i].key >> 32), b = static_cast<std::uint32_t>(edges[i].key);
+      fail(
+          r,
+          [&] {
+            return fmt::format("edge {} - {} {}", nodes.label(a), nodes.label(b),
+                               flipped ? "traversed the same way by its two boundary faces"
+                                       : fmt::format("in {} boundary face(s)", n));
+          },
+          [&] {
+            CheckSite site{{}, {{nodes.id[a], nodes.id[b]}}, 0.5 * (nodes.xyz[a] + nodes.xyz[b])};
+            for (std::size_t k = i; k < j; ++k) site.elements.push_back(solids.eid[boundary[edges[k].face].solid]);
+            return site;
+          });
     }
     i = j;
   }

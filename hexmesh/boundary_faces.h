@@ -27,7 +27,7 @@ FaceMatch match_faces(const Solids& solids, const NodeTable& nodes);
 
 /// boundary_manifold: every edge of the boundary faces in exactly two of them, traversed in
 /// opposite directions.
-CheckResult boundary_manifold(const std::vector<BoundaryFace>& boundary, const NodeTable& nodes);
+CheckResult boundary_manifold(const std::vector<BoundaryFace>& boundary, const Solids& solids, const NodeTable& nodes);
 
 /// quad_tri_conformity: boundary quads one of whose four corner triangles is a boundary
 /// triangle.

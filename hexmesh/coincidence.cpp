@@ -114,10 +114,13 @@ CheckResult coincident_nodes(const NodeTable& nodes, const std::vector<char>& us
   const ClosePairs cp = close_pairs(pts, tol);
   CheckResult r{"coincident_nodes", 0, "", {}};
   for (const auto& [i, j] : cp.pairs)
-    fail(r, [&] {
-      return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
-                         kernel::distance(pts[i], pts[j]));
-    });
+    fail(
+        r,
+        [&] {
+          return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
+                             kernel::distance(pts[i], pts[j]));
+        },
+        [&] { return CheckSite{{}, {{nodes.id[rows[i]], nodes.id[rows[j]]}}, pts[i]}; });
   r.summary = fmt::format("{} pair(s) of distinct used GRIDs closer than tol={:.3g} (cracks between sub-regions){}",
                           r.failures, tol, cp.truncated ? " [lower bound: very dense cluster]" : "");
   return r;
@@ -142,10 +145,14 @@ CheckResult coincident_boundary_faces(const std::vector<BoundaryFace>& boundary,
     const std::vector<std::uint32_t> near = search.within(centroid(boundary[i], nodes), tol);
     const auto other = std::find_if(near.begin(), near.end(), [&](std::uint32_t t) { return tri_face[t] != i; });
     if (other == near.end()) continue;
-    fail(r, [&] {
-      return fmt::format("{} face {} on {} face", solids.label(boundary[i].solid), face_grids(boundary[i], nodes),
-                         solids.label(boundary[tri_face[*other]].solid));
-    });
+    const BoundaryFace& under = boundary[tri_face[*other]];
+    fail(
+        r,
+        [&] {
+          return fmt::format("{} face {} on {} face", solids.label(boundary[i].solid), face_grids(boundary[i], nodes),
+                             solids.label(under.solid));
+        },
+        [&] { return face_site(boundary[i], solids, nodes, &under); });
   }
   r.summary = fmt::format(
       "{} boundary face(s) lie on another boundary face, i.e. inside the domain (crack, hanging nodes or quad/tri "

@@ -183,9 +183,15 @@ void Checker::validity() {
     const CornerSigns signs = corner_signs(t, pts);
     if (signs.nonpositive > 0) {
       ++bad_by_type[static_cast<std::size_t>(t)];
-      fail(r, [&] {
+      const auto example = [&] {
         return signs.negative == signs.corners ? solids_.label(s) + " (inverted)"
                                                : fmt::format("{} ({} bad corners)", solids_.label(s), signs.nonpositive);
+      };
+      fail(r, example, [&] {
+        CheckSite site{{solids_.eid[s]}, {{}}, {}};
+        for (const Vec3& q : pts) site.point = site.point + q / static_cast<double>(pts.size());
+        for (int k = 0; k < node_count(t); ++k) site.grids[0].push_back(nodes_.id[solids_.nodes(s)[k]]);
+        return site;
       });
     }
     if (t == ElementType::Hex8) hex_sj.push_back(scaled_jacobian(t, pts));
@@ -213,7 +219,7 @@ void Checker::faces() {
   boundary_ = std::move(m.boundary);
   add(std::move(m.multiplicity));
   add(std::move(m.orientation));
-  add(detail::boundary_manifold(boundary_, nodes_));
+  add(detail::boundary_manifold(boundary_, solids_, nodes_));
   add(detail::quad_tri_conformity(boundary_, solids_, nodes_));
   for (const detail::BoundaryFace& f : boundary_) {
     out_.boundary_area += detail::area(f, nodes_);

@@ -51,11 +51,27 @@ namespace vtm::hexmesh {
 
 inline constexpr std::size_t kMaxExamples = 5;
 
+/// Where an example of a failure lies, for a caller that names it in its own terms (vtmesh
+/// mesh names the analysis cells and faces): the elements involved (EIDs, in the example's
+/// order), GRID id lists (one per face, in the elements' order, for the face checks; else one:
+/// the edge, the node pair, the element's nodes), and a point (the first face's centroid, the
+/// edge's midpoint, the first node, the element's centroid).
+struct CheckSite {
+  std::vector<std::uint32_t> elements;
+  std::vector<std::vector<std::uint32_t>> grids;
+  kernel::Vec3 point;
+  friend bool operator==(const CheckSite&, const CheckSite&) = default;
+};
+
 struct CheckResult {
   std::string name;
   std::size_t failures = 0;
   std::string summary;                // one line: what failed, with the counts
   std::vector<std::string> examples;  // at most kMaxExamples
+  /// sites[i] locates examples[i], for the checks that locate their failures
+  /// (element_validity, face_multiplicity, face_orientation, boundary_manifold,
+  /// coincident_nodes, coincident_boundary_faces, ref_distance); empty for the others.
+  std::vector<CheckSite> sites = {};
   bool ok() const { return failures == 0; }
   friend bool operator==(const CheckResult&, const CheckResult&) = default;
 };

@@ -38,6 +38,17 @@ double area(const BoundaryFace& f, const NodeTable& nodes) {
   return a;
 }
 
+CheckSite face_site(const BoundaryFace& f, const Solids& solids, const NodeTable& nodes, const BoundaryFace* other) {
+  CheckSite site{{}, {}, centroid(f, nodes)};
+  for (const BoundaryFace* g : {&f, other}) {
+    if (!g) continue;
+    site.elements.push_back(solids.eid[g->solid]);
+    site.grids.emplace_back();
+    for (std::uint32_t i = 0; i < g->size; ++i) site.grids.back().push_back(nodes.id[g->rows[i]]);
+  }
+  return site;
+}
+
 std::string face_grids(const BoundaryFace& f, const NodeTable& nodes) {
   std::string out = "GRIDs [";
   for (std::uint32_t i = 0; i < f.size; ++i) out += fmt::format("{}{}", i ? ", " : "", nodes.id[f.rows[i]]);

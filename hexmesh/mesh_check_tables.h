@@ -49,6 +49,18 @@ void fail(CheckResult& r, F&& example) {
   if (r.examples.size() < kMaxExamples) r.examples.push_back(example());
 }
 
+/// The same, with `site()` (a CheckSite) beside the example.
+template <class F, class G>
+void fail(CheckResult& r, F&& example, G&& site) {
+  if (r.examples.size() < kMaxExamples) r.sites.push_back(site());
+  fail(r, example);
+}
+
+/// The site of a boundary face: its solid's EID and GRIDs (then `other`'s, if given) and its
+/// centroid.
+CheckSite face_site(const BoundaryFace& f, const Solids& solids, const NodeTable& nodes,
+                    const BoundaryFace* other = nullptr);
+
 /// Centroid (mean of the corners) and area (triangle; quad by 2x2 Gauss quadrature of the
 /// bilinear patch: exact for planar quads) of a boundary face.
 kernel::Vec3 centroid(const BoundaryFace& f, const NodeTable& nodes);

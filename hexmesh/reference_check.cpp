@@ -60,8 +60,10 @@ ReferenceCheck check_reference(const ReferenceSurface& reference, const std::vec
     const double d = search.distance(centroid(face, nodes));
     if (std::isfinite(d)) f.max_distance = std::max(f.max_distance, d);
     if (!(d <= tol.distance))
-      fail(distance, [&] { return fmt::format("{} face {} centroid at {:.3g}", solids.label(face.solid),
-                                              face_grids(face, nodes), d); });
+      fail(
+          distance,
+          [&] { return fmt::format("{} face {} centroid at {:.3g}", solids.label(face.solid), face_grids(face, nodes), d); },
+          [&] { return face_site(face, solids, nodes); });
   }
   distance.summary = fmt::format("{} of {} boundary face centroids farther than {:.3g} from the reference (max {:.3g})",
                                  distance.failures, boundary.size(), tol.distance, f.max_distance);
