@@ -75,14 +75,18 @@ ClosePairs close_pairs(const std::vector<Vec3>& points, double tol) {
   VTM_REQUIRE(tol >= 0, "close_pairs: negative tol");
   ClosePairs r;
   if (points.size() < 2) return r;
-  const auto [lo, hi] = kernel::bounding_box(points);
+  const auto [box_lo, hi] = kernel::bounding_box(points);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cand;
   std::vector<std::uint32_t> all(points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   // Cells of about 1/32 of the mean spacing (at least 4 tol): a cell rarely holds two
   // points, and few points lie within tol of a cell face.
-  const double spacing = kernel::distance(lo, hi) / std::cbrt(static_cast<double>(points.size()));
+  const double spacing = kernel::distance(box_lo, hi) / std::cbrt(static_cast<double>(points.size()));
   const double cell = std::max(4 * tol, spacing / 32);
+  // The grid's origin is moved off the bounding box by irrational fractions of a cell: a mesh
+  // aligned with its box (nodes on the planes of its sides and on a regular spacing) would
+  // otherwise put most of its nodes on cell faces and make almost every point a border point.
+  const Vec3 lo = box_lo - cell * Vec3{0.3183098861837907, 0.2763932022500210, 0.4142135623730950};
   if (!(cell > 0) || !std::isfinite(1 / cell)) {  // all points equal: one cell
     r.truncated = grid_pairs(points, all, lo, 1.0, {}, cand);
   } else {

@@ -3,7 +3,7 @@
 /// within tol, and boundary faces lying on other boundary faces. Internal to hexmesh/.
 ///
 /// Close pairs without a tree: points are binned on a grid of cell size c >= 4 tol (about an
-/// 32nd of the mean point spacing). Two points within tol either share a cell, or straddle
+/// 32nd of the mean point spacing), its origin off the bounding box (see close_pairs). Two points within tol either share a cell, or straddle
 /// the cell faces of a set A of axes, and then both lie within tol of those faces ("border
 /// points") and share a cell of the grid shifted by c/2 along the axes of A (c/2 > tol). So
 /// one grid over all points and 7 shifted grids over the few border points find every pair.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <limits>
 #include <map>
 #include <span>
@@ -56,8 +57,25 @@ class Checker {
   void stage(const char* name, F&& f) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    out_.timings_s.emplace_back(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    out_.timings_s.emplace_back(name, seconds_since(t0));
   }
+  /// A check run on a second thread: its result and its time.
+  struct Timed {
+    CheckResult result;
+    double seconds = 0;
+  };
+  template <class F>
+  static std::future<Timed> in_parallel(F f) {
+    return std::async(std::launch::async, [f] {
+      const auto t0 = std::chrono::steady_clock::now();
+      CheckResult r = f();
+      return Timed{std::move(r), seconds_since(t0)};
+    });
+  }
+  static double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void reference();
   void parse(const std::vector<std::string>& errors);
   void ids();
   void references();
@@ -227,25 +245,32 @@ void Checker::faces() {
   }
 }
 
+void Checker::reference() {
+  const double ref_tol = options_.ref_tol > 0 ? options_.ref_tol : out_.tol;
+  detail::ReferenceCheck rc = detail::check_reference(*reference_, boundary_, solids_, nodes_,
+                                                      {ref_tol, options_.vol_tol, options_.area_tol}, out_.volume,
+                                                      out_.boundary_area);
+  for (CheckResult& c : rc.checks) add(std::move(c));
+  out_.reference = rc.figures;
+}
+
 MeshCheck Checker::run(const std::vector<std::string>& parse_errors) {
   const auto t0 = std::chrono::steady_clock::now();
   parse(parse_errors);
   stage("ids", [&] { ids(); references(); extent(); });
+  // Two threads, a fixed partition: coincident_nodes reads only the GRID table and the used
+  // marks, final from here on, while the element and face checks run; the results are added
+  // in the report's order whichever finishes first, so the result is the same.
+  std::future<Timed> close_nodes =
+      in_parallel([this, tol = out_.tol] { return detail::coincident_nodes(nodes_, used_, tol); });
   stage("elements", [&] { validity(); });
   stage("faces", [&] { faces(); });
-  // coincident_nodes before coincident_boundary_faces: the order of the report.
-  stage("nodes", [&] { add(detail::coincident_nodes(nodes_, used_, out_.tol)); });
+  Timed nodes = close_nodes.get();
+  add(std::move(nodes.result));  // coincident_nodes before coincident_boundary_faces: the report's order
+  out_.timings_s.emplace_back("nodes", nodes.seconds);
   stage("face_on_face", [&] { add(detail::coincident_boundary_faces(boundary_, solids_, nodes_, out_.tol)); });
-  if (reference_)
-    stage("reference", [&] {
-      const double ref_tol = options_.ref_tol > 0 ? options_.ref_tol : out_.tol;
-      detail::ReferenceCheck rc = detail::check_reference(*reference_, boundary_, solids_, nodes_,
-                                                          {ref_tol, options_.vol_tol, options_.area_tol},
-                                                          out_.volume, out_.boundary_area);
-      for (CheckResult& c : rc.checks) add(std::move(c));
-      out_.reference = rc.figures;
-    });
-  out_.timings_s.emplace_back("checks", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (reference_) stage("reference", [&] { reference(); });
+  out_.timings_s.emplace_back("checks", seconds_since(t0));
   return std::move(out_);
 }
 

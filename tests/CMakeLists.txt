@@ -25,5 +25,6 @@ foreach(module kernel vt reasoners hexmesh io app)
   endif()
 endforeach()
 # The CLI is an executable, not a library: its few unit-tested parts are compiled in.
-target_sources(app_tests PRIVATE "${PROJECT_SOURCE_DIR}/app/progress.cpp")
+target_sources(app_tests PRIVATE "${PROJECT_SOURCE_DIR}/app/progress.cpp"
+  "${PROJECT_SOURCE_DIR}/app/mesh_verification.cpp")
 target_link_libraries(app_tests PRIVATE fmt::fmt)
