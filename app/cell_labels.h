@@ -24,8 +24,9 @@ struct CellExtent {
 };
 CellExtent cell_extent(const vt::AnalysisTopology& t, vt::ABodyId b);
 
-/// "cell 12 (box (0, 0, 0) .. (5.64, 53.2, 55.6); faces cube0:xmin [25], parasite face [19], ...)":
-/// every face of the cell, in the cell's face order.
+/// "cell 12 (box (0, 0, 0) .. (5.64, 53.2, 55.6); 6 faces: cube0:xmin [25], parasite face [19], ...)":
+/// every face of the cell, in the cell's face order; the box also holds the triangles of its
+/// curved design faces (cell_extent sees only edges).
 std::string cell_region(const kernel::Model& m, const vt::AnalysisTopology& t, vt::ABodyId b);
 
 }  // namespace vtm::app

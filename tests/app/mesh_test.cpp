@@ -218,7 +218,81 @@ TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folde
   const Run r = mesh(dome, run);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("dome.scad") && Catch::Contains("residual"));
+  // The region no strategy covers: the cell's box (the dome's bulge included) and its faces.
+  CHECK_THAT(r.output, Catch::Contains("box (0, 0, -3.846) .. (40, 40, 11.85)") &&
+                           Catch::Contains("cube0:zmax [") && Catch::Contains("sphere0:surface"));
   CHECK(test::read_bytes(run / "mesh.bdf") == previous);
   CHECK(std::distance(fs::directory_iterator(run), fs::directory_iterator()) == 8);
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no leftovers
+}
+
+TEST_CASE("app/mesh: a run that passes its self-check records check_s", "[app][unit]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(mesh(test::models_dir() / "l_bracket.scad", run).exit_code == 0);
+  const auto t = nlohmann::json::parse(std::ifstream(run / "timings.json"));
+  REQUIRE(t.contains("check_s"));
+  CHECK(t.at("check_s").get<double>() > 0);
+  CHECK(t.at("total_s").get<double>() >= t.at("mesh_s").get<double>() + t.at("check_s").get<double>());
+}
+
+namespace {
+
+/// Part 1 of issue 8, a rib running into an end wall: written with 24 boundary faces inside
+/// the volume before the self-check existed. When the conformity fix for it lands this test
+/// must switch to another input that vtmesh still meshes invalid (the unit tests of
+/// app/mesh_verification_test.cpp keep covering the verdict itself).
+constexpr const char* kInvalidToday =
+    "union() { cube([185.82,53.21,5.64]); translate([0,13.53,5.63]) cube([185.82,3.94,32.87]); "
+    "cube([5.64,53.21,55.61]); }\n";
+
+}  // namespace
+
+TEST_CASE("app/mesh: an invalid mesh is refused as an internal error and RUN is left alone", "[app][unit]") {
+  test::TempDir dir, models;
+  const fs::path run = dir.path() / "run";
+  std::ofstream(models.path() / "plate.scad") << "cube([20, 12, 2]);\n";
+  REQUIRE(mesh(models.path() / "plate.scad", run).exit_code == 0);  // an earlier run
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::directory_iterator(run)) before[e.path().filename().string()] = test::read_bytes(e.path());
+  const fs::path rib = models.path() / "rib_end_wall.scad";
+  std::ofstream(rib) << kInvalidToday;
+  const Run r = mesh(rib, run);
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK_THAT(r.output, Catch::Contains("invalid mesh") && Catch::Contains("nothing was written to") &&
+                           Catch::Contains("coincident_boundary_faces (24)") && Catch::Contains("without sharing nodes") &&
+                           Catch::Contains("in the plane x=5.64"));
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::directory_iterator(run)) after[e.path().filename().string()] = test::read_bytes(e.path());
+  CHECK(after == before);
+  CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no RUN.tmp, no RUN.old
+}
+
+TEST_CASE("app/mesh: --keep-invalid writes the invalid mesh into its own run folder", "[app][unit]") {
+  test::TempDir dir, models;
+  const fs::path run = dir.path() / "run", keep = dir.path() / "bad";
+  const fs::path rib = models.path() / "rib_end_wall.scad";
+  std::ofstream(rib) << kInvalidToday;
+  const Run r = mesh(rib, run, "--keep-invalid " + q(keep));
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK_THAT(r.output, Catch::Contains("written to " + keep.string()));
+  CHECK_FALSE(fs::exists(run));
+  for (const char* f : {"mesh.bdf", "mesh.vtu", "model.stl", "cds.sqlite", "report.json", "timings.json"})
+    CHECK(fs::exists(keep / f));
+  const auto report = nlohmann::json::parse(std::ifstream(keep / "report.json"));
+  CHECK(report.at("check").at("valid") == false);
+  CHECK(report.at("check").at("checks").at("coincident_boundary_faces").at("failures") == 24);
+  // vtmesh check sees the same deck as invalid.
+  const auto check = test::vtmesh_check(dir.path(), q(keep / "mesh.bdf") + " --ref " + q(keep / "model.stl"));
+  CHECK(check.exit_code == 1);
+  // A user's folder is refused before any work and left as it was.
+  const fs::path mine = dir.path() / "mine";
+  fs::create_directory(mine);
+  std::ofstream(mine / "notes.txt") << "mine\n";
+  const Run refused = mesh(rib, run, "--keep-invalid " + q(mine));
+  CHECK(refused.exit_code == 2);
+  CHECK(test::read_bytes(mine / "notes.txt") == "mine\n");
+  CHECK(std::distance(fs::directory_iterator(mine), fs::directory_iterator()) == 1);
 }
