@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// vtmesh mesh MODEL [-D NAME=VALUE]... -o RUN [--size H] [--reasoners LIST]
+/// vtmesh mesh MODEL [-D NAME=VALUE]... -o RUN [--size H] [--reasoners LIST] [--keep-invalid DIR]
 /// Decomposes, solves the meshing recipe and meshes the model all-hex (paper §3.2–§3.5), then
 /// writes RUN/: mesh.bdf (one PSOLID per analysis cell), interfaces.bdf (CQUAD4 per face, one
 /// PID per face, only the GRIDs they use), mesh.vtu, model.stl, cds.sqlite, report.json (all
@@ -7,7 +7,14 @@
 /// temporary folder beside it and renamed at the end (io/run_folder.h): on any error it is
 /// left as it was, and a folder that is not a vtmesh run is refused (UsageError) before any
 /// work. A size too fine (app/mesh_size.h: > 1e8 hexes) or too coarse for a face is an
-/// InputError naming the size that works; any other meshing failure is internal.
+/// InputError naming the size that works; any other meshing failure is internal. A residual
+/// cell is an InputError naming its box and design faces (app/cell_labels.h).
+/// Self-check: before RUN is started, the mesh is verified as `vtmesh check --ref` would
+/// (app/mesh_verification.h, the model's surface as the reference); a failure throws
+/// ContractError (exit 4) with the failed checks in terms of cells, and RUN is left as it was.
+/// --keep-invalid DIR (a run folder of its own, refused like RUN if it is a user's folder,
+/// before any work) then receives the invalid mesh, its report.json holding the verdict
+/// under "check". timings.json has check_s (inside total_s).
 #pragma once
 
 #include "app/commands.h"
