@@ -75,14 +75,18 @@ ClosePairs close_pairs(const std::vector<Vec3>& points, double tol) {
   VTM_REQUIRE(tol >= 0, "close_pairs: negative tol");
   ClosePairs r;
   if (points.size() < 2) return r;
-  const auto [lo, hi] = kernel::bounding_box(points);
+  const auto [box_lo, hi] = kernel::bounding_box(points);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cand;
   std::vector<std::uint32_t> all(points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   // Cells of about 1/32 of the mean spacing (at least 4 tol): a cell rarely holds two
   // points, and few points lie within tol of a cell face.
-  const double spacing = kernel::distance(lo, hi) / std::cbrt(static_cast<double>(points.size()));
+  const double spacing = kernel::distance(box_lo, hi) / std::cbrt(static_cast<double>(points.size()));
   const double cell = std::max(4 * tol, spacing / 32);
+  // The grid's origin is moved off the bounding box by irrational fractions of a cell: a mesh
+  // aligned with its box (nodes on the planes of its sides and on a regular spacing) would
+  // otherwise put most of its nodes on cell faces and make almost every point a border point.
+  const Vec3 lo = box_lo - cell * Vec3{0.3183098861837907, 0.2763932022500210, 0.4142135623730950};
   if (!(cell > 0) || !std::isfinite(1 / cell)) {  // all points equal: one cell
     r.truncated = grid_pairs(points, all, lo, 1.0, {}, cand);
   } else {
@@ -114,10 +118,13 @@ CheckResult coincident_nodes(const NodeTable& nodes, const std::vector<char>& us
   const ClosePairs cp = close_pairs(pts, tol);
   CheckResult r{"coincident_nodes", 0, "", {}};
   for (const auto& [i, j] : cp.pairs)
-    fail(r, [&] {
-      return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
-                         kernel::distance(pts[i], pts[j]));
-    });
+    fail(
+        r,
+        [&] {
+          return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
+                             kernel::distance(pts[i], pts[j]));
+        },
+        [&] { return CheckSite{{}, {{nodes.id[rows[i]], nodes.id[rows[j]]}}, pts[i]}; });
   r.summary = fmt::format("{} pair(s) of distinct used GRIDs closer than tol={:.3g} (cracks between sub-regions){}",
                           r.failures, tol, cp.truncated ? " [lower bound: very dense cluster]" : "");
   return r;
@@ -142,10 +149,14 @@ CheckResult coincident_boundary_faces(const std::vector<BoundaryFace>& boundary,
     const std::vector<std::uint32_t> near = search.within(centroid(boundary[i], nodes), tol);
     const auto other = std::find_if(near.begin(), near.end(), [&](std::uint32_t t) { return tri_face[t] != i; });
     if (other == near.end()) continue;
-    fail(r, [&] {
-      return fmt::format("{} face {} on {} face", solids.label(boundary[i].solid), face_grids(boundary[i], nodes),
-                         solids.label(boundary[tri_face[*other]].solid));
-    });
+    const BoundaryFace& under = boundary[tri_face[*other]];
+    fail(
+        r,
+        [&] {
+          return fmt::format("{} face {} on {} face", solids.label(boundary[i].solid), face_grids(boundary[i], nodes),
+                             solids.label(under.solid));
+        },
+        [&] { return face_site(boundary[i], solids, nodes, &under); });
   }
   r.summary = fmt::format(
       "{} boundary face(s) lie on another boundary face, i.e. inside the domain (crack, hanging nodes or quad/tri "
