@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // vtmesh_shapes: the random thin-walled parts of tests/support/shape_generator.h as files.
 //   vtmesh_shapes SEED                         the part of SEED on stdout
+//   vtmesh_shapes --tags SEED                  its tags (feature kinds, relations, normal)
 //   vtmesh_shapes --base S --count N --out DIR parts 1..N of campaign S: DIR/<seed>.scad with
 //                                              seed = S * 1000003 + i; prints the seeds
 // Exit 0, or 2 on a bad command line (the message says which argument), 3 if a file cannot be
@@ -27,7 +28,7 @@ std::optional<std::uint64_t> number(const std::string& s) {
 
 int usage(const std::string& why) {
   std::cerr << "vtmesh_shapes: " << why << "\n"
-            << "usage: vtmesh_shapes SEED | vtmesh_shapes --base S --count N --out DIR\n";
+            << "usage: vtmesh_shapes [--tags] SEED | vtmesh_shapes --base S --count N --out DIR\n";
   return 2;
 }
 
@@ -52,6 +53,12 @@ int write_campaign(std::uint64_t base, std::uint64_t count, const std::filesyste
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 2 && args[0] == "--tags") {
+    const auto seed = number(args[1]);
+    if (!seed) return usage("SEED '" + args[1] + "' is not a non-negative integer");
+    for (const std::string& t : vtm::test::random_part(*seed).tags) std::cout << t << "\n";
+    return 0;
+  }
   if (args.size() == 1) {
     const auto seed = number(args[0]);
     if (!seed) return usage("SEED '" + args[0] + "' is not a non-negative integer");

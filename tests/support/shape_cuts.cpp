@@ -56,8 +56,10 @@ Placed place(const Layout& lay, Draw& d, bool disk, double du, double dv, double
   } else if (mode < 3 && !lay.footprints.empty()) {
     for (int k = 0; k < 10; ++k) {
       const Region& f = lay.footprints[d.index(lay.footprints.size())];
-      const Region r = beside(d, f, static_cast<int>(d.index(4)), mode == 1, disk, du, dv);
-      if (inside(lay, r, margin)) return {r, mode == 1 ? "touching" : "overlapping"};
+      // A disc touching something meets it along a line: non-manifold. Discs straddle instead.
+      const bool touching = mode == 1 && !disk && !f.disk;
+      const Region r = beside(d, f, static_cast<int>(d.index(4)), touching, disk, du, dv);
+      if (inside(lay, r, margin)) return {r, touching ? "touching" : "overlapping"};
     }
   }
   return {anywhere(lay, d, disk, du, dv, margin), ""};
@@ -81,6 +83,7 @@ struct CutDraw {
   std::string scad;
   std::uint8_t reach = kThrough;
   std::string relation;
+  double w0 = 0, w1 = 0;   // the cutting tool's height span
 };
 
 CutDraw draw_notch(const Layout& lay, Draw& d) {
@@ -98,12 +101,16 @@ CutDraw draw_notch(const Layout& lay, Draw& d) {
 
 CutDraw draw_cut(const Layout& lay, Draw& d, const std::string& kind) {
   const double T = lay.T;
-  if (kind == "notch") return draw_notch(lay, d);
+  if (kind == "notch") {
+    CutDraw c = draw_notch(lay, d);
+    c.w0 = -1, c.w1 = T + 1;
+    return c;
+  }
   if (kind == "round_hole") {
     const double r = d.real(1.5, std::min(12.0, std::min(lay.L, lay.W) / 6));
     const int fn = facets(d);
     const Placed p = place(lay, d, true, 2 * r, 2 * r, 1);
-    return {p.region, cylinder_at(p.region.cu(), p.region.cv(), -1, r, T + 2, fn), kThrough, p.relation};
+    return {p.region, cylinder_at(p.region.cu(), p.region.cv(), -1, r, T + 2, fn), kThrough, p.relation, -1, T + 1};
   }
   double du = 0, dv = 0, margin = 1.5;
   if (kind == "rect_hole") du = d.real(4, std::min(30.0, lay.L / 4)), dv = d.real(4, std::min(30.0, lay.W / 4)), margin = 1;
@@ -112,9 +119,10 @@ CutDraw draw_cut(const Layout& lay, Draw& d, const std::string& kind) {
   const double depth = d.real(0.3 * T, 0.45 * T);
   const Placed p = place(lay, d, false, du, dv, margin);
   const Region& r = p.region;
-  if (kind == "top_pocket") return {r, cube_at(r.u0, r.v0, T - depth, r.u1, r.v1, T + 1), kTop, p.relation};
-  if (kind == "bottom_pocket") return {r, cube_at(r.u0, r.v0, -1, r.u1, r.v1, depth), kBottom, p.relation};
-  return {r, cube_at(r.u0, r.v0, -1, r.u1, r.v1, T + 1), kThrough, p.relation};
+  if (kind == "top_pocket")
+    return {r, cube_at(r.u0, r.v0, T - depth, r.u1, r.v1, T + 1), kTop, p.relation, T - depth, T + 1};
+  if (kind == "bottom_pocket") return {r, cube_at(r.u0, r.v0, -1, r.u1, r.v1, depth), kBottom, p.relation, -1, depth};
+  return {r, cube_at(r.u0, r.v0, -1, r.u1, r.v1, T + 1), kThrough, p.relation, -1, T + 1};
 }
 
 }  // namespace
@@ -123,9 +131,12 @@ void add_cut(Layout& lay, Draw& d, PlateMask& mask, const std::string& kind) {
   for (int attempt = 0; attempt < 5; ++attempt) {
     const CutDraw c = draw_cut(lay, d, kind);
     const bool plate_only = d.chance(30);
+    const Region& r = c.region;
+    const Solid tool{true, r.disk, r.u0, r.v0, c.w0, r.u1, r.v1, c.w1};
     PlateMask after = mask;
-    if (!keeps_part(lay, mask, c.region, c.reach, after)) continue;
+    if (!lay.fits(tool) || !keeps_part(lay, mask, c.region, c.reach, after)) continue;
     mask = after;
+    lay.solids.push_back(tool);
     (plate_only ? lay.part.plate_cuts : lay.part.cuts).push_back({kind, c.scad});
     lay.part.tags.insert(kind);
     if (!c.relation.empty()) lay.part.tags.insert(c.relation);
@@ -142,7 +153,9 @@ void add_boss(Layout& lay, Draw& d, PlateMask& mask) {
   const Placed p = place(lay, d, true, 2 * r, 2 * r, 1);
   const double cu = p.region.cu(), cv = p.region.cv();
   const auto contact = static_cast<std::uint8_t>(kThrough | (top ? kTop : kBottom));
-  if (mask.free_cells(p.region, contact) < 4) return;
+  const Region& c = p.region;
+  const Solid boss{false, true, c.u0, c.v0, top ? T : -h, c.u1, c.v1, top ? T + h : 0};
+  if (mask.free_cells(p.region, contact) < 4 || !lay.fits(boss)) return;
   std::optional<PartFeature> hole;
   PlateMask after = mask;
   if (bored) {
@@ -151,10 +164,14 @@ void add_boss(Layout& lay, Draw& d, PlateMask& mask) {
     const Region hr = Region::circle(cu, cv, rh);
     const bool clear = std::all_of(lay.contacts.begin(), lay.contacts.end(),
                                    [&](const Contact& c) { return gap(hr, c.contact) > 0.5; });
-    if (clear && keeps_part(lay, mask, hr, kThrough, after))
+    const Solid tool{true, true, hr.u0, hr.v0, top ? -1 : -h - 1, hr.u1, hr.v1, top ? T + h + 1 : T + 1};
+    if (clear && lay.fits(tool) && keeps_part(lay, mask, hr, kThrough, after)) {
       hole = PartFeature{"boss_hole", cylinder_at(cu, cv, top ? -1 : -h - 1, rh, T + h + 2, fnh)};
+      lay.solids.push_back(tool);
+    }
   }
   lay.part.added.push_back({"boss", cylinder_at(cu, cv, top ? T : -h, r, h, fn)});
+  lay.solids.push_back(boss);
   lay.part.tags.insert(hole ? "bored_boss" : "boss");
   if (!p.relation.empty()) lay.part.tags.insert(p.relation);
   if (hole) lay.part.cuts.push_back(*hole), mask = after;

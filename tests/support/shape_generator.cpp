@@ -21,7 +21,7 @@ struct KindWeight {
   int weight;
 };
 constexpr KindWeight kDrawn[] = {
-    {"wall", 14},       {"rib", 18},       {"stiffener", 5},      {"gusset", 8},
+    {"wall", 16},       {"rib", 22},       {"stiffener", 5},      {"gusset", 8},
     {"boss", 10},       {"round_hole", 14}, {"rect_hole", 7},     {"top_pocket", 7},
     {"bottom_pocket", 7}, {"through_pocket", 5}, {"notch", 7},
 };
@@ -99,6 +99,7 @@ RandomPart random_part(std::uint64_t seed, const ShapeOptions& options) {
   p.normal = "zxy"[d.index(3)];
   p.length = lay.L, p.width = lay.W, p.thickness = lay.T;
   const int n = 1 + static_cast<int>(d.index(static_cast<std::uint64_t>(options.max_features)));
+  lay.solids.push_back({false, false, 0, 0, 0, lay.L, lay.W, lay.T});
   shapes::PlateMask mask(lay.L, lay.W);
   for (const std::string& kind : draw_kinds(d, n)) place_kind(lay, d, mask, kind);
   shapes::tag_junctions(lay);

@@ -104,6 +104,30 @@ bool PlateMask::plate_connected() const {
   return reached == total;
 }
 
+bool meet_badly(const Solid& a, const Solid& b) {
+  constexpr double tol = 0.005;
+  const double ow = std::min(a.w1, b.w1) - std::max(a.w0, b.w0);
+  if (ow < -tol) return false;
+  if (!a.disk && !b.disk) {
+    const double o[] = {std::min(a.u1, b.u1) - std::max(a.u0, b.u0), std::min(a.v1, b.v1) - std::max(a.v0, b.v0), ow};
+    int touching = 0;
+    for (double x : o) {
+      if (x < -tol) return false;
+      touching += x <= tol;
+    }
+    return touching >= 2;
+  }
+  const double g = gap(a.disk ? Region::circle(0.5 * (a.u0 + a.u1), 0.5 * (a.v0 + a.v1), 0.5 * (a.u1 - a.u0))
+                              : Region::rect(a.u0, a.v0, a.u1, a.v1),
+                       b.disk ? Region::circle(0.5 * (b.u0 + b.u1), 0.5 * (b.v0 + b.v1), 0.5 * (b.u1 - b.u0))
+                              : Region::rect(b.u0, b.v0, b.u1, b.v1));
+  return std::abs(g) <= tol;  // tangent; overlapping discs meet in an area or a volume
+}
+
+bool Layout::fits(const Solid& s) const {
+  return std::none_of(solids.begin(), solids.end(), [&](const Solid& o) { return o.cut == s.cut && meet_badly(o, s); });
+}
+
 std::string num(double x) {
   std::string s = fmt::format("{:.2f}", x);
   return s == "-0.00" ? "0.00" : s;

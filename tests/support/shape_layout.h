@@ -86,9 +86,24 @@ struct Contact {
   std::uint8_t mask = kThrough;
 };
 
+/// A solid of the part as a box (a cylinder or prism by its bounding box), to refuse contacts
+/// along a line or at a point, which make the result non-manifold.
+struct Solid {
+  bool cut = false;
+  bool disk = false;  // a cylinder along w: (u0, v0, u1, v1) is its bounding square
+  double u0 = 0, v0 = 0, w0 = 0, u1 = 0, v1 = 0, w1 = 0;
+};
+
+/// Whether a and b (both added or both cut) touch only along a line or at a point (within
+/// 0.005, half the grid of the numbers).
+bool meet_badly(const Solid& a, const Solid& b);
+
 /// The part being built.
 struct Layout {
   double L = 0, W = 0, T = 0;
+  std::vector<Solid> solids;        // the plate, every added feature and every cut
+  /// Whether s can join the part without a line or point contact with a solid of its kind.
+  bool fits(const Solid& s) const;
   std::vector<Member> members;
   std::vector<Region> footprints;   // of everything placed (for apart / touch / overlap)
   std::vector<Contact> contacts;    // of every added feature

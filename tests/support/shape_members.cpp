@@ -24,6 +24,7 @@ void set_box(Member& m, double s0, double s1, double p0, double p1, double w0, d
 }
 
 Region footprint(const Member& m) { return Region::rect(m.u0, m.v0, m.u1, m.v1); }
+Solid solid(const Member& m) { return {false, false, m.u0, m.v0, m.w0, m.u1, m.v1, m.w1}; }
 
 // Whether two members share height outside the plate (above it or below it).
 bool share_height(const Layout& lay, double a0, double a1, double b0, double b1) {
@@ -83,6 +84,7 @@ Member draw_member(const Layout& lay, Draw& d, bool wall) {
   Member m;
   m.wall = wall;
   m.axis = static_cast<int>(d.index(2));
+  if (!lay.members.empty() && d.chance(60)) m.axis = 1 - lay.members[d.index(lay.members.size())].axis;  // junctions
   const double La = along_extent(lay, m.axis), Wa = across_extent(lay, m.axis);
   const double t = d.real(2, std::min(8.0, Wa / 4));
   const double h = wall ? d.real(15, 80) : d.real(4, 25);
@@ -97,6 +99,10 @@ Member draw_member(const Layout& lay, Draw& d, bool wall) {
       s0 = 0, s1 = La;
     }
   }
+  // Outside the plate, an end at a corner goes on past it: two such walls at a corner then
+  // overlap instead of meeting along a line.
+  if (m.outside && s0 <= kEps) s0 = -t;
+  if (m.outside && s1 >= La - kEps) s1 = La + t;
   set_box(m, s0, s1, p, p + t, w0, w1);
   return m;
 }
@@ -164,8 +170,9 @@ void add_member(Layout& lay, Draw& d, bool wall) {
     const Member m = draw_member(lay, d, wall);
     const bool redundant = std::any_of(lay.members.begin(), lay.members.end(),
                                        [&](const Member& q) { return contains(q, m) || contains(m, q); });
-    if (redundant) continue;
+    if (redundant || !lay.fits(solid(m))) continue;
     lay.members.push_back(m);
+    lay.solids.push_back(solid(m));
     lay.part.added.push_back({wall ? "wall" : "rib", cube_at(m.u0, m.v0, m.w0, m.u1, m.v1, m.w1)});
     lay.part.tags.insert(wall ? "wall" : "rib");
     lay.footprints.push_back(footprint(m));
@@ -188,6 +195,8 @@ void add_stiffener(Layout& lay, Draw& d) {
   Member st;
   st.axis = m.axis;
   set_box(st, s, s + ts, p0, p0 + depth, lay.T, lay.T + hs);
+  if (!lay.fits(solid(st))) return;
+  lay.solids.push_back(solid(st));
   add_feature(lay, "stiffener", cube_at(st.u0, st.v0, st.w0, st.u1, st.v1, st.w1), footprint(st), kThrough | kTop);
 }
 
@@ -217,6 +226,9 @@ void add_gusset(Layout& lay, Draw& d) {
                   : fmt::format("translate([{}, {}, {}]) rotate([90, 0, 0]) {}", num(face), num(s + tg), num(lay.T), body);
   const double p0 = ws.side > 0 ? face : face - a;
   const Region fp = m.axis == 0 ? Region::rect(s, p0, s + tg, p0 + a) : Region::rect(p0, s, p0 + a, s + tg);
+  const Solid box{false, false, fp.u0, fp.v0, lay.T, fp.u1, fp.v1, lay.T + b};
+  if (!lay.fits(box)) return;
+  lay.solids.push_back(box);
   add_feature(lay, "gusset", scad, fp, kThrough | kTop);
 }
 
