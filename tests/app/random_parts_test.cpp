@@ -8,8 +8,9 @@
 //   internal  mesh 4 or killed by a signal
 //   other     any other exit code, or a step still running after 120 s
 // The test fails on every invalid, internal and other part and on a refusal without a
-// reason, printing the seed and the part's text. Hidden from the default run ("[.]"): ctest
-// runs it only when configured with -DVTMESH_RANDOM_PARTS=ON (tests/CMakeLists.txt), or run
+// reason, printing the seed and the part's text (on stdout, unwrapped). Hidden from the
+// default run ("[.]"): ctest runs it only when configured with -DVTMESH_RANDOM_PARTS=ON
+// (tests/CMakeLists.txt); or run
 //   build/tests/app_tests "[random_parts]"
 // VTMESH_RANDOM_PARTS_K (environment) sets K, 200 by default.
 #include <catch2/catch.hpp>
@@ -19,6 +20,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <thread>
@@ -108,8 +110,10 @@ TEST_CASE("app/random_parts: random thin-walled parts mesh valid or are refused 
   WARN(summary);
   for (const Outcome& o : outcomes) {
     if (o.kind == "valid" || o.kind == "refused") continue;
-    INFO("seed " << o.seed << ": " << o.kind << "\n" << o.message.substr(0, 2000) << "\n"
-                 << test::random_part(o.seed).to_scad());
+    // The part's text unwrapped (Catch2 wraps its messages), ready to copy into a file.
+    std::cout << fmt::format("---- seed {}: {} (build/tests/vtmesh_shapes {} prints it)\n{}", o.seed, o.kind, o.seed,
+                             test::random_part(o.seed).to_scad());
+    INFO("seed " << o.seed << ": " << o.kind << "\n" << o.message.substr(0, 2000));
     FAIL_CHECK(o.kind);
   }
   CHECK(counts["valid"] + counts["refused"] == static_cast<int>(K));
