@@ -158,14 +158,16 @@ std::optional<io::RunFolder> keep_folder(const CommandLine& cl) {
   namespace fs = std::filesystem;
   if (fs::weakly_canonical(fs::absolute(cl.keep_invalid)) == fs::weakly_canonical(fs::absolute(cl.run)))
     throw UsageError("vtmesh mesh: --keep-invalid " + cl.keep_invalid + " must not be the run folder -o " + cl.run);
-  return std::optional<io::RunFolder>(std::in_place, cl.keep_invalid, kRunFiles);
+  return std::optional<io::RunFolder>(std::in_place, cl.keep_invalid, mesh_run_files());
 }
 
 }  // namespace
 
+const std::set<std::string>& mesh_run_files() { return kRunFiles; }
+
 int run_mesh(const CommandLine& cl) {
   if (cl.run.empty()) throw UsageError("vtmesh mesh: -o RUN is required");
-  io::RunFolder run(cl.run, kRunFiles);  // refuses a user's folder before any work
+  io::RunFolder run(cl.run, mesh_run_files());  // refuses a user's folder before any work
   std::optional<io::RunFolder> keep = keep_folder(cl);
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress = Progress::on_terminal(8);
@@ -185,8 +187,14 @@ int run_mesh(const CommandLine& cl) {
     if (auto msg = too_coarse_message(p, meshed.error(), cl.model)) throw InputError(*msg);
     throw ContractError(cl.model + ": meshing: " + meshed.error().message + " (at every size tried)");
   }
-  const hexmesh::CellMeshes& cm = meshed.value();
-  const double t_mesh = seconds_since(t_mesh0);
+  return write_verified_run(cl, run, keep, {p, attrs, meshed.value(), seconds_since(t_mesh0), t0}, progress);
+}
+
+int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<io::RunFolder>& keep, const MeshedRun& m,
+                       Progress& progress) {
+  const Pipeline& p = m.pipeline;
+  const hexmesh::CellMeshes& cm = m.meshes;
+  const vt::MeshAttributes& attrs = m.attributes;
   progress.stage(fmt::format("checking {} hexes", cm.volume.elements.size()));
   const MeshVerdict verdict = verify(p, cm);
   if (!verdict.valid()) refuse_invalid(cl, p, cm, attrs, verdict, keep, progress);
@@ -196,8 +204,8 @@ int run_mesh(const CommandLine& cl) {
   run.start();
   write_run(run, cl, p, cm, attrs, q, progress);
   // timings.json: the one file of the run that differs between two runs of the same input.
-  write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", t_mesh}, {"check_s", verdict.seconds},
+  write_json(run.file("timings.json"), {{"total_s", seconds_since(m.started)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", verdict.seconds},
                                         {"write_s", seconds_since(t_write0)}});
   const bool replaced = run.commit();
   progress.finish();

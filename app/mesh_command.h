@@ -17,10 +17,39 @@
 /// under "check". timings.json has check_s (inside total_s).
 #pragma once
 
+#include <chrono>
+#include <optional>
+#include <set>
+#include <string>
+
 #include "app/commands.h"
+#include "app/pipeline.h"
+#include "app/progress.h"
+#include "hexmesh/cell_mesher.h"
+#include "io/run_folder.h"
+#include "vt/mesh_attributes.h"
 
 namespace vtm::app {
 
 int run_mesh(const CommandLine& cl);
+
+/// The files a mesh run folder may hold (io/run_folder.h).
+const std::set<std::string>& mesh_run_files();
+
+/// A meshed pipeline, as run_mesh has it before the self-check.
+struct MeshedRun {
+  const Pipeline& pipeline;
+  const vt::MeshAttributes& attributes;
+  const hexmesh::CellMeshes& meshes;
+  double mesh_s = 0;
+  std::chrono::steady_clock::time_point started;  // for total_s
+};
+
+/// The second half of run_mesh: the self-check, then RUN written and committed (returns 0),
+/// or, when the check fails, `keep` (if any) written with the invalid mesh and ContractError
+/// thrown with RUN never started. Tests hand it a mesh with a known defect.
+/// Pre: `run` (and `keep`) opened on cl.run (cl.keep_invalid) with mesh_run_files().
+int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<io::RunFolder>& keep, const MeshedRun& m,
+                       Progress& progress);
 
 }  // namespace vtm::app
