@@ -1,83 +1,29 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The second CGAL wall (README "Toolchain notes": CGAL wall): 2D booleans on Epeck and constrained Delaunay
-// triangulation with refinement on Epick, behind kernel/planar_geometry.h.
+// The constrained Delaunay triangulation with refinement of kernel/planar_geometry.h on Epick
+// (README "Toolchain notes": CGAL wall); the booleans are in kernel/cgal_boolean_2d.cpp.
 #include "kernel/planar_geometry.h"
 
-#include <CGAL/Boolean_set_operations_2/Gps_polygon_validation.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_set_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "kernel/error.h"
 
 namespace vtm::kernel {
 namespace {
-
-// ---------------------------------------------------------------- booleans (exact kernel)
-using EK = CGAL::Exact_predicates_exact_constructions_kernel;
-using EPolygon = CGAL::Polygon_2<EK>;
-using EPolygonWithHoles = CGAL::Polygon_with_holes_2<EK>;
-using EPolygonSet = CGAL::Polygon_set_2<EK>;
-
-EPolygon to_exact(const Loop2& ring, bool ccw, const std::string& what) {
-  VTM_REQUIRE(ring.size() >= 3, "polygon_boolean: " + what + " has fewer than 3 vertices");
-  EPolygon p;
-  for (const Point2& q : ring) {
-    VTM_REQUIRE(std::isfinite(q[0]) && std::isfinite(q[1]),
-                "polygon_boolean: " + what + " has a non-finite coordinate");
-    p.push_back(EK::Point_2(q[0], q[1]));
-  }
-  VTM_REQUIRE(p.is_simple(), "polygon_boolean: " + what + " is not a simple polygon");
-  VTM_REQUIRE(p.area() != 0, "polygon_boolean: " + what + " has zero area");
-  if ((p.orientation() == CGAL::COUNTERCLOCKWISE) != ccw) p.reverse_orientation();
-  return p;
-}
-
-EPolygonSet to_set(const std::vector<Polygon2>& polygons, const char* operand) {
-  EPolygonSet set;
-  std::vector<EPolygonWithHoles> exact;
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    const std::string what = std::string(operand) + " polygon " + std::to_string(i);
-    EPolygonWithHoles pwh(to_exact(polygons[i].outer, true, what + " outer ring"));
-    for (std::size_t h = 0; h < polygons[i].holes.size(); ++h)
-      pwh.add_hole(to_exact(polygons[i].holes[h], false, what + " hole " + std::to_string(h)));
-    VTM_REQUIRE(CGAL::is_valid_polygon_with_holes(pwh, set.traits()),
-                "polygon_boolean: " + what + " has a hole outside its outer ring or overlapping another hole");
-    exact.push_back(std::move(pwh));
-  }
-  if (!exact.empty()) set.join(exact.begin(), exact.end());
-  return set;
-}
-
-/// Rounds a ring to double; drops vertices that rounding merged with their predecessor.
-/// Returns nullopt if fewer than 3 vertices or no area survive.
-std::optional<Loop2> to_double(const EPolygon& p) {
-  Loop2 ring;
-  for (auto v = p.vertices_begin(); v != p.vertices_end(); ++v) {
-    const Point2 q{CGAL::to_double(v->x()), CGAL::to_double(v->y())};
-    if (ring.empty() || ring.back() != q) ring.push_back(q);
-  }
-  while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
-  if (ring.size() < 3 || signed_area(ring) == 0) return std::nullopt;
-  return ring;
-}
 
 // ------------------------------------------------------- triangulation (inexact kernel)
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -230,32 +176,6 @@ Triangulation2 retriangulate(const std::vector<Loop2>& loops, const std::vector<
 }
 
 }  // namespace
-
-std::vector<Polygon2> polygon_boolean(const std::vector<Polygon2>& a, const std::vector<Polygon2>& b,
-                                      BooleanOp op) {
-  EPolygonSet result = to_set(a, "operand a");
-  const EPolygonSet other = to_set(b, "operand b");
-  switch (op) {
-    case BooleanOp::Intersection: result.intersection(other); break;
-    case BooleanOp::Difference: result.difference(other); break;
-    case BooleanOp::Union: result.join(other); break;
-  }
-  std::vector<EPolygonWithHoles> pieces;
-  result.polygons_with_holes(std::back_inserter(pieces));
-  std::vector<Polygon2> out;
-  for (const EPolygonWithHoles& pwh : pieces) {
-    auto outer = to_double(pwh.outer_boundary());
-    if (!outer) continue;
-    Polygon2 p{std::move(*outer), {}};
-    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h)
-      if (auto hole = to_double(*h)) p.holes.push_back(std::move(*hole));
-    out.push_back(canonical(std::move(p)));
-  }
-  std::sort(out.begin(), out.end(), [](const Polygon2& x, const Polygon2& y) {
-    return std::tie(x.outer, x.holes) < std::tie(y.outer, y.holes);
-  });
-  return out;
-}
 
 Expected<Triangulation2> triangulate_region(const std::vector<Loop2>& loops, double target_size,
                                             const TriangulateOptions& options) {

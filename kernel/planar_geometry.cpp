@@ -40,7 +40,40 @@ Loop2 oriented(Loop2 ring, bool ccw) {
   return rotate_to_smallest(ring);
 }
 
+/// Whether the ring turns back at t (between p and q) along a spike: the far end of the shorter
+/// edge lies within `height` of the longer edge's line.
+bool is_spike(Point2 p, Point2 t, Point2 q, double height) {
+  const double ux = t[0] - p[0], uy = t[1] - p[1], wx = q[0] - t[0], wy = q[1] - t[1];
+  if (ux * wx + uy * wy >= 0) return false;
+  const double longer = std::max(std::hypot(ux, uy), std::hypot(wx, wy));
+  return std::abs(ux * wy - uy * wx) <= height * longer;
+}
+
 }  // namespace
+
+Loop2 clean_ring(Loop2 ring) {
+  if (ring.empty()) return ring;
+  Point2 lo = ring[0], hi = ring[0];
+  for (const Point2& q : ring)
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+  const double height = kSpikeTolerance * std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  // Passes in index order until nothing changes: removing a tip can expose the next one.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3;) {
+      const std::size_t n = ring.size();
+      const Point2 p = ring[(i + n - 1) % n], t = ring[i], q = ring[(i + 1) % n];
+      if (t == p || is_spike(p, t, q, height)) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      } else {
+        ++i;
+      }
+    }
+  }
+  while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
+  return ring;
+}
 
 double signed_area(const Loop2& ring) {
   // Relative to the first vertex: fewer digits lost far from the origin.

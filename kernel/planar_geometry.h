@@ -2,11 +2,13 @@
 /// Planar (2D) geometry behind the CGAL wall: polygon booleans for the thin-sheet reasoner
 /// (imprinting a face on its parallel partner, paper §3.6) and a constrained Delaunay
 /// triangulation that keeps a given boundary discretisation, for the quad meshers (paper §3.5).
-/// Only plain arrays cross this header; CGAL lives in kernel/cgal_2d.cpp (README "Toolchain notes": CGAL wall).
+/// Only plain arrays cross this header; CGAL lives in kernel/cgal_boolean_2d.cpp (booleans) and
+/// kernel/cgal_2d.cpp (triangulation) (README "Toolchain notes": CGAL wall).
 ///
 /// Conventions: a Loop2 is a closed polyline without the repeated first vertex. A canonical
-/// Polygon2 has its outer ring counter-clockwise and its holes clockwise, every ring starts at
-/// its lexicographically smallest vertex (x, then y), and holes are sorted by that vertex.
+/// Polygon2 has its outer ring counter-clockwise and its holes clockwise (by signed area, for a
+/// ring pinched at a vertex), every ring starts at its lexicographically smallest vertex (x,
+/// then y; a pinch vertex: the rotation smallest as a sequence), and holes are sorted.
 ///
 /// Limitations: booleans run on exact rationals (Epeck) and round the result to double, so
 /// a computed vertex may sit within one ulp of its exact place; collinear vertices that the
@@ -55,19 +57,49 @@ std::array<Vec3, 2> plane_axes(Vec3 n);
 /// plane with normal n.
 bool ring_contains(const std::vector<Vec3>& ring, Vec3 p, Vec3 n);
 
+/// Relative height below which clean_ring takes a turn-back for a spike: 1e-10 of the ring's
+/// extent, far above the rounding of a 3D ring projected to 2D and far below any feature.
+inline constexpr double kSpikeTolerance = 1e-10;
+
+/// The ring without zero-length edges and without spikes: a vertex equal to its predecessor is
+/// dropped, and so is the tip t of every spike, where the ring turns back (the edges before and
+/// after t point in opposite half-planes) and the far end of the shorter edge lies within
+/// kSpikeTolerance x (the larger side of the ring's bounding box) of the longer edge's line
+/// (an exact zero-area spike, or one that rounding made a sliver). Repeated until none is left;
+/// straight-through collinear vertices are kept. May return fewer than 3 vertices.
+/// Deterministic; O(n^2) in the worst case, O(n) per pass.
+Loop2 clean_ring(Loop2 ring);
+
 /// The canonical form described above (same point set, rings re-oriented and rotated).
 /// Pre: every ring has >= 3 vertices and non-zero area.
 Polygon2 canonical(Polygon2 polygon);
 
 /// Regularised boolean a op b, where each side is the union of its polygons (they may overlap).
-/// Pre: every ring is simple with >= 3 vertices; holes lie inside their outer ring and do not
-///      overlap one another (CGAL's "valid polygon with holes"); any orientation is accepted.
-///      Violations throw ContractError naming the operand and polygon.
-/// Post: disjoint canonical polygons sorted by (first outer vertex, then the whole outer ring);
-///       same input => same output, bit for bit.
-/// Complexity: O((n + k) log n) for n input edges and k intersections.
+/// A polygon is the region of its outer ring minus the regions of its holes. The region of a
+/// ring is its even-odd region, on exact predicates: the ring may touch itself (pass twice
+/// through a vertex), run along itself, cross itself, hold consecutive collinear vertices,
+/// zero-length edges and spikes (clean_ring drops those first); holes may touch the outer
+/// ring or one another at vertices or along runs of edges, overlap one another, or reach out
+/// of the outer ring (only their part inside removes anything). Rings of any orientation.
+/// Pre: every ring has >= 3 vertices, all coordinates finite (else ContractError naming the
+///      operand, polygon and ring). A ring whose region is empty adds (removes) nothing.
+/// Post: canonical polygons with disjoint interiors sorted by (outer ring, then holes); same
+///       input => same output, bit for bit. Each polygon is what CGAL's Polygon_set_2 gives:
+///       its outer ring is one connected component of the result's boundary walked from
+///       outside, and each hole is the boundary of one bounded gap inside it. So
+///       - a hole touching the outer ring (at a vertex) stays a hole: hole and outer ring then
+///         share that vertex; holes touching one another stay separate holes sharing a vertex;
+///       - pieces meeting at a single vertex are one polygon whose outer ring is pinched there
+///         (passes twice through the vertex, both lobes counter-clockwise);
+///       - a hole touching the outer ring at two or more vertices splits the interior, and the
+///         polygon then stands for several pieces;
+///       - a hole meeting the outer ring along a run of edges is no hole but a notch.
+///       No ring runs along an edge twice. area, contains, distance_to_loop and canonical hold
+///       for such polygons (signed areas, even-odd, segments; rotate to the smallest sequence).
+/// Complexity: O((n + k) log n) for n input edges and k intersections, for simple operands.
 /// Source: CGAL 2D Regularized Boolean Set-Operations (Fogel, Wein, Zukerman, Halperin),
-///         Polygon_set_2 on Epeck; deviations: the result is rounded to double.
+///         Polygon_set_2 on Epeck; CGAL 2D Arrangements (with history) for the even-odd region
+///         of rings CGAL does not take as they are; deviations: the result is rounded to double.
 std::vector<Polygon2> polygon_boolean(const std::vector<Polygon2>& a, const std::vector<Polygon2>& b,
                                       BooleanOp op);
 

@@ -25,7 +25,7 @@ TEST_CASE("app/layering: includes follow the module arrows", "[app][unit]") {
   // Library headers and the files allowed to include them (CGAL: one TU per kernel operation
   // set, README "Toolchain notes": CGAL wall).
   const std::map<std::string, std::set<std::string>> walls = {
-      {"CGAL/", {"kernel/boolean_eval.cpp", "kernel/cgal_2d.cpp", "kernel/surface_distance.cpp"}},
+      {"CGAL/", {"kernel/boolean_eval.cpp", "kernel/cgal_2d.cpp", "kernel/cgal_boolean_2d.cpp", "kernel/surface_distance.cpp"}},
       {"sqlite3.h", {"io/sqlite_store.cpp"}},
       {"lp_lib.h", {"reasoners/lp_solve_backend.cpp"}},
       {"tetgen.h", {"hexmesh/tetgen_backend.cpp"}},

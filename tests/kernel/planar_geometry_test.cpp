@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <utility>
@@ -76,6 +77,80 @@ double min_angle_deg(const Triangulation2& t, const std::array<std::uint32_t, 3>
   }
   return m;
 }
+
+/// Area of the part of `ring` (simple, any orientation) with x >= c: one Sutherland-Hodgman clip.
+double area_right_of(const Loop2& ring, double c) {
+  Loop2 clipped;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    if (a[0] >= c) clipped.push_back(a);
+    if ((a[0] >= c) != (b[0] >= c)) clipped.push_back({c, a[1] + (b[1] - a[1]) * (c - a[0]) / (b[0] - a[0])});
+  }
+  return std::abs(signed_area(clipped));
+}
+
+// Part 3 of issue 8 (a through hole cutting the edge of a blind pocket): the two faces the
+// thin-sheet reasoner intersected, in the pair's frame, as vtmesh decompose built them. The
+// top face piece has the 24-gon as a hole (its edges sampled); the bottom face piece's ring
+// runs up the pocket's side edge (8.38, 54.41 -> 66.999) and back down a split edge a few ulps
+// beside it (8.3767800203987193 vs ...7122): a spike.
+const Loop2 kPart3TopOuter{
+    {-28.493219979601285, 66.998784488682503}, {-28.493219979601285, -95.031215511317498},
+    {28.506780020398715, -95.031215511317498}, {28.506780020398715, 66.998784488682503},
+    {8.3767800203987193, 66.998784488682503}, {-14.903219979601285, 66.998784488682503}
+};
+const Loop2 kPart3TopHole{
+    {1.1767800203987164, 56.348784488682497}, {2.160641718106838, 56.219256638898642},
+    {2.3388775329090343, 56.195791448720414}, {3.2556906818266782, 55.816035008276742},
+    {3.4217800203987174, 55.747238551674627}, {4.2090653195325061, 55.143133294410177},
+    {4.3516894679263132, 55.033693936210092}, {4.9557947251907635, 54.2464086370763},
+    {5.0652340833908482, 54.103784488682493}, {5.4449905238345266, 53.186971339764852},
+    {5.5137869804366346, 53.020882001192817}, {5.6433148302204827, 52.037020303484695},
+    {5.6667800203987184, 51.858784488682495}, {5.5372521706148703, 50.874922790974367},
+    {5.5137869804366346, 50.696686976172174}, {5.1340305399929562, 49.779873827254534},
+    {5.0652340833908482, 49.613784488682498}, {4.4611288261263908, 48.826499189548699},
+    {4.3516894679263132, 48.683875041154899}, {3.5644041687925139, 48.079769783890441},
+    {3.4217800203987174, 47.970330425690364}, {2.5049668714810736, 47.590573985246692},
+    {2.3388775329090343, 47.521777528644577}, {1.3550158352009092, 47.392249678860722},
+    {1.1767800203987164, 47.368784488682493}, {0.19291832269059483, 47.498312338466349},
+    {0.014682507888398533, 47.521777528644577}, {-0.90213064102924534, 47.901533969088248},
+    {-1.0682199796012846, 47.970330425690364}, {-1.8555052787350803, 48.574435682954814},
+    {-1.9981294271288839, 48.683875041154899}, {-2.6022346843933306, 49.471160340288691},
+    {-2.7116740425934118, 49.613784488682498}, {-3.0914304830370867, 50.530597637600138},
+    {-3.1602269396392018, 50.696686976172174}, {-3.2897547894230499, 51.680548673880295},
+    {-3.3132199796012856, 51.858784488682495}, {-3.1836921298174374, 52.842646186390624},
+    {-3.1602269396392018, 53.020882001192817}, {-2.7804704991955234, 53.937695150110457},
+    {-2.7116740425934118, 54.103784488682493}, {-2.1075687853289651, 54.891069787816292},
+    {-1.9981294271288839, 55.033693936210092}, {-1.2108441279950881, 55.637799193474549},
+    {-1.0682199796012846, 55.747238551674627}, {-0.15140683068364069, 56.126994992118298},
+    {0.014682507888398533, 56.195791448720414}, {0.99854420559652368, 56.325319298504269}
+};
+const Loop2 kPart3Bottom{
+    {8.3767800203987122, -95.031215511317498}, {-28.493219979601285, -95.031215511317498},
+    {-28.493219979601285, 66.998784488682503}, {-14.903219979601285, 66.998784488682503},
+    {-14.903219979601285, 58.270747678866556}, {-14.903219979601285, 54.4087844886825},
+    {-2.4776393112598285, 54.4087844886825}, {-2.6022346843933306, 54.2464086370763},
+    {-2.7116740425934118, 54.103784488682493}, {-3.0914304830370867, 53.186971339764852},
+    {-3.1602269396392018, 53.020882001192817}, {-3.2897547894230499, 52.037020303484695},
+    {-3.3132199796012856, 51.858784488682495}, {-3.1836921298174374, 50.874922790974367},
+    {-3.1602269396392018, 50.696686976172174}, {-2.7804704991955234, 49.779873827254534},
+    {-2.7116740425934118, 49.613784488682498}, {-2.1075687853289651, 48.826499189548699},
+    {-1.9981294271288839, 48.683875041154899}, {-1.2108441279950881, 48.079769783890441},
+    {-1.0682199796012846, 47.970330425690364}, {-0.15140683068364069, 47.590573985246692},
+    {-0.12304434732532599, 47.578825859977101}, {0.014682507888398533, 47.521777528644577},
+    {0.99854420559652368, 47.392249678860722}, {1.1767800203987164, 47.368784488682493},
+    {2.160641718106838, 47.498312338466349}, {2.3388775329090343, 47.521777528644577},
+    {3.2556906818266782, 47.901533969088248}, {3.4217800203987174, 47.970330425690364},
+    {4.2090653195325061, 48.574435682954814}, {4.3516894679263132, 48.683875041154899},
+    {4.9557947251907635, 49.471160340288691}, {5.0652340833908482, 49.613784488682498},
+    {5.4449905238345266, 50.530597637600138}, {5.5137869804366346, 50.696686976172174},
+    {5.6433148302204827, 51.680548673880295}, {5.6667800203987184, 51.858784488682495},
+    {5.5372521706148703, 52.842646186390624}, {5.5137869804366346, 53.020882001192817},
+    {5.1340305399929562, 53.937695150110457}, {5.0652340833908482, 54.103784488682493},
+    {4.8311993520572614, 54.4087844886825}, {8.3767800203987193, 54.4087844886825},
+    {8.3767800203987193, 58.270747678866556}, {8.3767800203987193, 66.998784488682503}
+};
+
 
 }  // namespace
 
@@ -154,11 +229,163 @@ TEST_CASE("kernel/planar_geometry: booleans are deterministic and canonical", "[
     CHECK(r1 == r3);
     check_canonical(r1);
   }
-  CHECK_THROWS_AS(polygon_boolean({Polygon2{{{0, 0}, {2, 2}, {2, 0}, {0, 1}}, {}}}, {square}, BooleanOp::Union),
-                  vtm::ContractError);
-  CHECK_THROWS_AS(polygon_boolean({Polygon2{rectangle(0, 0, 1, 1), {rectangle(2, 2, 3, 3)}}}, {square},
+  CHECK_THROWS_AS(polygon_boolean({Polygon2{{{0, 0}, {2, 2}}, {}}}, {square}, BooleanOp::Union), vtm::ContractError);
+  CHECK_THROWS_AS(polygon_boolean({square}, {Polygon2{rectangle(0, 0, 1, 1), {{{0.2, 0.2}, {0.5, std::numeric_limits<double>::quiet_NaN()}, {0.8, 0.2}}}}},
                                   BooleanOp::Union),
                   vtm::ContractError);
+}
+
+TEST_CASE("kernel/planar_geometry: clean_ring drops zero-length edges and spikes", "[kernel][unit]") {
+  // (0,0) (1,0) (1,0) (2,0) (2,1) (2,3) (2,1) (2,2) (0,2): a repeated point, a spike up to (2,3)
+  const Loop2 ring{{0, 0}, {1, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 3}, {2, 1}, {2, 2}, {0, 2}};
+  CHECK(clean_ring(ring) == Loop2{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {0, 2}});
+  // A spike that rounding made a sliver (its return 2e-15 off the way out) goes too; a real
+  // notch of width 1e-3 stays.
+  CHECK(clean_ring({{0, 0}, {2 + 2e-15, 0}, {2, 3}, {2, 2.5}, {2, 2}, {0, 2}}) ==
+        Loop2{{0, 0}, {2 + 2e-15, 0}, {2, 2}, {0, 2}});
+  const Loop2 notch{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 1.001}, {2, 1.001}, {2, 2}, {0, 2}};
+  CHECK(clean_ring(notch) == notch);
+  // Spikes at the ring's start and a ring that is nothing but a spike.
+  CHECK(clean_ring({{2, 3}, {2, 1}, {2, 2}, {0, 2}, {0, 0}, {2, 0}, {2, 1}}) ==
+        Loop2{{2, 2}, {0, 2}, {0, 0}, {2, 0}, {2, 1}});
+  CHECK(clean_ring({{0, 0}, {1, 0}, {2, 0}, {1, 0}}).size() < 3);
+}
+
+TEST_CASE("kernel/planar_geometry: booleans accept self-touching and touching rings", "[kernel][unit]") {
+  const std::vector<Polygon2> none;
+  // A diamond hole touching the square's bottom edge at (2,0), given three ways: as a hole, as
+  // a pinched outer ring (the ring passes twice through (2,0)), and that ring reversed and
+  // rotated. The result keeps the diamond as a hole sharing the vertex (2,0) with the outer ring.
+  //   +-------+
+  //   |  /\   |
+  //   |  \/   |
+  //   +--*----+
+  const Loop2 diamond{{2, 0}, {1, 1}, {2, 2}, {3, 1}};
+  const Loop2 pinched{{0, 0}, {2, 0}, {1, 1}, {2, 2}, {3, 1}, {2, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const Polygon2 expected{{{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 2}, {3, 1}, {2, 0}}}};
+  Loop2 reversed = pinched;
+  std::reverse(reversed.begin(), reversed.end());
+  std::rotate(reversed.begin(), reversed.begin() + 3, reversed.end());
+  for (const Polygon2& p : {Polygon2{rectangle(0, 0, 4, 4), {diamond}}, Polygon2{pinched, {}}, Polygon2{reversed, {}}}) {
+    const auto r = polygon_boolean({p}, none, BooleanOp::Union);
+    REQUIRE(r.size() == 1);
+    CHECK(r[0] == expected);
+    CHECK(area(r[0]) == 14);
+    CHECK(contains(r[0], {0.5, 0.5}));
+    CHECK_FALSE(contains(r[0], {2, 1}));  // inside the diamond
+    CHECK(distance_to_loop(r[0].holes[0], {2, 1}) == Approx(std::sqrt(0.5)));
+    CHECK(canonical(r[0]) == r[0]);
+    // The result works as an operand again (its hole touches its outer ring), unchanged.
+    CHECK(polygon_boolean(r, none, BooleanOp::Union) == r);
+    CHECK(polygon_boolean({p}, {Polygon2{rectangle(0, 0, 4, 4), {}}}, BooleanOp::Intersection) == r);
+    CHECK(polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {}}}, {Polygon2{diamond, {}}}, BooleanOp::Difference) == r);
+  }
+  // A hole meeting the outer ring at a corner.
+  const auto corner = polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {{{0, 0}, {1, 2}, {2, 1}}}}}, none,
+                                      BooleanOp::Union);
+  REQUIRE(corner.size() == 1);
+  CHECK(corner[0] == Polygon2{rectangle(0, 0, 4, 4), {{{0, 0}, {1, 2}, {2, 1}}}});
+  CHECK(area(corner[0]) == 14.5);
+  // A hole along a run of the left edge: a notch, no hole.
+  const auto notch = polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {rectangle(0, 1, 1, 2)}}}, none, BooleanOp::Union);
+  REQUIRE(notch.size() == 1);
+  CHECK(notch[0] == Polygon2{{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 2}, {1, 2}, {1, 1}, {0, 1}}, {}});
+  CHECK(area(notch[0]) == 15);
+  // Two holes touching at (2,2) stay two holes.
+  const auto holes = polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {rectangle(1, 1, 2, 2), rectangle(2, 2, 3, 3)}}},
+                                     none, BooleanOp::Union);
+  REQUIRE(holes.size() == 1);
+  CHECK(holes[0].holes == std::vector<Loop2>{{{1, 1}, {1, 2}, {2, 2}, {2, 1}}, {{2, 2}, {2, 3}, {3, 3}, {3, 2}}});
+  CHECK(area(holes[0]) == 14);
+  CHECK_FALSE(contains(holes[0], {2.5, 2.5}));
+  CHECK(contains(holes[0], {1.5, 2.5}));
+  // A hole touching the outer ring at (0,2) and (4,2) splits the square: one polygon, two pieces.
+  const auto split = polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {{{0, 2}, {2, 1}, {4, 2}, {2, 3}}}}}, none,
+                                     BooleanOp::Union);
+  REQUIRE(split.size() == 1);
+  CHECK(split[0] == Polygon2{{{0, 0}, {4, 0}, {4, 2}, {4, 4}, {0, 4}, {0, 2}}, {{{0, 2}, {2, 3}, {4, 2}, {2, 1}}}});
+  CHECK(area(split[0]) == 12);
+}
+
+TEST_CASE("kernel/planar_geometry: booleans accept rings that share vertices or edges", "[kernel][unit]") {
+  const std::vector<Polygon2> none;
+  // A figure eight through (1,1): two squares meeting at a vertex, as one ring or two polygons.
+  const Loop2 eight{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}};
+  const auto apart = polygon_boolean({Polygon2{rectangle(0, 0, 1, 1), {}}, Polygon2{rectangle(1, 1, 2, 2), {}}}, none,
+                                     BooleanOp::Union);
+  REQUIRE(apart.size() == 1);  // one polygon, its outer ring pinched at (1,1)
+  CHECK(apart[0] == Polygon2{eight, {}});
+  CHECK(area(apart[0]) == 2);
+  CHECK(contains(apart[0], {0.5, 0.5}));
+  CHECK(contains(apart[0], {1.5, 1.5}));
+  CHECK_FALSE(contains(apart[0], {1.5, 0.5}));
+  CHECK(polygon_boolean({Polygon2{eight, {}}}, none, BooleanOp::Union) == apart);
+  Loop2 eight2 = eight;
+  std::rotate(eight2.begin(), eight2.begin() + 3, eight2.end());
+  CHECK(canonical(Polygon2{eight2, {}}) == apart[0]);
+  // Two rectangles sharing an edge unite into one; the shared edge's ends stay as vertices.
+  const auto shared = polygon_boolean({Polygon2{rectangle(0, 0, 2, 1), {}}, Polygon2{rectangle(0, 1, 2, 2), {}}}, none,
+                                      BooleanOp::Union);
+  REQUIRE(shared.size() == 1);
+  CHECK(shared[0].outer == Loop2{{0, 0}, {2, 0}, {2, 1}, {2, 2}, {0, 2}, {0, 1}});
+  // A bow tie (a ring crossing itself at (1,1)): its even-odd region, two triangles.
+  const auto bow = polygon_boolean({Polygon2{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}, {}}}, none, BooleanOp::Union);
+  REQUIRE(bow.size() == 1);
+  CHECK(bow[0] == Polygon2{{{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}, {}});
+  CHECK(area(bow[0]) == 2);
+  // Overlapping holes remove their union; a hole outside its outer ring removes nothing.
+  const auto overlap = polygon_boolean({Polygon2{rectangle(0, 0, 4, 4), {rectangle(1, 1, 2, 2), rectangle(1.5, 1.5, 3, 3)}}},
+                                       none, BooleanOp::Union);
+  REQUIRE(overlap.size() == 1);
+  REQUIRE(overlap[0].holes.size() == 1);
+  CHECK(overlap[0].holes[0].size() == 8);
+  CHECK(area(overlap[0]) == 13);
+  const auto outside = polygon_boolean({Polygon2{rectangle(0, 0, 1, 1), {rectangle(2, 2, 3, 3)}}}, none, BooleanOp::Union);
+  REQUIRE(outside.size() == 1);
+  CHECK(outside[0] == Polygon2{rectangle(0, 0, 1, 1), {}});
+  // Zero-length edges, collinear runs and a spike on the outer ring: the square [0,2]^2.
+  const Loop2 spiky{{0, 0}, {1, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 3}, {2, 1}, {2, 2}, {0, 2}};
+  const auto clean = polygon_boolean({Polygon2{spiky, {}}}, {Polygon2{rectangle(1, -1, 3, 1), {}}}, BooleanOp::Difference);
+  REQUIRE(clean.size() == 1);
+  CHECK(clean[0].outer == Loop2{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {0, 2}});
+  // A ring of nothing but a spike is empty.
+  CHECK(polygon_boolean({Polygon2{{{0, 0}, {1, 0}, {2, 0}, {1, 0}}, {}}}, none, BooleanOp::Union).empty());
+}
+
+TEST_CASE("kernel/planar_geometry: the faces of issue 8 part 3", "[kernel][unit]") {
+  // As built by vtmesh: the bottom ring's spike is dropped, the overlap is the bottom piece.
+  const Polygon2 top{kPart3TopOuter, {kPart3TopHole}}, bottom{kPart3Bottom, {}};
+  const auto r = polygon_boolean({top}, {bottom}, BooleanOp::Intersection);
+  REQUIRE(r.size() == 1);
+  CHECK(r[0].holes.empty());
+  CHECK(area(r[0]) == Approx(std::abs(signed_area(clean_ring(kPart3Bottom)))).epsilon(1e-12));
+  for (const Point2& q : r[0].outer) CHECK((q[0] < 8 || q[1] < 54.41));  // nothing left of the spike
+  CHECK(polygon_boolean({top}, {bottom}, BooleanOp::Intersection) == r);
+  CHECK(polygon_boolean({bottom}, {top}, BooleanOp::Intersection) == r);
+  check_canonical(r);
+
+  // By hand: the plate's bottom face as the 190.66 x 57 rectangle with two holes that overlap,
+  // the pocket (12.59 x 23.28 at (28.63, 13.59)) and the 24-gon of radius 4.49 at
+  // (43.77, 29.67) that cuts the pocket's edge x = 41.22; the top face has the 24-gon alone.
+  const Loop2 plate = rectangle(0, 0, 190.66, 57), pocket = rectangle(28.63, 13.59, 28.63 + 12.59, 13.59 + 23.28);
+  const Loop2 hole = circle(43.77, 29.67, 4.49, 24);
+  const Polygon2 bottom_face{plate, {pocket, hole}}, top_face{plate, {hole}};
+  const double expected = 190.66 * 57 - 12.59 * 23.28 - area_right_of(hole, 28.63 + 12.59);
+  for (const auto& [x, y] : {std::pair{top_face, bottom_face}, std::pair{bottom_face, top_face}}) {
+    const auto overlap = polygon_boolean({x}, {y}, BooleanOp::Intersection);
+    REQUIRE(overlap.size() == 1);
+    CHECK(overlap[0].outer == plate);
+    REQUIRE(overlap[0].holes.size() == 1);
+    // The pocket's 4 corners, the 2 points where the 24-gon crosses x = 41.22, 17 of its vertices.
+    CHECK(overlap[0].holes[0].size() == 23);
+    CHECK(area(overlap[0]) == Approx(expected).epsilon(1e-13));
+    check_canonical(overlap);
+  }
+  // The same face as one pinch-free ring set given the other way: the union of the openings.
+  const auto openings = polygon_boolean({Polygon2{pocket, {}}}, {Polygon2{hole, {}}}, BooleanOp::Union);
+  REQUIRE(openings.size() == 1);
+  const auto bottom2 = polygon_boolean({Polygon2{plate, {}}}, openings, BooleanOp::Difference);
+  CHECK(bottom2 == polygon_boolean({bottom_face}, {}, BooleanOp::Union));
 }
 
 TEST_CASE("kernel/planar_geometry: triangulation keeps the boundary points", "[kernel][unit]") {
