@@ -80,22 +80,26 @@ void mark_levels(Cdt& cdt) {
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(f->info().level == 1);
 }
 
-/// Inserts the loops as constraints and checks that they bound a valid region: no duplicate
-/// point, no crossing or touching edges, holes inside the outer loop and not in one another.
+/// Inserts the loops as constraints and checks that they bound a valid region: no zero-length
+/// edge, no crossing or overlapping edges, no point inside another edge, holes inside the outer
+/// loop and not in one another. A point given again (a pinch: a hole touching the outer loop or
+/// another hole at a vertex, a loop through one vertex twice) is the vertex inserted first.
 std::optional<Diagnostic> insert_boundary(Cdt& cdt, const std::vector<Loop2>& loops) {
   std::vector<std::vector<VertexHandle>> handles(loops.size());
   std::uint32_t index = 0;
-  std::size_t n_edges = 0;
+  std::size_t n_edges = 0, n_distinct = 0;
   for (std::size_t l = 0; l < loops.size(); ++l) {
-    for (const Point2& q : loops[l]) {
-      const VertexHandle v = cdt.insert(K::Point_2(q[0], q[1]));
-      if (v->info().index != kInterior)
+    const Loop2& loop = loops[l];
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      if (loop[k] == loop[(k + 1) % loop.size()])
         return region_error("duplicate_point", "loop " + std::to_string(l) + " repeats point " +
-                                                   std::to_string(v->info().index));
-      v->info().index = index++;
+                                                   std::to_string(index) + " next to itself (a zero-length edge)");
+      const VertexHandle v = cdt.insert(K::Point_2(loop[k][0], loop[k][1]));
+      if (v->info().index == kInterior) v->info().index = index, ++n_distinct;
+      ++index;
       handles[l].push_back(v);
     }
-    n_edges += loops[l].size();
+    n_edges += loop.size();
   }
   try {
     for (const auto& h : handles)
@@ -105,7 +109,7 @@ std::optional<Diagnostic> insert_boundary(Cdt& cdt, const std::vector<Loop2>& lo
   }
   std::size_t n_constrained = 0;
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) n_constrained += cdt.is_constrained(*e);
-  if (cdt.number_of_vertices() != index || n_constrained != n_edges)
+  if (cdt.number_of_vertices() != n_distinct || n_constrained != n_edges)
     return region_error("self_intersection", "boundary edges overlap or a point lies on another edge");
   mark_levels(cdt);
   for (std::size_t l = 0; l < handles.size(); ++l) {
@@ -113,7 +117,10 @@ std::optional<Diagnostic> insert_boundary(Cdt& cdt, const std::vector<Loop2>& lo
     FaceHandle f;
     int i = 0;
     for (std::size_t k = 0; k < h.size(); ++k) {
-      cdt.is_edge(h[k], h[(k + 1) % h.size()], f, i);
+      // An input edge split by a point on it is no edge of the triangulation (the counts
+      // above can balance when edges also overlap).
+      if (!cdt.is_edge(h[k], h[(k + 1) % h.size()], f, i))
+        return region_error("self_intersection", "a point lies on an edge of loop " + std::to_string(l));
       const int a = f->info().level, b = f->neighbor(i)->info().level;
       const int inside = l == 0 ? 1 : 2;  // the level on the region side of the loop
       if (std::min(a, b) != inside - 1 || std::max(a, b) != inside)

@@ -120,13 +120,20 @@ struct TriangulateOptions {
 /// no Steiner point on a boundary edge. Interior points are added by Delaunay refinement
 /// towards edges of about target_size, then smoothed: each round moves every interior point
 /// once (centroid_smoothing_pass) and re-triangulates, which restores the Delaunay property.
+/// Loops may be pinched: a hole may touch the outer loop or another hole at a shared vertex,
+/// and a loop may pass twice through one vertex, as long as every edge of the outer loop has
+/// the outside on one side and the region on the other, and every edge of a hole the region
+/// and that hole (so a hole folded into the outer loop as one self-touching loop is refused).
 /// Pre: target_size > 0; every loop has >= 3 points, all coordinates finite.
 /// Post: points[0, n_boundary) are the loops' points concatenated in input order, bit for bit,
-///       then interior points sorted by (x, y); every triangle is counter-clockwise and inside
-///       the region; the triangles tile the region (their areas sum to its area); triangles
-///       are sorted, each starting at its smallest index. Deterministic.
+///       then interior points sorted by (x, y); a point given more than once is one vertex,
+///       at its first index (its later indices are in no triangle); every triangle is
+///       counter-clockwise and inside the region; the triangles tile the region (their areas
+///       sum to its area); triangles are sorted, each starting at its smallest index.
+///       Deterministic.
 /// Errors (Diagnostic codes): "bad_loop" (a loop with < 3 points or zero area),
-///       "duplicate_point", "self_intersection" (edges cross or a point lies on another edge),
+///       "duplicate_point" (a zero-length edge), "self_intersection" (edges cross or overlap,
+///       or a point lies inside another edge),
 ///       "bad_nesting" (a hole outside the outer loop, or holes inside holes).
 /// Source: Shewchuk 2002 Delaunay refinement via CGAL Delaunay_mesher_no_edge_refinement_2.
 /// Deviations: boundary edges are never split, so triangles at a coarse boundary may miss the

@@ -432,7 +432,10 @@ TEST_CASE("kernel/planar_geometry: triangulation reports invalid regions", "[ker
   CHECK(triangulate_region({square, rectangle(5, 1, 6, 2)}, 0.5).error().code == "bad_nesting");
   CHECK(triangulate_region({square, rectangle(1, 1, 3, 3), rectangle(1.5, 1.5, 2, 2)}, 0.5).error().code ==
         "bad_nesting");
-  CHECK(triangulate_region({square, rectangle(0, 0, 1, 1)}, 0.5).error().code == "duplicate_point");
+  // A hole sharing a corner and two runs of edges with the outer loop.
+  CHECK(triangulate_region({square, rectangle(0, 0, 1, 1)}, 0.5).error().code == "self_intersection");
+  CHECK(triangulate_region({{{0, 0}, {4, 0}, {4, 0}, {4, 4}, {0, 4}}}, 0.5).error().code == "duplicate_point");
+  CHECK(triangulate_region({{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}}}, 0.5).error().code == "duplicate_point");
   CHECK(triangulate_region({square, rectangle(2, 0, 3, 1)}, 0.5).error().code == "self_intersection");
   CHECK(triangulate_region({{{0, 0}, {1, 0}}}, 0.5).error().code == "bad_loop");
   CHECK(triangulate_region({}, 0.5).error().code == "bad_loop");
@@ -442,4 +445,50 @@ TEST_CASE("kernel/planar_geometry: triangulation reports invalid regions", "[ker
   REQUIRE(coarse.has_value());
   CHECK(coarse.value().points.size() == 4);
   CHECK(coarse.value().triangles.size() == 2);
+}
+
+TEST_CASE("kernel/planar_geometry: triangulation of a region pinched at a vertex", "[kernel][unit]") {
+  // A diamond hole touching the outer loop at (2,0), the outer loop's second point:
+  //   +-------+
+  //   |  /\   |
+  //   |  \/   |
+  //   +--*----+
+  const std::vector<Loop2> loops{{{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}}, {{2, 0}, {1, 1}, {2, 2}, {3, 1}}};
+  for (const double size : {100.0, 0.4}) {
+    INFO("target size " << size);
+    const auto t = triangulate_region(loops, size);
+    REQUIRE(t.has_value());
+    const Triangulation2& tri = t.value();
+    CHECK(tri.points[5] == Point2{2, 0});  // the hole's copy of the pinch point ...
+    double sum = 0;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+    for (const auto& f : tri.triangles) {
+      CHECK(tri_area(tri, f) > 0);
+      sum += tri_area(tri, f);
+      for (int i = 0; i < 3; ++i) {
+        CHECK(f[i] != 5);  // ... is in no triangle: they use index 1
+        ++edges[std::minmax(f[i], f[(i + 1) % 3])];
+      }
+      const Point2 c{(tri.points[f[0]][0] + tri.points[f[1]][0] + tri.points[f[2]][0]) / 3,
+                     (tri.points[f[0]][1] + tri.points[f[1]][1] + tri.points[f[2]][1]) / 3};
+      CHECK(contains(Polygon2{loops[0], {loops[1]}}, c));
+    }
+    CHECK(sum == Approx(14).epsilon(1e-12));
+    // Every boundary edge is one triangle edge; the hole's edges at the pinch use index 1.
+    for (const auto& [a, b] : {std::pair{0u, 1u}, {1u, 2u}, {2u, 3u}, {3u, 4u}, {0u, 4u}, {1u, 6u}, {6u, 7u}, {7u, 8u}, {1u, 8u}})
+      CHECK(edges[{a, b}] == 1);
+    CHECK(triangulate_region(loops, size).value() == tri);
+  }
+  // No interior point: the 9 boundary edges bound one polygon walked through (2,0) twice, so
+  // 9 - 2 triangles (Euler: 8 vertices - 16 edges + 7 triangles = 0 for a disc pinched once).
+  const auto coarse = triangulate_region(loops, 100, TriangulateOptions{.smoothing_iterations = 0});
+  REQUIRE(coarse.has_value());
+  CHECK(coarse.value().points.size() == 9);
+  CHECK(coarse.value().triangles.size() == 7);
+  // Invalid pinches: a "hole" outside touching the outer loop, the hole folded into the outer
+  // loop as one self-touching loop, a hole vertex inside an outer edge (no shared vertex).
+  CHECK(triangulate_region({loops[0], {{2, 0}, {3, -1}, {1, -1}}}, 1).error().code == "bad_nesting");
+  CHECK(triangulate_region({{{0, 0}, {2, 0}, {1, 1}, {2, 2}, {3, 1}, {2, 0}, {4, 0}, {4, 4}, {0, 4}}}, 1).error().code ==
+        "bad_nesting");
+  CHECK(triangulate_region({rectangle(0, 0, 4, 4), loops[1]}, 1).error().code == "self_intersection");
 }
