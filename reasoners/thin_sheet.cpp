@@ -37,6 +37,7 @@ using vt::AVertexId;
 /// precondition does not hold for this geometry: both ends on one inner loop of f (a chord of
 /// a hole's ring, which the operator does not split), or a vertex twice on one loop.
 vt::SplitFaceResult split_or_refuse(AnalysisTopology& t, AFaceId f, AVertexId a, AVertexId b, std::vector<Vec3> path = {}) {
+  if (a == b) throw Refusal("a cut on face " + std::to_string(f.value()) + " would join vertex " + std::to_string(a.value()) + " to itself");
   const auto& loops = t.face(f).loops;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     int na = 0, nb = 0;
@@ -364,6 +365,7 @@ std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at
                                    std::map<std::pair<double, double>, AEdgeId>& orphans, double tol) {
   const Vec3 pf = p.frame.to3(at, 0), pg = p.frame.to3(at, -p.d);
   const AVertexId vf = ensure_vertex(t, pf, tol), vg = ensure_vertex(t, pg, tol);
+  if (vf == vg) throw Refusal("a lateral edge would join vertex " + std::to_string(vf.value()) + " to itself");
   if (auto existing = edge_path(t, vf, vg, {pf, pg}, tol); !existing.empty()) return existing;
   AEdgeId e;
   if (side.valid()) {
