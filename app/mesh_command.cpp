@@ -128,10 +128,13 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
 }
 
 /// The self-check (app/mesh_verification.h) against the model's own surface.
+/// The nodes are checked as mesh.bdf will hold them (io::as_written).
 MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
   hexmesh::ReferenceSurface ref{p.model.points(), {}};
   for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
-  return verify_mesh(cm, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  hexmesh::CellMeshes written = cm;
+  for (hexmesh::Node& n : written.volume.nodes) n.point = io::as_written(n.point);
+  return verify_mesh(written, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
 }
 
 /// An invalid mesh: written into --keep-invalid DIR if given, then refused as an internal

@@ -88,6 +88,12 @@ struct BdfWriteOptions {
 /// `properties` and the material. Same input -> byte-identical file.
 /// Throws IoError naming the file if it cannot be written; `file` is then untouched.
 /// Complexity: O(n log n); about 1 s per million hexes (100^3 block, 2-core machine).
+/// The point as write_bdf stores it in a GRID card (each coordinate exact in 8 characters, or
+/// the closest text of 16; read back correctly rounded): what a reader of mesh.bdf gets. The
+/// self-check of `vtmesh mesh` checks these points, not the mesher's doubles (a hex whose
+/// scaled Jacobian is 1e-13 may turn over in the last digit).
+kernel::Vec3 as_written(kernel::Vec3 p);
+
 void write_bdf(const std::filesystem::path& file, const hexmesh::Mesh& mesh,
                const std::vector<BdfProperty>& properties, const BdfWriteOptions& options = {});
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "io/bdf.h"
 #include "io/bdf_fields.h"
 #include "io/id_index.h"
 #include "kernel/error.h"
@@ -192,6 +193,22 @@ void CardWriter::end() {
   while (out_.size() > line_start_ && out_.back() == ' ') out_.pop_back();
   out_.push_back('\n');
 }
+
+}  // namespace vtm::io::detail
+
+namespace vtm::io {
+
+kernel::Vec3 as_written(kernel::Vec3 p) {
+  const std::array<detail::RealTexts, 3> t{detail::real_texts(p.x), detail::real_texts(p.y), detail::real_texts(p.z)};
+  if (t[0].small && t[1].small && t[2].small) return p;  // exact in 8 characters
+  // A large-field card: every coordinate in its 16-character text (write_grid below).
+  return {*detail::parse_real(t[0].large.view()), *detail::parse_real(t[1].large.view()),
+          *detail::parse_real(t[2].large.view())};
+}
+
+}  // namespace vtm::io
+
+namespace vtm::io::detail {
 
 void write_grid(std::string& out, const hexmesh::Node& node) {
   CardWriter card(out);

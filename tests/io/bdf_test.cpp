@@ -226,3 +226,17 @@ TEST_CASE("io/bdf: a million hexes write and read in seconds", "[io][slow]") {
 }
 
 }  // namespace vtm::io
+
+TEST_CASE("io/bdf: as_written gives the GRID coordinates a reader of the deck gets", "[io]") {
+  vtm::test::TempDir dir;
+  const std::filesystem::path deck = dir.path() / "g.bdf";
+  vtm::hexmesh::Mesh m;
+  const std::vector<vtm::kernel::Vec3> pts{{0.5, 1.25, 2}, {1.0 / 3, 2.0 / 3, -123.456789012345678}, {1e-20, 7, 0.1}};
+  for (std::uint32_t i = 0; i < pts.size(); ++i) m.nodes.push_back({i + 1, pts[i]});
+  vtm::io::write_bdf(deck, m, {});
+  const auto back = vtm::io::read_bdf(deck);
+  REQUIRE(back.mesh.nodes.size() == pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) CHECK(back.mesh.nodes[i].point == vtm::io::as_written(pts[i]));
+  CHECK(vtm::io::as_written(pts[0]) == pts[0]);    // exact in 8 characters
+  CHECK_FALSE(vtm::io::as_written(pts[1]) == pts[1]);  // 17 digits do not fit 16 characters
+}
