@@ -64,8 +64,10 @@ class Mesher {
     std::vector<vt::Translator::EdgeTwin> twins;
     for (const auto& s : a_.sweeps)
       for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) twins.push_back(tw);
+    const auto chains = split_images();
     for (bool changed = true; changed;) {
       changed = false;
+      for (const auto& c : chains) changed = plan_from_chain(c) || changed;
       for (const auto& tw : twins)
         for (const auto& [from, to, fwd] : {std::tuple{tw.edge, tw.image, tw.same_sense}, std::tuple{tw.image, tw.edge, tw.same_sense}}) {
           if (a_.edge_divisions.at(from.value()) != a_.edge_divisions.at(to.value())) continue;
@@ -82,6 +84,94 @@ class Mesher {
     }
   }
 
+
+  /// An edge of a sweep's source (or target) whose image across the sweep is a chain of
+  /// several edges of the target (or source): the neighbours imprinted the other end more
+  /// finely (a rib's top edge over the column it is swept down, whose foot the plate's cells
+  /// split). The recipe makes the divisions add up; the nodes must also meet: the edge takes
+  /// its nodes from the chain's.
+  struct SplitImage {
+    vt::AEdgeId edge;
+    std::vector<vt::AEdgeId> chain;  // along the edge, from its start
+    Vec3 shift;                      // edge + shift = the chain
+  };
+
+  std::vector<SplitImage> split_images() const {
+    std::vector<SplitImage> out;
+    auto level_edges = [&](vt::AFaceId f) {
+      std::vector<vt::AEdgeId> es;
+      for (const vt::ALoop& l : t_.face(f).loops)
+        for (const auto& oe : l.edges) es.push_back(oe.edge);
+      return es;
+    };
+    for (const auto& s : a_.sweeps)
+      for (const auto& [from, to, sign] : {std::tuple{s.source, s.target, 1.0}, std::tuple{s.target, s.source, -1.0}}) {
+        const Vec3 shift = (sign * s.length) * s.direction;
+        const auto others = level_edges(to);
+        for (vt::AEdgeId e : level_edges(from)) {
+          const auto& poly = t_.edge(e).polyline;
+          std::vector<std::pair<double, vt::AEdgeId>> on;  // arc position of the piece's start
+          for (vt::AEdgeId o : others) {
+            const Vec3 a = t_.vertex(t_.edge(o).start).point - shift, b = t_.vertex(t_.edge(o).end).point - shift;
+            const Vec3 m = tr_.edge_midpoint(o) - shift;
+            if (kernel::distance(a, b) <= tol_ || dist_to(poly, a) > tol_ || dist_to(poly, b) > tol_ || dist_to(poly, m) > tol_) continue;
+            on.push_back({std::min(arc_at(poly, a), arc_at(poly, b)), o});
+          }
+          if (on.size() < 2) continue;
+          std::sort(on.begin(), on.end());
+          double covered = 0;
+          SplitImage si{e, {}, shift};
+          for (const auto& [pos, o] : on) covered += tr_.edge_length(o), si.chain.push_back(o);
+          if (std::abs(covered - tr_.edge_length(e)) <= 1e3 * tol_) out.push_back(std::move(si));
+        }
+      }
+    return out;
+  }
+
+  /// Plans c.edge's nodes from its chain's (once every piece's nodes are known: planned, or
+  /// evenly divided because no rule plans them). Returns whether it planned.
+  bool plan_from_chain(const SplitImage& c) {
+    if (climbing_.count(c.edge)) return false;
+    int total = 0;
+    for (vt::AEdgeId o : c.chain) total += a_.edge_divisions.at(o.value());
+    if (total != a_.edge_divisions.at(c.edge.value())) return false;
+    const auto& poly = t_.edge(c.edge).polyline;
+    const double length = tr_.edge_length(c.edge);
+    std::vector<double> fractions{0};
+    for (vt::AEdgeId o : c.chain) {
+      auto pts = edge_points(o);
+      if (arc_at(poly, pts.front() - c.shift) > arc_at(poly, pts.back() - c.shift)) std::reverse(pts.begin(), pts.end());
+      for (std::size_t k = 1; k < pts.size(); ++k) fractions.push_back(arc_at(poly, pts[k] - c.shift) / length);
+    }
+    fractions.back() = 1;
+    climbing_[c.edge] = fractions;
+    return true;
+  }
+
+  static double dist_to(const std::vector<Vec3>& poly, Vec3 p) {
+    double best = 1e300;
+    for (std::size_t i = 1; i < poly.size(); ++i) best = std::min(best, segment_distance(poly[i - 1], poly[i], p));
+    return best;
+  }
+  static double segment_distance(Vec3 a, Vec3 b, Vec3 p) {
+    const Vec3 d = b - a;
+    const double l2 = kernel::dot(d, d);
+    const double t = l2 > 0 ? std::clamp(kernel::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+    return kernel::distance(a + t * d, p);
+  }
+  /// Arc length along the polyline to the point of it closest to p.
+  static double arc_at(const std::vector<Vec3>& poly, Vec3 p) {
+    double walked = 0, best = 1e300, at = 0;
+    for (std::size_t i = 1; i < poly.size(); ++i) {
+      const Vec3 d = poly[i] - poly[i - 1];
+      const double l = kernel::norm(d);
+      const double t = l > 0 ? std::clamp(kernel::dot(p - poly[i - 1], d) / (l * l), 0.0, 1.0) : 0.0;
+      const double dist = kernel::distance(poly[i - 1] + t * d, p);
+      if (dist < best) best = dist, at = walked + t * l;
+      walked += l;
+    }
+    return at;
+  }
 
   Expected<CellMeshes> run() {
     plan_climbing_edges();
