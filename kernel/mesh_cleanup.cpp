@@ -55,6 +55,46 @@ TriangleSoup canonical_order(const TriangleSoup& soup) {
   return out;
 }
 
+namespace {
+
+/// Caps: triangles of three distinct points on one line (the booleans leave them where two
+/// solids' faces meet flush along an edge, and they make a face of no area). A cap (a, b, c)
+/// with c between a and b is dropped and the triangle across its long side (b, a, d) is
+/// split at c into (b, c, d) and (c, a, d): the same surface, every side still in two
+/// triangles with opposite directions. Repeated until no cap is left (a split may make one).
+void split_caps(const std::vector<Vec3>& points, std::vector<std::array<std::uint32_t, 3>>& tris,
+                std::vector<FaceSource>& src, std::vector<bool>& dropped) {
+  auto is_cap = [&](const std::array<std::uint32_t, 3>& t, int& longest) {
+    double best = -1;
+    for (int k = 0; k < 3; ++k)
+      if (const double l = distance(points[t[k]], points[t[(k + 1) % 3]]); l > best) best = l, longest = k;
+    const Vec3 a = points[t[longest]], b = points[t[(longest + 1) % 3]], c = points[t[(longest + 2) % 3]];
+    return norm(cross(b - a, c - a)) <= 1e-12 * best * best;
+  };
+  for (std::size_t guard = 0; guard <= tris.size(); ++guard) {
+    std::size_t cap = tris.size();
+    int k = 0;
+    for (std::size_t i = 0; i < tris.size() && cap == tris.size(); ++i)
+      if (!dropped[i] && is_cap(tris[i], k)) cap = i;
+    if (cap == tris.size()) return;
+    const std::uint32_t a = tris[cap][k], b = tris[cap][(k + 1) % 3], c = tris[cap][(k + 2) % 3];
+    std::size_t across = tris.size();
+    int at = 0;  // tris[across][at] == b, tris[across][at + 1] == a
+    for (std::size_t j = 0; j < tris.size() && across == tris.size(); ++j)
+      for (int m = 0; m < 3 && !dropped[j] && j != cap; ++m)
+        if (tris[j][m] == b && tris[j][(m + 1) % 3] == a) across = j, at = m;
+    if (across == tris.size()) return;  // an open or non-manifold soup: build_adjacency says so
+    const std::uint32_t d = tris[across][(at + 2) % 3];
+    dropped[cap] = true;
+    tris[across] = {b, c, d};
+    tris.push_back({c, a, d});
+    src.push_back(src[across]);
+    dropped.push_back(false);
+  }
+}
+
+}  // namespace
+
 TriangleSoup clean_soup(const TriangleSoup& soup, const CleanupOptions& options) {
   const std::size_t n = soup.points.size();
   UnionFind uf(n);
@@ -92,6 +132,8 @@ TriangleSoup clean_soup(const TriangleSoup& soup, const CleanupOptions& options)
     src.push_back(soup.source[i]);
     dropped.push_back(false);
   }
+
+  split_caps(soup.points, tris, src, dropped);
 
   // Compact the points, keeping their order.
   TriangleSoup out;

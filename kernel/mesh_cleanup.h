@@ -7,7 +7,9 @@
 /// distinct points that round to the same double (zero-area "needle" triangles next to
 /// concentric cylinders) and, with the 6-digit matrices of the .csg, slivers whose short
 /// edges are far below any engineering length; both collapse here. Triangles that lose a
-/// corner are dropped, and so are pairs of opposite copies of one triangle.
+/// corner are dropped, and so are pairs of opposite copies of one triangle. Caps (three
+/// distinct points on one line, where two solids' faces meet flush along an edge) are dropped
+/// and the triangle across their long side split at their middle point.
 #pragma once
 
 #include <array>
@@ -29,7 +31,9 @@ struct CleanupOptions {
 /// indices, then by source. Two soups holding the same triangles come out identical.
 TriangleSoup canonical_order(const TriangleSoup& soup);
 
-/// Post: no triangle repeats a point; no point is unused; order of survivors is kept.
+/// Post: no triangle repeats a point; no triangle has three points on one line (within 1e-12
+/// of its longest side squared); no point is unused; order of survivors is kept (the halves
+/// of a split triangle: the first in its place, the second at the end).
 TriangleSoup clean_soup(const TriangleSoup& soup, const CleanupOptions& options = {});
 
 /// Directed-edge adjacency of a closed triangle mesh: the triangle on the other side of each

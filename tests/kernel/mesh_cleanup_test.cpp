@@ -69,3 +69,27 @@ TEST_CASE("kernel/mesh_cleanup: canonical_order forgets the order the booleans p
   CHECK(std::is_sorted(ca.triangles.begin(), ca.triangles.end()));
   CHECK(canonical_order(ca).triangles == ca.triangles);  // idempotent
 }
+
+// A cap: point 2 lies halfway along side 0-1 of triangle (0, 1, 2), which has no area; the
+// triangle across that side, (1, 0, 3), is split at point 2 and the cap dropped.
+//
+//        3
+//       / \        before: (0, 1, 2) cap, (1, 0, 3)
+//      /   \       after:  (1, 2, 3), (2, 0, 3): the same surface, no zero-area triangle
+//     0--2--1
+TEST_CASE("clean_soup splits the triangle across a cap and drops the cap", "[kernel][cleanup]") {
+  TriangleSoup soup;
+  soup.points = {{0, 0, 0}, {2, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  soup.triangles = {{0, 1, 2}, {1, 0, 3}};
+  soup.source = {{0, 0}, {0, 1}};
+  const TriangleSoup out = clean_soup(soup);
+  REQUIRE(out.points == soup.points);
+  const std::vector<std::array<std::uint32_t, 3>> want{{1, 2, 3}, {2, 0, 3}};
+  CHECK(out.triangles == want);
+  CHECK(out.source == std::vector<FaceSource>{{0, 1}, {0, 1}});
+  SECTION("a triangle that only looks thin is kept") {
+    soup.points[2] = {1, 1e-3, 0};
+    CHECK(clean_soup(soup).triangles.size() == 2);
+    CHECK(clean_soup(soup).triangles == soup.triangles);
+  }
+}
