@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "reasoners/sweepable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include "reasoners/sheet_geometry.h"
 #include "vt/translator.h"
@@ -49,9 +51,58 @@ bool contains_direction(const kernel::Surface& s, Vec3 d) {
   return false;
 }
 
+namespace {
+
+/// Whether the mesher can map wall w along the sweep (hexmesh/cell_mesher.h): one loop that
+/// runs bottom, climbing, top, climbing (each run one or more edges; a level edge lies at the
+/// wall's lowest or highest height), or two rings, one at each height (a hole's side).
+bool four_sided_along(const vt::AnalysisTopology& t, vt::AFaceId w, const SweepPlan& plan) {
+  const kernel::Vec3 origin = t.vertex(t.edge(t.face(plan.source).loops[0].edges[0].edge).start).point;
+  auto h = [&](vt::AVertexId v) { return kernel::dot(t.vertex(v).point - origin, plan.direction); };
+  const double tol = 1e-7 * std::max(plan.length, 1e-300);
+  double lo = 1e300, hi = -1e300;
+  for (const vt::ALoop& l : t.face(w).loops)
+    for (const auto& oe : l.edges)
+      for (vt::AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end}) lo = std::min(lo, h(v)), hi = std::max(hi, h(v));
+  if (!(hi - lo > tol)) return false;
+  // -1 bottom, +1 top, 0 climbing, 2 level in between (not mappable)
+  auto level = [&](const vt::AOrientedEdge& oe) {
+    const double a = h(t.edge(oe.edge).start), b = h(t.edge(oe.edge).end);
+    if (std::abs(a - b) > tol) return 0;
+    return std::abs(a - lo) <= tol ? -1 : std::abs(a - hi) <= tol ? +1 : 2;
+  };
+  const auto& loops = t.face(w).loops;
+  if (loops.size() == 2) {  // a ring at each end
+    int ends = 0;
+    for (const vt::ALoop& l : loops) {
+      const int first = level(l.edges.front());
+      if (first == 0 || first == 2) return false;
+      for (const auto& oe : l.edges)
+        if (level(oe) != first) return false;
+      ends += first;
+    }
+    return ends == 0;
+  }
+  if (loops.size() != 1) return false;
+  std::vector<int> runs;  // the levels of the loop's runs, cyclically
+  for (const auto& oe : loops[0].edges) {
+    const int lv = level(oe);
+    if (lv == 2) return false;
+    if (runs.empty() || runs.back() != lv) runs.push_back(lv);
+  }
+  if (runs.size() > 1 && runs.front() == runs.back()) runs.pop_back();
+  if (runs.size() != 4) return false;
+  const auto b = std::find(runs.begin(), runs.end(), -1);
+  if (b == runs.end()) return false;
+  std::rotate(runs.begin(), b, runs.end());
+  return runs == std::vector<int>{-1, 0, 1, 0};
+}
+
+}  // namespace
+
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan) {
   for (vt::AFaceId w : plan.walls)
-    if (!contains_direction(t.face(w).surface, plan.direction)) return false;
+    if (!contains_direction(t.face(w).surface, plan.direction) || !four_sided_along(t, w, plan)) return false;
   return true;
 }
 

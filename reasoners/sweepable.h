@@ -17,7 +17,9 @@ namespace vtm::reasoners {
 /// axis is d. Pre: d unit.
 bool contains_direction(const kernel::Surface& s, kernel::Vec3 d);
 
-/// Whether every wall of the plan contains the sweep direction.
+/// Whether every wall of the plan contains the sweep direction and is mappable along it: one
+/// loop running bottom, climbing, top, climbing (a level edge at the wall's lowest or highest
+/// height), or a ring at each end (the walls hexmesh::mesh_cells maps).
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan);
 
 /// Claims every alive cell of t that has no strategy yet and is sweepable (appends to
