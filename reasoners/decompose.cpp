@@ -30,6 +30,8 @@ std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan p
   plan.source = sources[0];
   plan.target = targets[0];
   plan.walls = walls;
+  // A wall split by a later cut may no longer map along the sweep (a vertex in its middle).
+  if (!walls_contain(t, plan)) return std::nullopt;
   return plan;
 }
 
@@ -104,7 +106,9 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
   for (const SweepPlan& s : out.sweeps) {
     if (!t.body(s.cell).alive) continue;
     if (auto r = refresh_plan(t, s)) fresh.push_back(*r);
-    else out.notes.push_back("cell " + std::to_string(s.cell.value()) + ": its source or target face was split; left residual");
+    else
+      out.notes.push_back("cell " + std::to_string(s.cell.value()) +
+                          ": a later cut split its source or target, or left a wall that does not map along the sweep; left residual");
   }
   match_sources_and_targets(design, t, fresh);
   out.sweeps = std::move(fresh);
