@@ -34,57 +34,64 @@ bool winding(const BoundaryFace& f) {
   return f.rows[(k + 1) % m] < f.rows[(k + m - 1) % m];
 }
 
-// Keys of every face slot (kNone keys for the slots a type lacks).
-std::vector<Key> face_keys(const Solids& solids) {
-  std::vector<Key> keys(solids.size() * kSlots, Key{kNone, kNone, kNone, kNone});
-  for (std::size_t s = 0; s < solids.size(); ++s) {
-    const std::size_t n_faces = outward_faces(solids.type[s]).size();
-    for (std::size_t l = 0; l < n_faces; ++l) {
-      Key k = face_of(solids, s, l).rows;
-      std::sort(k.begin(), k.end());  // kNone sorts last
-      keys[s * kSlots + l] = k;
-    }
-  }
-  return keys;
+// The key of a face slot: its rows sorted (kNone, for a triangle, sorts last).
+Key sorted_rows(const BoundaryFace& f) {
+  Key k = f.rows;
+  std::sort(k.begin(), k.end());
+  return k;
 }
 
-// Face slots grouped by key: counting sort on the smallest row, insertion sort inside a
-// bucket (a row is the smallest of a handful of faces). Stable, so ties keep slot order.
-std::vector<std::uint32_t> grouped_order(const std::vector<Key>& keys, std::size_t n_nodes) {
-  std::vector<std::uint32_t> start(n_nodes + 2, 0);
-  for (const Key& k : keys)
-    if (k[0] != kNone) ++start[k[0] + 1];
-  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
-  std::vector<std::uint32_t> order(start.back());
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t f = 0; f < keys.size(); ++f)
-    if (keys[f][0] != kNone) order[fill[keys[f][0]]++] = static_cast<std::uint32_t>(f);
-  for (std::size_t b = 0; b + 1 < start.size(); ++b) {
-    for (std::uint32_t i = start[b] + 1; i < start[b + 1]; ++i) {
-      const std::uint32_t f = order[i];
-      std::uint32_t j = i;
-      for (; j > start[b] && keys[f] < keys[order[j - 1]]; --j) order[j] = order[j - 1];
-      order[j] = f;
+// A face slot in its group: the key but its smallest row (the group's bucket), and the slot.
+struct Record {
+  std::array<std::uint32_t, 3> rest;
+  std::uint32_t slot;
+};
+
+// Every face slot, grouped by key: a counting sort on the smallest row writes the records
+// bucket by bucket, in slot order; an insertion sort inside a bucket (a row is the smallest of
+// a handful of faces) keeps ties in slot order. `start` gets the buckets' bounds.
+std::vector<Record> grouped_records(const Solids& solids, std::size_t n_nodes, std::vector<std::uint32_t>& start) {
+  start.assign(n_nodes + 2, 0);
+  for (std::size_t s = 0; s < solids.size(); ++s)
+    for (std::size_t l = 0; l < outward_faces(solids.type[s]).size(); ++l) {
+      const BoundaryFace f = face_of(solids, s, l);
+      ++start[*std::min_element(f.rows.begin(), f.rows.begin() + f.size) + 1];
     }
-  }
-  return order;
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<Record> records(start.back());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t s = 0; s < solids.size(); ++s)
+    for (std::size_t l = 0; l < outward_faces(solids.type[s]).size(); ++l) {
+      const Key k = sorted_rows(face_of(solids, s, l));
+      records[fill[k[0]]++] = {{k[1], k[2], k[3]}, static_cast<std::uint32_t>(s * kSlots + l)};
+    }
+  for (std::size_t b = 0; b + 1 < start.size(); ++b)
+    for (std::uint32_t i = start[b] + 1; i < start[b + 1]; ++i) {
+      const Record r = records[i];
+      std::uint32_t j = i;
+      for (; j > start[b] && r.rest < records[j - 1].rest; --j) records[j] = records[j - 1];
+      records[j] = r;
+    }
+  return records;
 }
 
 }  // namespace
 
 FaceMatch match_faces(const Solids& solids, const NodeTable& nodes) {
-  const std::vector<Key> keys = face_keys(solids);
-  const std::vector<std::uint32_t> order = grouped_order(keys, nodes.id.size());
+  std::vector<std::uint32_t> start;
+  const std::vector<Record> records = grouped_records(solids, nodes.id.size(), start);
   FaceMatch m;
-  for (std::size_t i = 0; i < order.size();) {
+  std::size_t bucket = 0;
+  for (std::size_t i = 0; i < records.size();) {
+    while (start[bucket + 1] <= i) ++bucket;  // groups never straddle buckets
     std::size_t j = i + 1;
-    while (j < order.size() && keys[order[j]] == keys[order[i]]) ++j;
-    const std::uint32_t f = order[i];
+    while (j < start[bucket + 1] && records[j].rest == records[i].rest) ++j;
+    const std::uint32_t f = records[i].slot;
     const BoundaryFace first = face_of(solids, f / kSlots, f % kSlots);
     if (j - i == 1) {
       m.boundary.push_back(first);
     } else if (j - i == 2) {
-      const std::uint32_t g = order[i + 1];
+      const std::uint32_t g = records[i + 1].slot;
       const BoundaryFace second = face_of(solids, g / kSlots, g % kSlots);
       if (winding(first) == winding(second))
         fail(
@@ -102,7 +109,7 @@ FaceMatch match_faces(const Solids& solids, const NodeTable& nodes) {
           },
           [&] {
             CheckSite site = face_site(first, solids, nodes);
-            for (std::size_t k = i + 1; k < j; ++k) site.elements.push_back(solids.eid[order[k] / kSlots]);
+            for (std::size_t k = i + 1; k < j; ++k) site.elements.push_back(solids.eid[records[k].slot / kSlots]);
             return site;
           });
     }

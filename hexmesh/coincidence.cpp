@@ -5,9 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "kernel/error.h"
-#include "kernel/surface_distance.h"
+#include "kernel/triangle_grid.h"
 
 namespace vtm::hexmesh::detail {
 namespace {
@@ -132,10 +133,15 @@ CheckResult coincident_nodes(const NodeTable& nodes, const std::vector<char>& us
 
 CheckResult coincident_boundary_faces(const std::vector<BoundaryFace>& boundary, const Solids& solids,
                                       const NodeTable& nodes, double tol) {
+  // Face i's triangles are tris[first[i], first[i + 1]): those the query of its own centroid skips.
   std::vector<std::array<std::uint32_t, 3>> tris;
-  std::vector<std::uint32_t> tri_face;
+  std::vector<std::uint32_t> tri_face, first;
+  tris.reserve(2 * boundary.size());
+  tri_face.reserve(2 * boundary.size());
+  first.reserve(boundary.size() + 1);
   for (std::uint32_t i = 0; i < boundary.size(); ++i) {
     const auto& r = boundary[i].rows;
+    first.push_back(static_cast<std::uint32_t>(tris.size()));
     tris.push_back({r[0], r[1], r[2]});
     tri_face.push_back(i);
     if (boundary[i].size == 4) {
@@ -143,12 +149,12 @@ CheckResult coincident_boundary_faces(const std::vector<BoundaryFace>& boundary,
       tri_face.push_back(i);
     }
   }
-  const kernel::TriangleSearch search(nodes.xyz, tris);
+  first.push_back(static_cast<std::uint32_t>(tris.size()));
+  const kernel::TriangleGrid grid(nodes.xyz, tris, tol);
   CheckResult r{"coincident_boundary_faces", 0, "", {}};
   for (std::uint32_t i = 0; i < boundary.size(); ++i) {
-    const std::vector<std::uint32_t> near = search.within(centroid(boundary[i], nodes), tol);
-    const auto other = std::find_if(near.begin(), near.end(), [&](std::uint32_t t) { return tri_face[t] != i; });
-    if (other == near.end()) continue;
+    const std::optional<std::uint32_t> other = grid.first_within(centroid(boundary[i], nodes), {first[i], first[i + 1]});
+    if (!other) continue;
     const BoundaryFace& under = boundary[tri_face[*other]];
     fail(
         r,

@@ -6,6 +6,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intersections_3/Iso_cuboid_3_Triangle_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,23 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 K::Point_3 point_of(Vec3 p) { return {p.x, p.y, p.z}; }
 
+K::Iso_cuboid_3 cube(Vec3 p, double radius) {
+  return {p.x - radius, p.y - radius, p.z - radius, p.x + radius, p.y + radius, p.z + radius};
+}
+
+// The exact part of within(): the tree has already tested the cube against the triangle.
+bool close_enough(const K::Point_3& q, double radius, const Triangle& t) {
+  return CGAL::squared_distance(q, t) <= radius * radius;
+}
+
 }  // namespace
+
+bool is_degenerate(Vec3 a, Vec3 b, Vec3 c) { return Triangle(point_of(a), point_of(b), point_of(c)).is_degenerate(); }
+
+bool triangle_within(Vec3 p, double radius, Vec3 a, Vec3 b, Vec3 c) {
+  const Triangle t(point_of(a), point_of(b), point_of(c));
+  return CGAL::do_intersect(cube(p, radius), t) && close_enough(point_of(p), radius, t);
+}
 
 struct TriangleSearch::Impl {
   std::vector<Triangle> triangles;   // the non-degenerate ones
@@ -71,14 +88,11 @@ std::vector<std::uint32_t> TriangleSearch::within(Vec3 p, double radius) const {
   VTM_REQUIRE(radius >= 0, "TriangleSearch::within: negative radius");
   std::vector<std::uint32_t> out;
   if (impl_->triangles.empty()) return out;
-  const K::Iso_cuboid_3 box(p.x - radius, p.y - radius, p.z - radius, p.x + radius, p.y + radius,
-                            p.z + radius);
   std::vector<Primitive::Id> hits;
-  impl_->tree.all_intersected_primitives(box, std::back_inserter(hits));
+  impl_->tree.all_intersected_primitives(cube(p, radius), std::back_inserter(hits));
   const K::Point_3 q = point_of(p);
-  const double r2 = radius * radius;
   for (const Iterator& it : hits) {
-    if (CGAL::squared_distance(q, *it) <= r2)
+    if (close_enough(q, radius, *it))
       out.push_back(impl_->index[static_cast<std::size_t>(it - impl_->triangles.cbegin())]);
   }
   std::sort(out.begin(), out.end());

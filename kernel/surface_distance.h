@@ -22,6 +22,14 @@
 
 namespace vtm::kernel {
 
+/// Whether a, b, c are collinear (exact predicate): TriangleSearch leaves such triangles out.
+bool is_degenerate(Vec3 a, Vec3 b, Vec3 c);
+
+/// The test of TriangleSearch::within for one proper triangle abc: it meets the cube of
+/// half-side `radius` about p (exact predicate) and its squared distance to p, in doubles, is
+/// at most radius^2. Pre: abc not degenerate.
+bool triangle_within(Vec3 p, double radius, Vec3 a, Vec3 b, Vec3 c);
+
 /// A triangle soup indexed for distance queries. A value type would copy the tree; this
 /// owns it through a pointer to keep CGAL out of the header (pimpl), so it is move-only.
 class TriangleSearch {
@@ -41,8 +49,8 @@ class TriangleSearch {
   /// Euclidean distance from p to the nearest triangle; +inf when there is none.
   double distance(Vec3 p) const;
 
-  /// The triangles (indices into the constructor's list, ascending) within `radius` of p,
-  /// by exact point-triangle distance. Pre: radius >= 0.
+  /// The triangles (indices into the constructor's list, ascending) within `radius` of p:
+  /// those for which triangle_within holds. Pre: radius >= 0.
   std::vector<std::uint32_t> within(Vec3 p, double radius) const;
 
  private:
