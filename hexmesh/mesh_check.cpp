@@ -59,19 +59,6 @@ class Checker {
     f();
     out_.timings_s.emplace_back(name, seconds_since(t0));
   }
-  /// A check run on a second thread: its result and its time.
-  struct Timed {
-    CheckResult result;
-    double seconds = 0;
-  };
-  template <class F>
-  static std::future<Timed> in_parallel(F f) {
-    return std::async(std::launch::async, [f] {
-      const auto t0 = std::chrono::steady_clock::now();
-      CheckResult r = f();
-      return Timed{std::move(r), seconds_since(t0)};
-    });
-  }
   static double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -93,6 +80,10 @@ class Checker {
   std::vector<char> used_;
   std::vector<double> volumes_;
   std::vector<detail::BoundaryFace> boundary_;
+  // The results of the stages, added to out_.checks in the report's order at the end.
+  CheckResult element_check_, node_check_, face_on_face_;
+  std::vector<CheckResult> face_checks_, reference_checks_;
+  std::array<double, 3> seconds_{};  // elements, nodes, reference (second thread)
 };
 
 void Checker::parse(const std::vector<std::string>& errors) {
@@ -228,17 +219,17 @@ void Checker::validity() {
   }
   r.summary = fmt::format("{} element(s) with a non-positive corner Jacobian (CHEXA {}, CPENTA {}, CPYRAM {}, CTETRA {})",
                           r.failures, bad_by_type[0], bad_by_type[1], bad_by_type[2], bad_by_type[3]);
-  add(std::move(r));
+  element_check_ = std::move(r);
   out_.hex_scaled_jacobian = summarize(std::move(hex_sj));
 }
 
 void Checker::faces() {
   detail::FaceMatch m = detail::match_faces(solids_, nodes_);
   boundary_ = std::move(m.boundary);
-  add(std::move(m.multiplicity));
-  add(std::move(m.orientation));
-  add(detail::boundary_manifold(boundary_, solids_, nodes_));
-  add(detail::quad_tri_conformity(boundary_, solids_, nodes_));
+  face_checks_.push_back(std::move(m.multiplicity));
+  face_checks_.push_back(std::move(m.orientation));
+  face_checks_.push_back(detail::boundary_manifold(boundary_, solids_, nodes_));
+  face_checks_.push_back(detail::quad_tri_conformity(boundary_, solids_, nodes_));
   for (const detail::BoundaryFace& f : boundary_) {
     out_.boundary_area += detail::area(f, nodes_);
     ++(f.size == 4 ? out_.boundary_quads : out_.boundary_triangles);
@@ -250,7 +241,7 @@ void Checker::reference() {
   detail::ReferenceCheck rc = detail::check_reference(*reference_, boundary_, solids_, nodes_,
                                                       {ref_tol, options_.vol_tol, options_.area_tol}, out_.volume,
                                                       out_.boundary_area);
-  for (CheckResult& c : rc.checks) add(std::move(c));
+  reference_checks_ = std::move(rc.checks);
   out_.reference = rc.figures;
 }
 
@@ -258,18 +249,51 @@ MeshCheck Checker::run(const std::vector<std::string>& parse_errors) {
   const auto t0 = std::chrono::steady_clock::now();
   parse(parse_errors);
   stage("ids", [&] { ids(); references(); extent(); });
-  // Two threads, a fixed partition: coincident_nodes reads only the GRID table and the used
-  // marks, final from here on, while the element and face checks run; the results are added
-  // in the report's order whichever finishes first, so the result is the same.
-  std::future<Timed> close_nodes =
-      in_parallel([this, tol = out_.tol] { return detail::coincident_nodes(nodes_, used_, tol); });
-  stage("elements", [&] { validity(); });
-  stage("faces", [&] { faces(); });
-  Timed nodes = close_nodes.get();
-  add(std::move(nodes.result));  // coincident_nodes before coincident_boundary_faces: the report's order
-  out_.timings_s.emplace_back("nodes", nodes.seconds);
-  stage("face_on_face", [&] { add(detail::coincident_boundary_faces(boundary_, solids_, nodes_, out_.tol)); });
-  if (reference_) stage("reference", [&] { reference(); });
+  // Two threads, a fixed partition of the stages, each writing only its own members:
+  //   second: coincident_nodes (GRIDs and used marks), element checks (solids), then, once
+  //           the boundary is known, the reference checks (boundary, boundary_area, volume);
+  //   this:   face matching and the boundary checks, then coincident_boundary_faces.
+  // The results are added in the report's order whichever finishes first: same result.
+  std::promise<void> boundary_known;
+  std::shared_future<void> boundary = boundary_known.get_future().share();
+  std::future<void> second = std::async(std::launch::async, [this, boundary] {
+    const auto t1 = std::chrono::steady_clock::now();
+    node_check_ = detail::coincident_nodes(nodes_, used_, out_.tol);
+    const auto t2 = std::chrono::steady_clock::now();
+    validity();
+    seconds_[0] = seconds_since(t2);
+    seconds_[1] = std::chrono::duration<double>(t2 - t1).count();
+    boundary.get();
+    const auto t3 = std::chrono::steady_clock::now();
+    if (reference_) reference();
+    seconds_[2] = seconds_since(t3);
+  });
+  double faces_s = 0, face_on_face_s = 0;
+  try {
+    const auto t1 = std::chrono::steady_clock::now();
+    faces();
+    faces_s = seconds_since(t1);
+    boundary_known.set_value();
+    const auto t2 = std::chrono::steady_clock::now();
+    face_on_face_ = detail::coincident_boundary_faces(boundary_, solids_, nodes_, out_.tol);
+    face_on_face_s = seconds_since(t2);
+  } catch (...) {
+    try {
+      boundary_known.set_exception(std::current_exception());
+    } catch (const std::future_error&) {  // already set: faces() had finished
+    }
+    second.wait();
+    throw;
+  }
+  second.get();
+  add(std::move(element_check_));
+  for (CheckResult& c : face_checks_) add(std::move(c));
+  add(std::move(node_check_));
+  add(std::move(face_on_face_));
+  for (CheckResult& c : reference_checks_) add(std::move(c));
+  out_.timings_s.insert(out_.timings_s.end(), {{"elements", seconds_[0]}, {"faces", faces_s}, {"nodes", seconds_[1]},
+                                               {"face_on_face", face_on_face_s}});
+  if (reference_) out_.timings_s.emplace_back("reference", seconds_[2]);
   out_.timings_s.emplace_back("checks", seconds_since(t0));
   return std::move(out_);
 }

@@ -58,45 +58,61 @@ TriangleGrid::TriangleGrid(const std::vector<Vec3>& points, const std::vector<st
   }
   if (points.empty()) return;
   const auto [lo, hi] = bounding_box(points);
-  origin_ = lo;
-  const double magnitude = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
-                                     std::abs(hi.z)});
+  const double diagonal = distance(lo, hi);
+  // The origin is moved off the bounding box by irrational fractions of its diagonal: a mesh
+  // aligned with its box would otherwise put its planes of faces on cell faces, and every
+  // face in two cells across.
+  origin_ = lo - diagonal * Vec3{0.3183098861837907, 0.2763932022500210, 0.4142135623730950};
+  const double magnitude = std::max({std::abs(origin_.x), std::abs(origin_.y), std::abs(origin_.z), std::abs(hi.x),
+                                     std::abs(hi.y), std::abs(hi.z)});
   // Grown boxes a little larger than the radius, so that rounding in box_overlaps never
   // accepts a point outside its triangle's cells; the finest level keeps cells countable.
   const double slack = radius * (1 + 1e-9) + 8 * std::numeric_limits<double>::epsilon() * (magnitude + radius);
-  const int finest = exponent(std::max({distance(lo, hi), radius, std::numeric_limits<double>::min()})) - 40;
-  std::vector<Entry> entries;
-  entries.reserve(4 * corners_.size());
+  const int finest = exponent(std::max({diagonal, radius, std::numeric_limits<double>::min()})) - 40;
+  // A triangle's cells: at a level of cells 2 to 4 times its grown box (fewer entries than 1
+  // to 2 times, for a few more candidates per query), at most 2 x 2 x 2 of them.
+  const auto for_cells = [&](std::uint32_t t, auto&& f) {
+    const auto& c = corners_[t];
+    std::array<double, 3> low{}, high{};
+    double extent = 0;
+    for (int a = 0; a < 3; ++a) {
+      low[a] = std::min({c[0][a], c[1][a], c[2][a]}) - slack - origin_[a];
+      high[a] = std::max({c[0][a], c[1][a], c[2][a]}) + slack - origin_[a];
+      extent = std::max(extent, high[a] - low[a]);
+    }
+    const int level = extent > 0 ? std::max(finest, exponent(extent) + 1) : finest;
+    for (std::int64_t i = cell_of(low[0], level); i <= cell_of(high[0], level); ++i)
+      for (std::int64_t j = cell_of(low[1], level); j <= cell_of(high[1], level); ++j)
+        for (std::int64_t k = cell_of(low[2], level); k <= cell_of(high[2], level); ++k)
+          f(level, mix(mix(mix(mix(0, level), i), j), k));
+  };
+  std::vector<char> proper(corners_.size());
+  std::size_t n_entries = 0;
   for (std::uint32_t t = 0; t < corners_.size(); ++t) {
     const auto& c = corners_[t];
-    if (is_degenerate(c[0], c[1], c[2])) continue;
-    std::array<std::int64_t, 3> first{}, last{};
-    double extent = 0;
-    for (int a = 0; a < 3; ++a) extent = std::max(extent, std::max({c[0][a], c[1][a], c[2][a]}) -
-                                                              std::min({c[0][a], c[1][a], c[2][a]}) + 2 * slack);
-    const int level = extent > 0 ? std::max(finest, exponent(extent)) : finest;
-    for (int a = 0; a < 3; ++a) {
-      first[a] = cell_of(std::min({c[0][a], c[1][a], c[2][a]}) - slack - origin_[a], level);
-      last[a] = cell_of(std::max({c[0][a], c[1][a], c[2][a]}) + slack - origin_[a], level);
-    }
-    for (std::int64_t i = first[0]; i <= last[0]; ++i)
-      for (std::int64_t j = first[1]; j <= last[1]; ++j)
-        for (std::int64_t k = first[2]; k <= last[2]; ++k) entries.push_back({mix(mix(mix(mix(0, level), i), j), k), t});
-    levels_.push_back(level);
+    proper[t] = !is_degenerate(c[0], c[1], c[2]);
+    if (!proper[t]) continue;
+    for_cells(t, [&](int level, std::uint64_t) {
+      ++n_entries;
+      if (levels_.empty() || levels_.back() != level) levels_.push_back(level);
+    });
   }
   std::sort(levels_.begin(), levels_.end());
   levels_.erase(std::unique(levels_.begin(), levels_.end()), levels_.end());
   // A table of 2^b slots >= the entries, each the entries of the cells hashed to it, in one
-  // array (counting sort on the slot): O(entries) to build, O(1) to look up.
+  // array (counting sort on the slot, the cells computed twice): O(entries) to build, O(1) to
+  // look up.
   std::size_t slots = 1;
-  while (slots < entries.size()) slots *= 2;
+  while (slots < n_entries) slots *= 2;
   mask_ = slots - 1;
   start_.assign(slots + 1, 0);
-  for (const Entry& e : entries) ++start_[(e.cell & mask_) + 1];
+  for (std::uint32_t t = 0; t < corners_.size(); ++t)
+    if (proper[t]) for_cells(t, [&](int, std::uint64_t cell) { ++start_[(cell & mask_) + 1]; });
   for (std::size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
-  entries_.resize(entries.size());
+  entries_.resize(n_entries);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (const Entry& e : entries) entries_[fill[e.cell & mask_]++] = e;
+  for (std::uint32_t t = 0; t < corners_.size(); ++t)
+    if (proper[t]) for_cells(t, [&](int, std::uint64_t cell) { entries_[fill[cell & mask_]++] = {cell, t}; });
 }
 
 std::uint64_t TriangleGrid::cell_key(int level, Vec3 p) const {

@@ -4,8 +4,8 @@
 /// Built for many queries near triangles of similar sizes (the mesh checker asks, for every
 /// boundary face, which other boundary faces lie within tol of its centroid).
 ///
-/// Each triangle goes to the level L whose cells (cubes of side 2^L) are at least as large
-/// as its bounding box grown by the radius, and into the (at most 2 x 2 x 2) cells of that
+/// Each triangle goes to the level L whose cells (cubes of side 2^L) are 2 to 4 times as
+/// large as its bounding box grown by the radius, and into the (at most 2 x 2 x 2) cells of that
 /// level its grown box overlaps. A query point looks up its own cell on every level in use
 /// (a triangle within the radius has the point inside its grown box, hence in one of its
 /// cells): no neighbour cells, and a cell holds O(1) triangles of its level whatever the
