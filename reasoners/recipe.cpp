@@ -36,6 +36,7 @@ class Builder {
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
+    if (unmappable_) return Diagnostic{"unmappable", "meshing recipe: " + *unmappable_, {}};
     Recipe r;
     r.size = size_;
     auto solved = solve_intervals(p_, opt_.intervals);
@@ -46,6 +47,7 @@ class Builder {
     for (const auto& [key, var] : band_var_)
       r.bands.push_back({key.first, key.second.first, key.second.second, r.solution.divisions[static_cast<std::size_t>(var)]});
     r.paved.assign(paved_.begin(), paved_.end());
+    r.slit_walls.assign(slit_walls_.begin(), slit_walls_.end());
     r.problem = p_;
     return r;
   }
@@ -242,6 +244,27 @@ class Builder {
                                    " = target edge " + std::to_string(tw.image.value())});
   }
 
+  /// Whether the face is a slit: one loop of two straight edges between the same vertices.
+  bool slit(vt::AFaceId w) const {
+    const auto& loops = t_.face(w).loops;
+    if (loops.size() != 1 || loops[0].edges.size() != 2) return false;
+    const vt::AEdge &a = t_.edge(loops[0].edges[0].edge), &b = t_.edge(loops[0].edges[1].edge);
+    const bool same = (a.start == b.start && a.end == b.end) || (a.start == b.end && a.end == b.start);
+    return same && polygon_corners(loops[0].edges[0].edge) == 1 && polygon_corners(loops[0].edges[1].edge) == 1;
+  }
+
+  /// A slit wall (a face of zero area: two straight edges between the same two vertices,
+  /// left by a split along an edge) has no layers of its own and no mesh: the meshers do not
+  /// see it (Recipe::attributes; a wall mapped by TFI needs four sides). Its edges coincide,
+  /// so their nodes must: equal divisions (for climbing edges, both are the bands anyway).
+  void add_slit_wall(vt::AFaceId w, const std::string& who) {
+    slit_walls_.insert(w);
+    std::vector<vt::AEdgeId> es;
+    for (const vt::ALoop& l : t_.face(w).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) es.push_back(oe.edge);
+    for (std::size_t i = 1; i < es.size(); ++i)
+      if (es[i] != es[0]) p_.equalities.push_back({{edge_var(es[0])}, {edge_var(es[i])}, who + " slit (coincident edges)"});
+  }
 
   void add_wall(const SweepPlan& s, const std::vector<double>& lv, vt::AFaceId w) {
     const std::string who = "cell " + std::to_string(s.cell.value()) + " wall face " + std::to_string(w.value());
@@ -254,8 +277,20 @@ class Builder {
         lo = std::min(lo, std::min(a, b));
         hi = std::max(hi, std::max(a, b));
       }
+    if (slit(w)) return add_slit_wall(w, who);
     std::vector<int> bottom, top;
     bool climbs = false;
+    const bool stepped = std::any_of(edges.begin(), edges.end(), [&](const auto& es) {
+      return es.second.second - es.second.first <= tol_ && es.second.first > lo + tol_ && es.second.first < hi - tol_;
+    });
+    // A wall split along a staircase (a horizontal edge between its lowest and highest
+    // heights: a notch or a step where a neighbour's face takes over) has more than four
+    // sides along the sweep: neither the mapped equality below nor the meshers' TFI hold for
+    // it. Refused here with that reason instead of an integer infeasibility (bottom and top
+    // of an L-shaped piece differ) or a contract error in the mesher.
+    if (stepped && !unmappable_)
+      unmappable_ = who + " is stepped (an edge across it at a height between its lowest and highest): not four-sided "
+                          "along the sweep, it cannot be mapped";
     for (const auto& [e, span] : edges) {
       if (span.second - span.first > tol_) {  // climbs: as many divisions as bands crossed
         climbs = true;
@@ -333,10 +368,18 @@ class Builder {
   std::map<vt::AFaceId, int> across_var_;
   std::map<vt::ABodyId, std::vector<double>> levels_;
   std::vector<SharedWall> shared_;
-  std::set<vt::AFaceId> walls_of_, paved_;
+  std::set<vt::AFaceId> walls_of_, paved_, slit_walls_;
+  std::optional<std::string> unmappable_;  // the first wall the meshers cannot map
 };
 
 }  // namespace
+
+vt::MeshAttributes Recipe::attributes(const Decomposition& d) const {
+  std::vector<SweepPlan> sweeps = d.sweeps;
+  for (SweepPlan& s : sweeps)
+    std::erase_if(s.walls, [&](vt::AFaceId w) { return std::binary_search(slit_walls.begin(), slit_walls.end(), w); });
+  return {sweeps, edge_divisions, bands, paved, size};
+}
 
 Expected<Recipe> make_recipe(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d,
                              const RecipeOptions& options) {

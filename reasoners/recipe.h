@@ -51,10 +51,12 @@ struct Recipe {
   std::vector<int> edge_divisions;       // indexed by analysis edge id; 0 for edges of no cell
   std::vector<Band> bands;               // by cell, then height
   std::vector<vt::AFaceId> paved;        // faces meshed with unstructured quads, ascending
+  std::vector<vt::AFaceId> slit_walls;   // walls of zero area (two coincident edges), ascending
   IntervalProblem problem;               // what was solved (for reports and tests)
   IntervalSolution solution;
   /// The recipe as the meshers read it, with the strategies of the decomposition.
-  vt::MeshAttributes attributes(const Decomposition& d) const { return {d.sweeps, edge_divisions, bands, paved, size}; }
+  /// Slit walls are left out: they carry no mesh.
+  vt::MeshAttributes attributes(const Decomposition& d) const;
 };
 
 /// Pre: d.sweeps refer to alive cells of t. Returns a Diagnostic (naming the constraints) when
