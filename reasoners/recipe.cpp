@@ -36,7 +36,7 @@ class Builder {
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
-    if (unmappable_) return Diagnostic{"unmappable", "meshing recipe: " + *unmappable_, {}};
+    if (unmappable_) return Diagnostic{"unmappable", *unmappable_, {}};
     Recipe r;
     r.size = size_;
     auto solved = solve_intervals(p_, opt_.intervals);
