@@ -66,10 +66,15 @@ hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfP
 }
 
 /// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.
-nlohmann::ordered_json mesh_report(const CommandLine& cl, const hexmesh::CellMeshes& cm, const vt::MeshAttributes& attrs,
-                                   const hexmesh::QualitySummary& q, const MeshVerdict* check) {
+/// "size": the element size used, and where it came from ("--size", "default", or "finer
+/// than the default" with the default and the face it was too coarse for).
+nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
+                                   const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
+                                   const MeshVerdict* check) {
   nlohmann::ordered_json report;
   report["model"] = cl.model;
+  report["size"] = {{"used", p.recipe.size}, {"from", cl.size > 0 ? "--size" : p.coarse_default > 0 ? "finer than the default" : "default"}};
+  if (p.coarse_default > 0) report["size"].update({{"default", p.coarse_default}, {"too_coarse_for", p.coarse_face}});
   report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
   report["nodes"] = cm.volume.nodes.size();
   report["cells"] = nlohmann::ordered_json::array();
@@ -114,7 +119,7 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
   io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
-  write_json(run.file("report.json"), mesh_report(cl, cm, attrs, q, check));
+  write_json(run.file("report.json"), mesh_report(cl, p, cm, attrs, q, check));
 }
 
 /// The refusal of a model with residual cells: the region no strategy covers, cell by cell.
@@ -164,6 +169,23 @@ std::optional<io::RunFolder> keep_folder(const CommandLine& cl) {
   return std::optional<io::RunFolder>(std::in_place, cl.keep_invalid, mesh_run_files());
 }
 
+/// An "unpaved" face at the recipe's size: the size's fault if a finer one meshes (refused
+/// with the size that works when the user gave --size; without it, the model is meshed at that
+/// size, said on stderr and recorded in `p`), else vtmesh's (ContractError).
+hexmesh::CellMeshes mesh_finer(const CommandLine& cl, Pipeline& p, const Diagnostic& unpaved, Progress& progress) {
+  progress.stage("looking for a size that meshes");
+  auto finer = largest_meshing_size(p, cl.model);
+  if (!finer) throw ContractError(cl.model + ": meshing: " + unpaved.message + " (at every size tried)");
+  if (cl.size > 0) throw InputError(too_coarse_message(p, unpaved, cl.model, finer->recipe.size));
+  p.coarse_default = p.recipe.size;
+  p.coarse_face = unpaved_face_name(p, unpaved);
+  p.recipe = std::move(finer->recipe);
+  progress.finish();  // the note on a line of its own
+  std::cerr << fmt::format("vtmesh: {}: the default size {:g} is too coarse for {} ({}); meshed with {:.3g}\n", cl.model,
+                           p.coarse_default, p.coarse_face, unpaved.message, p.recipe.size);
+  return std::move(finer->meshes);
+}
+
 }  // namespace
 
 const std::set<std::string>& mesh_run_files() { return kRunFiles; }
@@ -174,22 +196,17 @@ int run_mesh(const CommandLine& cl) {
   std::optional<io::RunFolder> keep = keep_folder(cl);
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress = Progress::on_terminal(8);
-  const Pipeline p = run_pipeline(cl, &progress);
-  const reasoners::Decomposition& d = p.decomposition;
-  if (!d.residual.empty()) {
+  Pipeline p = run_pipeline(cl, &progress);
+  if (!p.decomposition.residual.empty()) {
     progress.finish();
     refuse_residual(cl, p);
   }
-  const vt::MeshAttributes attrs = p.recipe.attributes(d);
-  progress.stage(fmt::format("meshing {} cells", attrs.sweeps.size()));
+  progress.stage(fmt::format("meshing {} cells", p.decomposition.sweeps.size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
-  const auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
-  if (!meshed) {  // "unpaved": the size's fault if a finer one meshes, else vtmesh's
-    progress.stage("looking for a size that meshes");
-    if (auto msg = too_coarse_message(p, meshed.error(), cl.model)) throw InputError(*msg);
-    throw ContractError(cl.model + ": meshing: " + meshed.error().message + " (at every size tried)");
-  }
+  auto meshed = hexmesh::mesh_cells(p.analysis, tr, p.recipe.attributes(p.decomposition));
+  if (!meshed) meshed = mesh_finer(cl, p, meshed.error(), progress);
+  const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
   return write_verified_run(cl, run, keep, {p, attrs, meshed.value(), seconds_since(t_mesh0), t0}, progress);
 }
 

@@ -53,33 +53,40 @@ void check_element_budget(const kernel::Model& m, double size, const std::string
                                kMaxElements, hi * 1.001));
 }
 
-Expected<hexmesh::CellMeshes> mesh_at(const Pipeline& p, double size, const std::string& model) {
+Expected<SizedMeshes> mesh_with_recipe(const Pipeline& p, double size, const std::string& model) {
   reasoners::RecipeOptions ropt;
   ropt.size = size;
-  const auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
+  auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
   if (!recipe) throw InputError(model + ": meshing recipe: " + recipe.error().message);
   const vt::MeshAttributes attrs = recipe.value().attributes(p.decomposition);
   const vt::Translator tr(p.model, p.analysis);
-  return hexmesh::mesh_cells(p.analysis, tr, attrs);
+  auto meshes = hexmesh::mesh_cells(p.analysis, tr, attrs);
+  if (!meshes) return meshes.error();
+  return SizedMeshes{std::move(recipe).value(), std::move(meshes).value()};
 }
 
-std::optional<std::string> too_coarse_message(const Pipeline& p, const Diagnostic& d, const std::string& model) {
-  VTM_REQUIRE(d.code == "unpaved" && !d.entities.empty(), "too_coarse_message: not an unpaved face");
-  const auto face = static_cast<std::uint32_t>(std::stoul(d.entities.front()));
-  const double h0 = p.recipe.size;
+std::optional<SizedMeshes> largest_meshing_size(const Pipeline& p, const std::string& model) {
   const auto [lo, hi] = p.model.bounding_box();
-  double h = std::min(h0, kernel::norm(hi - lo));
+  double h = std::min(p.recipe.size, kernel::norm(hi - lo));
   // Finer sizes cost more: the search stops at 8 times the hexes of the size given (or 1e6).
   const double budget = std::min(kMaxElements, std::max(8 * estimated_hexes(p.model, h), 1e6));
   for (int k = 0; k < 40; ++k) {
     h /= 1.25;
     if (estimated_hexes(p.model, h) > budget) break;
-    if (mesh_at(p, h, model).has_value())
-      return fmt::format("{}: the element size {:g} is too coarse for {}: the quad mesher cannot fill it with the "
-                         "nodes its edges get at that size ({}); the model meshes with --size {:.3g} (or finer)",
-                         model, h0, face_name(p, face), d.message, h);
+    if (auto m = mesh_with_recipe(p, h, model)) return std::move(m).value();
   }
   return std::nullopt;
+}
+
+std::string unpaved_face_name(const Pipeline& p, const Diagnostic& d) {
+  VTM_REQUIRE(d.code == "unpaved" && !d.entities.empty(), "unpaved_face_name: not an unpaved face");
+  return face_name(p, static_cast<std::uint32_t>(std::stoul(d.entities.front())));
+}
+
+std::string too_coarse_message(const Pipeline& p, const Diagnostic& d, const std::string& model, double meshes_with) {
+  return fmt::format("{}: the element size {:g} is too coarse for {}: the quad mesher cannot fill it with the "
+                     "nodes its edges get at that size ({}); the model meshes with --size {:.3g} (or finer)",
+                     model, p.recipe.size, unpaved_face_name(p, d), d.message, meshes_with);
 }
 
 }  // namespace vtm::app

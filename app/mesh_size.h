@@ -6,7 +6,8 @@
 ///  - too coarse for a face: the quad mesher fails on a source face with the boundary nodes
 ///    the recipe gave it (a hole's ring of 4 nodes, a loop too coarse for the room between
 ///    two holes). The message names the face by its design name and the largest size, among
-///    h / 1.25^k, with which the whole model meshes.
+///    h / 1.25^k, with which the whole model meshes. At the DEFAULT size this is no refusal:
+///    `vtmesh mesh` meshes at that largest size instead (app/mesh_command.h).
 #pragma once
 
 #include <optional>
@@ -26,14 +27,29 @@ double estimated_hexes(const kernel::Model& m, double size);
 /// the limit if estimated_hexes(m, size) > kMaxElements. size 0 (the default) is always fine.
 void check_element_budget(const kernel::Model& m, double size, const std::string& model);
 
-/// recipe + mesh_cells of a decomposed pipeline at another size (the decomposition does not
-/// depend on the size). Throws InputError if the recipe cannot be solved.
-Expected<hexmesh::CellMeshes> mesh_at(const Pipeline& p, double size, const std::string& model);
+/// A pipeline meshed at a size of its own: the recipe solved at that size and its meshes.
+struct SizedMeshes {
+  reasoners::Recipe recipe;
+  hexmesh::CellMeshes meshes;
+};
 
-/// The InputError message for an "unpaved" face of `p` at the recipe's size: the face's
-/// design name, the quad mesher's reason and the largest size h / 1.25^k (k <= 40, while the
-/// estimate stays within 8 times that of h, or 1e6 hexes) that meshes; or std::nullopt if no
-/// such size meshes (then the failure is vtmesh's, not the size's).
-std::optional<std::string> too_coarse_message(const Pipeline& p, const Diagnostic& d, const std::string& model);
+/// recipe + mesh_cells of a decomposed pipeline at another size (the decomposition does not
+/// depend on the size; recipe.size is `size`). Throws InputError if the recipe cannot be solved.
+Expected<SizedMeshes> mesh_with_recipe(const Pipeline& p, double size, const std::string& model);
+
+/// The largest size h / 1.25^k (h: the recipe's size, at most the bounding-box diagonal;
+/// 1 <= k <= 40, while the estimate stays within 8 times that of h, or 1e6 hexes) with which
+/// the whole model meshes, with its recipe and meshes; std::nullopt if none does (then the
+/// failure is vtmesh's, not the size's). Cost: one recipe and mesh per size tried.
+std::optional<SizedMeshes> largest_meshing_size(const Pipeline& p, const std::string& model);
+
+/// "face difference0/base/cube0:zmax (analysis face 5)" (or "analysis face 5 (a cut inside
+/// the part)") for an "unpaved" diagnostic of hexmesh::mesh_cells. Pre: d.code == "unpaved".
+std::string unpaved_face_name(const Pipeline& p, const Diagnostic& d);
+
+/// The InputError message for an "unpaved" face of `p` at the recipe's size, refused when the
+/// user gave that size: the face's design name, the quad mesher's reason and `meshes_with`
+/// (the size largest_meshing_size found). Pre: d.code == "unpaved".
+std::string too_coarse_message(const Pipeline& p, const Diagnostic& d, const std::string& model, double meshes_with);
 
 }  // namespace vtm::app

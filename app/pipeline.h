@@ -27,6 +27,10 @@ struct Pipeline {
   reasoners::Decomposition decomposition;
   reasoners::Recipe recipe;
   double brep_s = 0, decompose_s = 0, recipe_s = 0;
+  // vtmesh mesh without --size: the default size when it was too coarse for a face (named in
+  // coarse_face) and `recipe` was solved again at the largest size that meshes; 0: it was not.
+  double coarse_default = 0;
+  std::string coarse_face;
 };
 
 /// "thin-sheet,sweepable,prism" -> {"thin-sheet", "sweepable", "prism"}.
