@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -20,11 +21,15 @@ using kernel::Loop2;
 using kernel::Vec3;
 using Quad = std::array<std::uint32_t, 4>;
 
-// A quad whose shortest edge is below this fraction of its longest is refused ("collapsed_edge"):
-// its scaled Jacobian may look fine, but the edge is a near-coincident node pair in the mesh.
+// A quad whose shortest edge (input boundary edges apart) is below this fraction of its longest
+// is refused ("collapsed_edge"): its scaled Jacobian may look fine, but the edge is a
+// near-coincident node pair in the mesh.
 // The smoother keeps the worst ratio >= min(start, edge_ratio_floor), so this fires only when
 // the split itself leaves such a sliver.
 constexpr double kMinEdgeRatio = 0.05;
+constexpr double kPi = 3.14159265358979323846;
+// A region angle above this (150 degrees) at a coarse vertex is too flat for one quad corner.
+constexpr double kFlatCorner = 2.618;
 
 /// Orthonormal frame of the plane with u x v = normal.
 struct Frame {
@@ -91,6 +96,48 @@ int corner_parity(const Loop2& ring, bool region_left) {
     if (std::abs(turn) > 0.5236) kept[k % 2] += (turn > 0) == region_left ? 1 : 4;
   }
   return kept[1] > kept[0] ? 1 : 0;
+}
+
+/// Interior angle (radians) of the region at fine node k of a loop.
+double interior_angle(const Loop2& ring, std::size_t k, bool region_left) {
+  const std::size_t n = ring.size();
+  const Point2 &a = ring[(k + n - 1) % n], &b = ring[k], &c = ring[(k + 1) % n];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+  const double turn = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  return region_left ? kPi - turn : kPi + turn;
+}
+
+/// A coarse boundary vertex in one coarse triangle is the corner of one quad, whose angle
+/// there is the region's angle at that node: where that is nearly flat or reflex (a node in
+/// the middle of a side kept on the coarse boundary, at a coarse ear), the quad degenerates
+/// whatever the smoothing does. Such a triangle is split in three at its centroid, so that
+/// the vertex is in two triangles and its angle is shared by two quads.
+void split_lone_corners(kernel::Triangulation2& coarse, const std::vector<Loop2>& fine, const std::vector<int>& parity,
+                        const std::vector<bool>& region_left) {
+  std::vector<std::pair<std::size_t, std::size_t>> where;  // coarse boundary vertex -> (loop, fine node)
+  for (std::size_t l = 0; l < fine.size(); ++l)
+    for (std::size_t k = parity[l]; k < fine[l].size(); k += 2) where.push_back({l, k});
+  std::vector<int> count(coarse.points.size(), 0);
+  for (const auto& t : coarse.triangles)
+    for (std::uint32_t v : t) ++count[v];
+  std::vector<std::array<std::uint32_t, 3>> out;
+  for (const auto& t : coarse.triangles) {
+    bool split = false;
+    for (std::uint32_t v : t)
+      split = split || (v < where.size() && count[v] == 1 &&
+                        interior_angle(fine[where[v].first], where[v].second, region_left[where[v].first]) > kFlatCorner);
+    if (!split) {
+      out.push_back(t);
+      continue;
+    }
+    const auto g = static_cast<std::uint32_t>(coarse.points.size());
+    const Point2 &a = coarse.points[t[0]], &b = coarse.points[t[1]], &c = coarse.points[t[2]];
+    coarse.points.push_back({(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3});
+    out.push_back({t[0], t[1], g});
+    out.push_back({t[1], t[2], g});
+    out.push_back({t[2], t[0], g});
+  }
+  coarse.triangles = std::move(out);
 }
 
 struct PlanarQuads {
@@ -193,9 +240,41 @@ class TriangleSplitter {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints_;
 };
 
+/// Whether points i and j (< n_boundary) are consecutive nodes of one input loop.
+bool input_edge(std::uint32_t i, std::uint32_t j, const std::vector<Loop2>& fine) {
+  std::size_t first = 0;
+  for (const Loop2& l : fine) {
+    const std::size_t n = l.size();
+    if (i < first + n) {
+      if (j < first || j >= first + n) return false;
+      const std::size_t a = i - first, b = j - first;
+      return (a + 1) % n == b || (b + 1) % n == a;
+    }
+    first += n;
+  }
+  return false;
+}
+
+/// A quad's shortest edge over its longest, edges of the input boundary left out of the
+/// shortest: a short boundary edge (a small step of the part, 0.05 next to 5) is the
+/// geometry's and is in the walls' meshes already; a short edge the mesher made is two nearly
+/// coincident nodes. 1 if all four edges are input edges.
+double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Loop2>& fine) {
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+  for (int i = 0; i < 4; ++i) {
+    const std::uint32_t a = q[i], b = q[(i + 1) % 4];
+    const double l = std::hypot(m.points[a][0] - m.points[b][0], m.points[a][1] - m.points[b][1]);
+    longest = std::max(longest, l);
+    if (!(a < m.n_boundary && b < m.n_boundary && input_edge(a, b, fine))) shortest = std::min(shortest, l);
+  }
+  if (!std::isfinite(shortest)) return 1;
+  return longest > 0 ? shortest / longest : 0.0;
+}
+
 /// Steps 1-3 for one parity choice.
 Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std::vector<int>& parity,
-                                       double target_size, const UnstructuredQuadOptions& options) {
+                                       const std::vector<bool>& region_left, double target_size,
+                                       const UnstructuredQuadOptions& options) {
   std::vector<Loop2> coarse(fine.size());
   for (std::size_t l = 0; l < fine.size(); ++l)
     for (std::size_t k = parity[l]; k < fine[l].size(); k += 2) coarse[l].push_back(fine[l][k]);
@@ -203,13 +282,15 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
                                         {.smoothing_iterations = options.triangle_smoothing});
   if (!tri) return quad_error("coarse_boundary", "every other boundary node does not bound a valid region (" +
                                                      tri.error().message + ")");
-  PlanarQuads m = TriangleSplitter(tri.value(), fine, parity).run();
+  kernel::Triangulation2 coarse_mesh = std::move(tri).value();
+  split_lone_corners(coarse_mesh, fine, parity, region_left);
+  PlanarQuads m = TriangleSplitter(coarse_mesh, fine, parity).run();
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
   for (std::size_t f = 0; f < m.quads.size(); ++f) {
     const Quad& q = m.quads[f];
     if (!(quad_quality(m, q) > 0))
       return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
-    const double ratio = planar_quad_edge_ratio({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]});
+    const double ratio = made_edge_ratio(m, q, fine);
     if (!(ratio >= kMinEdgeRatio))
       return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
                                               " times its longest after smoothing");
@@ -242,14 +323,16 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
     return mesh;
   }
   std::vector<int> parity;
+  std::vector<bool> region_left;
   for (std::size_t l = 0; l < fine.value().size(); ++l) {
     const bool ccw = kernel::signed_area(fine.value()[l]) > 0;
-    parity.push_back(corner_parity(fine.value()[l], (l == 0) == ccw));
+    region_left.push_back((l == 0) == ccw);
+    parity.push_back(corner_parity(fine.value()[l], region_left.back()));
   }
-  auto planar = mesh_with_parity(fine.value(), parity, target_size, options);
+  auto planar = mesh_with_parity(fine.value(), parity, region_left, target_size, options);
   if (!planar) {
     for (int& p : parity) p = 1 - p;
-    planar = mesh_with_parity(fine.value(), parity, target_size, options);
+    planar = mesh_with_parity(fine.value(), parity, region_left, target_size, options);
     if (!planar) return planar.error();
   }
   const PlanarQuads& m = planar.value();

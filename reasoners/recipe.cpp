@@ -281,6 +281,7 @@ class Builder {
       for (const vt::ALoop& l : t_.face(f).loops) {
         EvenSum even{{}, "face " + std::to_string(f.value()) + " paved loop"};
         for (const vt::AOrientedEdge& oe : l.edges) even.vars.push_back(edge_var(oe.edge));
+        if (t_.face(f).loops.size() > 1) at_least_six(even.vars);
         p_.even_sums.push_back(std::move(even));
       }
       if (!map_four_sided_) continue;
@@ -292,6 +293,21 @@ class Builder {
         p_.equalities.push_back({(*sides)[0], (*sides)[2], who + " (mapped)"});
         p_.equalities.push_back({(*sides)[1], (*sides)[3], who + " (mapped)"});
       }
+    }
+  }
+
+  /// A loop of a paved face with holes needs >= 6 nodes (hexmesh/unstructured_quad.h: a ring
+  /// of 4 is one quad, a face of its own): a small hole of four straight edges would get one
+  /// division a side. Its free edges get lower bounds that make 6; a loop of fixed (polygonal)
+  /// edges only has each facet divided in two instead.
+  void at_least_six(const std::vector<int>& loop) {
+    int least = 0, free = 0;
+    for (int v : loop) least += p_.vars[v].fixed.value_or(p_.vars[v].min), free += !p_.vars[v].fixed;
+    if (least >= 6) return;
+    for (int v : loop) {
+      IntervalVariable& x = p_.vars[v];
+      if (free == 0) x.fixed = 2 * *x.fixed;
+      else if (!x.fixed) x.min = std::max(x.min, x.min + (6 - least + free - 1) / free);
     }
   }
 
