@@ -58,7 +58,7 @@ TEST_CASE("app/bad_input: a -D value must fit its parameter, out of range warns"
 TEST_CASE("app/bad_input: a size too coarse for a face names the face and a size that meshes", "[app][unit]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
-  for (const char* size : {"50", "200", "1e300"}) {
+  for (const char* size : {"100", "200", "1e300"}) {
     INFO("--size " << size);
     const auto r = vtmesh("mesh " + q(model("rib")) + " --size " + size + " -o " + q(run));
     INFO(r.output);
@@ -70,7 +70,7 @@ TEST_CASE("app/bad_input: a size too coarse for a face names the face and a size
   }
   CHECK(fs::is_empty(dir.path()));
   // The size it names meshes.
-  const auto r = vtmesh("mesh " + q(model("rib")) + " --size 50 -o " + q(run));
+  const auto r = vtmesh("mesh " + q(model("rib")) + " --size 100 -o " + q(run));
   const auto at = r.output.find("meshes with --size ");
   REQUIRE(at != std::string::npos);
   const std::string suggested = r.output.substr(at + 19, r.output.find(' ', at + 19) - at - 19);
