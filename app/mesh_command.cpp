@@ -181,8 +181,8 @@ hexmesh::CellMeshes mesh_finer(const CommandLine& cl, Pipeline& p, const Diagnos
   p.coarse_face = unpaved_face_name(p, unpaved);
   p.recipe = std::move(finer->recipe);
   progress.finish();  // the note on a line of its own
-  std::cerr << fmt::format("vtmesh: {}: the default size {:g} is too coarse for {} ({}); meshed with {:.3g}\n", cl.model,
-                           p.coarse_default, p.coarse_face, unpaved.message, p.recipe.size);
+  std::cerr << fmt::format("vtmesh: {}: the default size {:g} is too coarse for {}; meshed with {:.3g} (the quad mesher at {:g}: {})\n",
+                           cl.model, p.coarse_default, p.coarse_face, p.recipe.size, p.coarse_default, unpaved.message);
   return std::move(finer->meshes);
 }
 

@@ -6,8 +6,12 @@
 /// byte-identical on a rerun) and timings.json (the stage times). RUN is written whole into a
 /// temporary folder beside it and renamed at the end (io/run_folder.h): on any error it is
 /// left as it was, and a folder that is not a vtmesh run is refused (UsageError) before any
-/// work. A size too fine (app/mesh_size.h: > 1e8 hexes) or too coarse for a face is an
-/// InputError naming the size that works; any other meshing failure is internal. A residual
+/// work. A size too fine (app/mesh_size.h: > 1e8 hexes) or a --size too coarse for a face is
+/// an InputError naming the size that works; the DEFAULT size too coarse for a face is no
+/// error: the model is meshed at the largest size that works (app/mesh_size.h), stderr says
+/// "the default size X is too coarse for face F; meshed with Y", and report.json records it
+/// under "size" ({"used", "from": "--size" | "default" | "finer than the default", and then
+/// "default" and "too_coarse_for"}). Any other meshing failure is internal. A residual
 /// cell is an InputError naming its box and design faces (app/cell_labels.h).
 /// Self-check: before RUN is started, the mesh is verified as `vtmesh check --ref` would
 /// (app/mesh_verification.h, the model's surface as the reference); a failure throws

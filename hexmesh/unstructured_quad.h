@@ -8,6 +8,9 @@
 ///   1. every other node of each loop forms a coarse boundary (the parity per loop keeps the
 ///      most corners, reflex ones first), triangulated at ~coarse_factor * target_size
 ///      (kernel::triangulate_region);
+///      A coarse boundary vertex in a single coarse triangle where the region's angle is
+///      above 150 degrees (a node in the middle of a side, at a coarse ear) would be the
+///      180-degree corner of one quad: that triangle is split in three at its centroid first;
 ///   2. each coarse triangle (a, b, c) becomes three quads around its centroid g:
 ///
 ///               c                    quads (a, m_ab, g, m_ca), (b, m_bc, g, m_ab),
@@ -52,13 +55,14 @@ struct UnstructuredQuadOptions {
 /// Post: an all-quad conforming mesh of the region (loops[0] outer, the others holes, any
 ///       orientation) whose boundary nodes are the input nodes; every quad has a positive
 ///       scaled Jacobian with respect to plane.normal and, unless it is the single quad of a
-///       four-node loop, a shortest edge >= 1/20 of its longest; deterministic.
+///       four-node loop, a shortest edge >= 1/20 of its longest (input boundary edges, which
+///       the geometry imposes, left out of the shortest); deterministic.
 /// Errors (Diagnostic codes): "bad_loop" (no loops, or a loop with < 4 nodes, or a hole with
 ///       4 nodes), "odd_loop", "not_planar", the kernel::triangulate_region codes for an
 ///       invalid region ("self_intersection", "bad_nesting", "duplicate_point"),
-///       "coarse_boundary", "inverted", "collapsed_edge" (a quad's shortest edge below 1/20 of
-///       its longest: a scaled Jacobian cannot see it, but the edge is two nearly coincident
-///       nodes).
+///       "coarse_boundary", "inverted", "collapsed_edge" (a quad's shortest edge that is no input
+///       boundary edge below 1/20 of its longest: a scaled Jacobian cannot see it, but the edge
+///       is two nearly coincident nodes).
 /// Complexity: O(n log n) for the triangulation plus O(iterations * n) smoothing.
 /// Source: the split of triangles into three quads is the classic all-quad conversion
 ///         (e.g. Owen 1998, "A survey of unstructured mesh generation technology");

@@ -17,8 +17,9 @@
 ///    source's loops to the target's).
 ///  - Paved sources. A source face (and with it its target) that is not a wall of another
 ///    cell is meshed with unstructured quads: every loop gets an even sum (§3.4); with the
-///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even. A
-///    source that is a four-sided patch is mapped instead (opposite sides equal; meshed by
+///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even, and
+///    each loop of a face with holes >= 6 (lower bounds on its free edges; a loop of fixed
+///    polygonal edges only gets its facets halved). A source that is a four-sided patch is mapped instead (opposite sides equal; meshed by
 ///    TFI) unless that makes the problem infeasible, in which case it is solved again without.
 ///  - Goals. Soft goal length / size for every edge and band; a thin sheet's band (its layers
 ///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a

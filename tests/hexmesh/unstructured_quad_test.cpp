@@ -78,7 +78,8 @@ double region_area(const std::vector<Loop>& loops, Vec3 normal) {
 }
 
 /// Every invariant of the header's Post, and the quality goal.
-void check_mesh(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal, double min_quality) {
+void check_mesh(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal, double min_quality,
+                double min_edge_ratio = 0.05) {
   std::vector<std::size_t> sizes;
   std::size_t k = 0;
   for (const Loop& loop : loops) {
@@ -98,7 +99,7 @@ void check_mesh(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal, 
   std::cout << "  quads " << m.quads.size() << ", points " << m.points.size() << ": " << describe(s)
             << ", worst edge ratio " << ratio << "\n";
   CHECK(s.min >= min_quality);
-  CHECK(ratio >= 0.05);
+  CHECK(ratio >= min_edge_ratio);
 }
 
 }  // namespace
@@ -234,4 +235,41 @@ TEST_CASE("hexmesh/unstructured_quad: diagnostics", "[hexmesh][unit]") {
   CHECK(one.value().quads == std::vector<std::array<std::uint32_t, 4>>{{0, 3, 2, 1}});
   const Loop dart{{0, 0, 0}, {2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0}};
   CHECK(unstructured_quad({dart}, xy, 0.7).error().code == "inverted");
+}
+
+TEST_CASE("hexmesh/unstructured_quad: a triangle whose sides have 2, 3 and 1 segments", "[hexmesh][unit]") {
+  // The face of a random part (a triangular web): every other node as the coarse boundary is
+  // one coarse triangle whichever the parity, and one of its corners is a node in the middle
+  // of a side; as the corner of a single quad its angle was 180 degrees ("quad 0 stays
+  // non-positive" in both parities). The coarse triangle is split at its centroid instead.
+  const Loop loop = polyline_loop({{0, 0, 0}, {0, 10.97, 0}, {7.89, 0, 0}}, {2, 3, 1});
+  const auto m = unstructured_quad({loop}, Plane{{0, 0, 0}, {0, 0, 1}}, 5.35);
+  INFO(m.error().message);
+  REQUIRE(m.has_value());
+  std::cout << "unstructured_quad triangle 2-3-1\n";
+  check_mesh(m.value(), {loop}, {0, 0, 1}, 0.2);
+}
+
+TEST_CASE("hexmesh/unstructured_quad: a short edge of the input boundary is no collapsed edge", "[hexmesh][unit]") {
+  // A plate with a jog of 0.05 in its left side (a random part's face): the quad on the jog's
+  // edge has it as its shortest edge, 0.01 of its longest, which the boundary imposes (it was
+  // refused as a collapsed edge). Only edges the mesher makes must stay >= 1/20 of their
+  // quad's longest.
+  const Loop loop = polyline_loop({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}, {0.05, 20, 0}, {0.05, 10, 0}, {0, 10, 0}},
+                                  {4, 4, 4, 2, 1, 3});
+  const auto m = unstructured_quad({loop}, Plane{{0, 0, 0}, {0, 0, 1}}, 5);
+  INFO(m.error().message);
+  REQUIRE(m.has_value());
+  std::cout << "unstructured_quad short input edge\n";
+  check_mesh(m.value(), {loop}, {0, 0, 1}, 0.2, 0.05 / 5.1);
+  // Every other edge of every quad stays >= 1/20 of the quad's longest.
+  for (const auto& q : m.value().quads) {
+    double hi = 0;
+    for (int i = 0; i < 4; ++i) hi = std::max(hi, distance(m.value().points[q[i]], m.value().points[q[(i + 1) % 4]]));
+    for (int i = 0; i < 4; ++i) {
+      const double l = distance(m.value().points[q[i]], m.value().points[q[(i + 1) % 4]]);
+      if (l < 0.06) continue;  // the jog's edge
+      CHECK(l >= 0.05 * hi);
+    }
+  }
 }

@@ -43,3 +43,29 @@ TEST_CASE("reasoners/recipe: every decomposed corpus model gets a feasible recip
                  << r.value().solution.solver_status << ", " << r.value().solution.stats.seconds << " s");
   }
 }
+
+TEST_CASE("reasoners/recipe: every loop of a paved face with holes gets >= 6 divisions", "[reasoners][unit]") {
+  // A plate with a 3 x 3 square hole at the default size (10.3): one division a side would
+  // give the hole a ring of 4 nodes, which the quad mesher cannot pave around.
+  const kernel::Model m = kernel::build_model(
+                              "difference() { cube(size = [400, 100, 3]);"
+                              " multmatrix([[1,0,0,100],[0,1,0,50],[0,0,1,-1],[0,0,0,1]]) { cube(size = [3, 3, 5]); } }",
+                              "plate.csg")
+                              .model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  const Decomposition d = decompose(m, t);
+  const auto r = make_recipe(m, t, d);
+  REQUIRE(r.has_value());
+  CHECK(check_solution(r.value().problem, r.value().solution.divisions).empty());
+  int holed = 0;
+  for (vt::AFaceId f : r.value().paved) {
+    if (t.face(f).loops.size() < 2) continue;
+    ++holed;
+    for (const vt::ALoop& l : t.face(f).loops) {
+      int n = 0;
+      for (const vt::AOrientedEdge& oe : l.edges) n += r.value().edge_divisions[oe.edge.value()];
+      CHECK(n >= 6);
+    }
+  }
+  CHECK(holed == 2);  // the plate's top and bottom
+}
