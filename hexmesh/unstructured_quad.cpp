@@ -6,6 +6,7 @@
 #include <limits>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -271,9 +272,9 @@ double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Lo
   return longest > 0 ? shortest / longest : 0.0;
 }
 
-/// Steps 1-3 for one parity choice.
+/// Steps 1-3 for one parity choice, with or without the split of lone flat corners.
 Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std::vector<int>& parity,
-                                       const std::vector<bool>& region_left, double target_size,
+                                       const std::vector<bool>& region_left, bool split_corners, double target_size,
                                        const UnstructuredQuadOptions& options) {
   std::vector<Loop2> coarse(fine.size());
   for (std::size_t l = 0; l < fine.size(); ++l)
@@ -283,7 +284,7 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
   if (!tri) return quad_error("coarse_boundary", "every other boundary node does not bound a valid region (" +
                                                      tri.error().message + ")");
   kernel::Triangulation2 coarse_mesh = std::move(tri).value();
-  split_lone_corners(coarse_mesh, fine, parity, region_left);
+  if (split_corners) split_lone_corners(coarse_mesh, fine, parity, region_left);
   PlanarQuads m = TriangleSplitter(coarse_mesh, fine, parity).run();
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
   for (std::size_t f = 0; f < m.quads.size(); ++f) {
@@ -329,12 +330,19 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
     region_left.push_back((l == 0) == ccw);
     parity.push_back(corner_parity(fine.value()[l], region_left.back()));
   }
-  auto planar = mesh_with_parity(fine.value(), parity, region_left, target_size, options);
-  if (!planar) {
-    for (int& p : parity) p = 1 - p;
-    planar = mesh_with_parity(fine.value(), parity, region_left, target_size, options);
-    if (!planar) return planar.error();
-  }
+  // Both parities as they are, then both with the lone flat corners split (the split helps
+  // where a quad's corner would be flat, and can hurt elsewhere: it is the second resort).
+  Expected<PlanarQuads> planar = quad_error("inverted", "not tried");
+  std::optional<Diagnostic> first;
+  for (const bool split : {false, true})
+    for (int flip = 0; flip < 2 && !planar; ++flip) {
+      std::vector<int> par = parity;
+      if (flip)
+        for (int& p : par) p = 1 - p;
+      planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
+      if (!planar && !split) first = planar.error();  // the reason given: as without the split
+    }
+  if (!planar) return *first;
   const PlanarQuads& m = planar.value();
   for (std::size_t v = m.n_boundary; v < m.points.size(); ++v) mesh.points.push_back(frame.to_3d(m.points[v]));
   mesh.quads = m.quads;

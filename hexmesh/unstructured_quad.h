@@ -8,9 +8,10 @@
 ///   1. every other node of each loop forms a coarse boundary (the parity per loop keeps the
 ///      most corners, reflex ones first), triangulated at ~coarse_factor * target_size
 ///      (kernel::triangulate_region);
-///      A coarse boundary vertex in a single coarse triangle where the region's angle is
-///      above 150 degrees (a node in the middle of a side, at a coarse ear) would be the
-///      180-degree corner of one quad: that triangle is split in three at its centroid first;
+///      (second resort, below) a coarse boundary vertex in a single coarse triangle where the
+///      region's angle is above 150 degrees (a node in the middle of a side, at a coarse ear)
+///      would be the 180-degree corner of one quad: that triangle is split in three at its
+///      centroid;
 ///   2. each coarse triangle (a, b, c) becomes three quads around its centroid g:
 ///
 ///               c                    quads (a, m_ab, g, m_ca), (b, m_bc, g, m_ab),
@@ -22,7 +23,8 @@
 ///   3. interior nodes are untangled and smoothed (hexmesh/quad_smoothing.h: smart Laplacian,
 ///      then a max-min compass search where quads stay below the quality floor).
 ///   If a parity choice yields an invalid coarse boundary, a non-positive quad or a collapsed
-///   edge, the opposite parity is tried once.
+///   edge, the opposite parity is tried; then both again with the lone flat corners split
+///   (the error reported is that of the second try).
 ///
 /// Output numbering: points[0, n_boundary) are the input nodes, loop by loop in input order,
 /// bit for bit; then coarse interior nodes, edge midpoints, centroids. Quads are counter-

@@ -298,12 +298,16 @@ class Builder {
 
   /// A loop of a paved face with holes needs >= 6 nodes (hexmesh/unstructured_quad.h: a ring
   /// of 4 is one quad, a face of its own): a small hole of four straight edges would get one
-  /// division a side. Its free edges get lower bounds that make 6; a loop of fixed (polygonal)
-  /// edges only has each facet divided in two instead.
+  /// division a side. Where the goals (rounded) make fewer than 6, its free edges get lower
+  /// bounds that make 6; a loop of fixed (polygonal) edges only has each facet divided in two.
   void at_least_six(const std::vector<int>& loop) {
-    int least = 0, free = 0;
-    for (int v : loop) least += p_.vars[v].fixed.value_or(p_.vars[v].min), free += !p_.vars[v].fixed;
-    if (least >= 6) return;
+    int least = 0, free = 0, goal = 0;
+    for (int v : loop) {
+      const IntervalVariable& x = p_.vars[v];
+      least += x.fixed.value_or(x.min), free += !x.fixed;
+      goal += x.fixed.value_or(std::max(x.min, static_cast<int>(std::lround(x.goal))));
+    }
+    if (least >= 6 || goal >= 6) return;  // the goals make 6 already: no bound to move them
     for (int v : loop) {
       IntervalVariable& x = p_.vars[v];
       if (free == 0) x.fixed = 2 * *x.fixed;
