@@ -114,7 +114,8 @@ class Mesher {
           for (vt::AEdgeId o : others) {
             const Vec3 a = t_.vertex(t_.edge(o).start).point - shift, b = t_.vertex(t_.edge(o).end).point - shift;
             const Vec3 m = tr_.edge_midpoint(o) - shift;
-            if (kernel::distance(a, b) <= tol_ || dist_to(poly, a) > tol_ || dist_to(poly, b) > tol_ || dist_to(poly, m) > tol_) continue;
+            if (kernel::distance(a, b) <= tol_ || kernel::dist_to_polyline(a, poly) > tol_ ||
+                kernel::dist_to_polyline(b, poly) > tol_ || kernel::dist_to_polyline(m, poly) > tol_) continue;
             on.push_back({std::min(arc_at(poly, a), arc_at(poly, b)), o});
           }
           if (on.size() < 2) continue;
@@ -148,17 +149,6 @@ class Mesher {
     return true;
   }
 
-  static double dist_to(const std::vector<Vec3>& poly, Vec3 p) {
-    double best = 1e300;
-    for (std::size_t i = 1; i < poly.size(); ++i) best = std::min(best, segment_distance(poly[i - 1], poly[i], p));
-    return best;
-  }
-  static double segment_distance(Vec3 a, Vec3 b, Vec3 p) {
-    const Vec3 d = b - a;
-    const double l2 = kernel::dot(d, d);
-    const double t = l2 > 0 ? std::clamp(kernel::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-    return kernel::distance(a + t * d, p);
-  }
   /// Arc length along the polyline to the point of it closest to p.
   static double arc_at(const std::vector<Vec3>& poly, Vec3 p) {
     double walked = 0, best = 1e300, at = 0;

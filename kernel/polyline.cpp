@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "kernel/polyline.h"
 
+#include <algorithm>
+
 namespace vtm::kernel {
 
 double polyline_length(const std::vector<Vec3>& p) {
@@ -23,6 +25,18 @@ std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {
     if (norm(cross(u, v)) > 1e-3 || dot(u, v) < 0) out.push_back(i);
   }
   return out;
+}
+
+double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+    const Vec3 a = poly[i], d = poly[i + 1] - a;
+    const double len2 = dot(d, d);
+    const double s = len2 > 0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, distance(p, a + s * d));
+  }
+  if (poly.size() == 1) best = distance(p, poly[0]);
+  return best;
 }
 
 }  // namespace vtm::kernel

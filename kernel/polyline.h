@@ -21,4 +21,8 @@ double polyline_length(const std::vector<Vec3>& poly);
 /// O(n) (a run of points within that length of one another is walked past).
 std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly);
 
+/// Distance from p to the polyline: to its nearest segment, to its point if it has one, 1e300
+/// if it has none. O(n).
+double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly);
+
 }  // namespace vtm::kernel

@@ -32,18 +32,6 @@ bool near_polyline2(Point2 p, const std::vector<Point2>& poly, double tol) {
 
 }  // namespace
 
-double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
-  double best = 1e300;
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-    const Vec3 a = poly[i], d = poly[i + 1] - a;
-    const double len2 = kernel::dot(d, d);
-    const double s = len2 > 0 ? std::clamp(kernel::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, kernel::distance(p, a + s * d));
-  }
-  if (poly.size() == 1) best = kernel::distance(p, poly[0]);
-  return best;
-}
-
 double model_tolerance(const kernel::Model& m) {
   const auto [lo, hi] = m.bounding_box();
   return 1e-6 * kernel::norm(hi - lo);

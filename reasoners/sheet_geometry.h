@@ -38,8 +38,7 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
 /// The reasoners' geometric tolerance: 1e-6 of the model's bounding-box diagonal.
 double model_tolerance(const kernel::Model& m);
 
-/// Distance from p to the polyline (to its point if it has one, 1e300 if none).
-double dist_to_polyline(kernel::Vec3 p, const std::vector<kernel::Vec3>& poly);
+using kernel::dist_to_polyline;  // kernel/polyline.h
 
 /// The alive vertex at p, or one made by splitting the alive edge through p (split_edge).
 /// Pre: p is a vertex or lies on an alive edge (else ContractError).
