@@ -385,8 +385,6 @@ class Mesher {
   /// and its mesh is copied on in turn (a chain of sweeps: a strip swept onto a face that
   /// another cell sweeps from gets that cell's mesh, not a second paving).
   void mesh_sources() {
-    std::set<vt::AFaceId> ends;  // faces some sweep starts or ends on
-    for (const auto& s : a_.sweeps) ends.insert(s.source), ends.insert(s.target);
     auto shared = [&](const vt::SweepAttributes& s, vt::AFaceId f) {
       for (const auto& o : a_.sweeps)
         if (o.cell != s.cell && (o.source == f || o.target == f)) return true;
