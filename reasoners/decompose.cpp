@@ -6,34 +6,12 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/layers.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 
 namespace vtm::reasoners {
 namespace {
-
-/// The plan with its faces read from the cell: faces facing against the direction are the
-/// source side, along it the target side; exactly one each, else nullopt.
-std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan plan) {
-  std::vector<vt::AFaceId> sources, targets, walls;
-  for (const vt::AOrientedFace& of : t.body(plan.cell).faces) {
-    const auto* p = std::get_if<kernel::Plane>(&t.face(of.face).surface);
-    // Outward normal of the face as seen from this cell.
-    const double s = p ? kernel::dot(p->normal, plan.direction) *
-                             ((t.face(of.face).sense == kernel::Sense::Forward) == (of.sense == kernel::Sense::Forward) ? 1 : -1)
-                       : 0;
-    if (s < -1 + 1e-9) sources.push_back(of.face);
-    else if (s > 1 - 1e-9) targets.push_back(of.face);
-    else walls.push_back(of.face);
-  }
-  if (sources.size() != 1 || targets.size() != 1) return std::nullopt;
-  plan.source = sources[0];
-  plan.target = targets[0];
-  plan.walls = walls;
-  // A wall split by a later cut may no longer map along the sweep (a vertex in its middle).
-  if (!walls_contain(t, plan)) return std::nullopt;
-  return plan;
-}
 
 /// The vertices of each sweep's source, moved along the sweep, are vertices of its target,
 /// and the other way round (§3.4, §3.5: a one-to-one sweep maps the source's edges onto the
@@ -84,7 +62,7 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
 
 }  // namespace
 
-std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism"}; }
+std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers"}; }
 
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options) {
   const auto known = available_reasoners();
@@ -99,6 +77,7 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
     if (r == "thin-sheet") run_thin_sheet(design, t, out, options.thin_sheet);
     if (r == "sweepable") run_sweepable(design, t, out);
     if (r == "prism") run_prism(design, t, out);
+    if (r == "layers") run_layers(design, t, out);
   }
   // Later operators may have split faces of a claimed cell (not the cell itself): read its
   // source, target and walls again from the cell's alive faces.

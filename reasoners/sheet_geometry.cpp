@@ -74,6 +74,28 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
   return {};
 }
 
+vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
+                                    std::vector<Vec3> path) {
+  if (a == b) throw Refusal("a cut on face " + std::to_string(f.value()) + " would join vertex " + std::to_string(a.value()) + " to itself");
+  const auto& loops = t.face(f).loops;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    int na = 0, nb = 0;
+    for (const auto& oe : loops[l].edges) {
+      const vt::AEdge& e = t.edge(oe.edge);
+      const vt::AVertexId start = oe.sense == kernel::Sense::Forward ? e.start : e.end;
+      na += start == a;
+      nb += start == b;
+    }
+    if (na > 1 || nb > 1) throw Refusal("a cut end occurs twice on a loop of face " + std::to_string(f.value()));
+  }
+  const kernel::Surface& s = t.face(f).surface;
+  if (loops.size() > 1 && !std::holds_alternative<kernel::Plane>(s) && !std::holds_alternative<kernel::Cylinder>(s))
+    throw Refusal("face " + std::to_string(f.value()) + " is curved and has several loops");
+  if (!t.cylinder_cut_closes_disk(f, a, b, path))
+    throw Refusal("a cut on cylindrical face " + std::to_string(f.value()) + " closes off no disk");
+  return t.split_face(f, a, b, std::move(path));
+}
+
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, Vec3 p, double tol) {
   for (vt::AVertexId v : t.vertices())
     if (kernel::distance(t.vertex(v).point, p) <= tol) return v;
@@ -86,13 +108,16 @@ vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, Vec3 p, double tol) {
 std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABodyId cell, const kernel::Surface& plane_of,
                                         vt::AVertexId a, vt::AVertexId b, double tol) {
   const auto* pl = std::get_if<kernel::Plane>(&plane_of);
-  if (!pl) return std::nullopt;
   for (vt::AFaceId f : t.faces()) {
-    const auto* q = std::get_if<kernel::Plane>(&t.face(f).surface);
     if (t.face(f).cells[0] != cell && t.face(f).cells[1] != cell) continue;
-    if (!q || std::abs(std::abs(kernel::dot(q->normal, pl->normal)) - 1) > 1e-9 ||
-        std::abs(kernel::dot(q->origin - pl->origin, pl->normal)) > tol)
+    if (pl) {
+      const auto* q = std::get_if<kernel::Plane>(&t.face(f).surface);
+      if (!q || std::abs(std::abs(kernel::dot(q->normal, pl->normal)) - 1) > 1e-9 ||
+          std::abs(kernel::dot(q->origin - pl->origin, pl->normal)) > tol)
+        continue;
+    } else if (!kernel::same_surface(t.face(f).surface, plane_of, 1e-9, tol)) {
       continue;
+    }
     bool ha = false, hb = false;
     for (const vt::ALoop& l : t.face(f).loops)
       for (const vt::AOrientedEdge& oe : l.edges) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "kernel/model.h"
@@ -15,6 +16,13 @@
 #include "vt/translator.h"
 
 namespace vtm::reasoners {
+
+/// A reasoner declines a cut (the geometry does not allow the cut it plans): the pair or
+/// cell is left residual with this reason. Anything else thrown while cutting — a
+/// ContractError of an operator, InvalidTopology — is a bug and propagates (vtmesh exits 4).
+struct Refusal : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// An orthonormal frame of a plane: origin o, normal n, in-plane axes u, v (u x v = n).
 struct Frame {
@@ -44,10 +52,16 @@ using kernel::dist_to_polyline;  // kernel/polyline.h
 /// Pre: p is a vertex or lies on an alive edge (else ContractError).
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, kernel::Vec3 p, double tol);
 
-/// The alive face of `cell` on `plane_of`'s surface (same plane) whose loops pass through
-/// both vertices.
+/// The alive face of `cell` on `plane_of`'s surface (the same plane, or the same curved
+/// surface) whose loops pass through both vertices.
 std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABodyId cell, const kernel::Surface& plane_of,
                                         vt::AVertexId a, vt::AVertexId b, double tol);
+
+/// split_face(f, a, b) as a reasoner plans it, or a Refusal when the operator's precondition
+/// does not hold for this geometry: a == b, a vertex twice on one loop, or a face with
+/// several loops that is neither planar nor cylindrical.
+vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
+                                    std::vector<kernel::Vec3> path = {});
 
 /// A chain of alive edges from a to b whose points all lie within tol of `path` (a polyline),
 /// oriented from a to b; empty if there is none. Breadth-first over edges, ascending ids.

@@ -124,4 +124,25 @@ void run_sweepable(const kernel::Model& design, const vt::AnalysisTopology& t, D
   }
 }
 
+std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan plan) {
+  std::vector<vt::AFaceId> sources, targets, walls;
+  for (const vt::AOrientedFace& of : t.body(plan.cell).faces) {
+    const auto* p = std::get_if<kernel::Plane>(&t.face(of.face).surface);
+    // Outward normal of the face as seen from this cell.
+    const double s = p ? kernel::dot(p->normal, plan.direction) *
+                             ((t.face(of.face).sense == kernel::Sense::Forward) == (of.sense == kernel::Sense::Forward) ? 1 : -1)
+                       : 0;
+    if (s < -1 + 1e-9) sources.push_back(of.face);
+    else if (s > 1 - 1e-9) targets.push_back(of.face);
+    else walls.push_back(of.face);
+  }
+  if (sources.size() != 1 || targets.size() != 1) return std::nullopt;
+  plan.source = sources[0];
+  plan.target = targets[0];
+  plan.walls = walls;
+  // A wall split by a later cut may no longer map along the sweep (a vertex in its middle).
+  if (!walls_contain(t, plan)) return std::nullopt;
+  return plan;
+}
+
 }  // namespace vtm::reasoners

@@ -7,6 +7,8 @@
 /// sheets, and boss columns, are such cells.
 #pragma once
 
+#include <optional>
+
 #include "kernel/model.h"
 #include "reasoners/strategy.h"
 #include "vt/analysis_topology.h"
@@ -26,5 +28,10 @@ bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan);
 /// out.sweeps). Among the valid choices, source and target on the model's boundary win (an
 /// interface face is a mapped wall of its neighbour), then the first source in id order.
 void run_sweepable(const kernel::Model& design, const vt::AnalysisTopology& t, Decomposition& out);
+
+/// The plan with its faces read from its cell again (after later operators split faces of
+/// it): faces facing against the direction are the source side, along it the target side;
+/// nullopt unless there is exactly one of each and every wall maps along the sweep.
+std::optional<SweepPlan> refresh_plan(const vt::AnalysisTopology& t, SweepPlan plan);
 
 }  // namespace vtm::reasoners

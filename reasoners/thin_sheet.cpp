@@ -11,19 +11,13 @@
 
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
+#include "reasoners/layers.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 #include "vt/translator.h"
 
 namespace vtm::reasoners {
 namespace {
-
-/// The reasoner declines a pair (the geometry does not allow the cut it plans): the pair is
-/// left residual with this reason. Anything else thrown while cutting — a ContractError of
-/// an operator, InvalidTopology — is a bug and propagates (vtmesh exits 4).
-struct Refusal : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 using kernel::Point2;
 using kernel::Vec3;
@@ -32,27 +26,6 @@ using vt::AFaceId;
 using vt::AnalysisTopology;
 using vt::AOrientedEdge;
 using vt::AVertexId;
-
-/// split_face(f, a, b) as the reasoner plans it, or a Refusal when the operator's
-/// precondition does not hold for this geometry: both ends on one inner loop of f (a chord of
-/// a hole's ring, which the operator does not split), or a vertex twice on one loop.
-vt::SplitFaceResult split_or_refuse(AnalysisTopology& t, AFaceId f, AVertexId a, AVertexId b, std::vector<Vec3> path = {}) {
-  if (a == b) throw Refusal("a cut on face " + std::to_string(f.value()) + " would join vertex " + std::to_string(a.value()) + " to itself");
-  const auto& loops = t.face(f).loops;
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    int na = 0, nb = 0;
-    for (const auto& oe : loops[l].edges) {
-      const vt::AEdge& e = t.edge(oe.edge);
-      const AVertexId start = oe.sense == kernel::Sense::Forward ? e.start : e.end;
-      na += start == a;
-      nb += start == b;
-    }
-    if (na > 1 || nb > 1) throw Refusal("a cut end occurs twice on a loop of face " + std::to_string(f.value()));
-    if (l > 0 && na == 1 && nb == 1)
-      throw Refusal("both ends of a cut lie on an inner loop of face " + std::to_string(f.value()));
-  }
-  return t.split_face(f, a, b, std::move(path));
-}
 
 /// A candidate pair (Step 1).
 struct Pair {
@@ -100,10 +73,23 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
   const auto* pf = std::get_if<kernel::Plane>(&t.face(f).surface);
   const auto* pg = std::get_if<kernel::Plane>(&t.face(g).surface);
   if (!pf || !pg) return std::nullopt;
-  const vt::ABodyId cell = open_side(t, f, claimed);
-  if (!cell.valid() || open_side(t, g, claimed) != cell) return std::nullopt;
+  vt::ABodyId cell = open_side(t, f, claimed);
+  if (opt.along_layers) {
+    // The layers' slabs meet at level pieces between unclaimed cells: any unclaimed cell
+    // that both faces bound.
+    cell = {};
+    for (vt::ABodyId c : t.face(f).cells)
+      if (c.valid() && !claimed.count(c) && (t.face(g).cells[0] == c || t.face(g).cells[1] == c)) cell = c;
+    if (!cell.valid()) return std::nullopt;
+  } else if (!cell.valid() || open_side(t, g, claimed) != cell) {
+    return std::nullopt;
+  }
   const Vec3 nf = outward(t, tr, f, cell, pf->origin), ng = outward(t, tr, g, cell, pg->origin);
   if (kernel::dot(nf, ng) > -1 + opt.angle_tolerance) return std::nullopt;
+  if (opt.along_layers) {
+    const auto d = layer_direction(t, tr, cell);
+    if (!d || std::abs(std::abs(kernel::dot(nf, *d)) - 1) > 1e-9) return std::nullopt;
+  }
   const double d = kernel::dot(nf, pf->origin - pg->origin);
   if (d <= 0) return std::nullopt;
   Pair p{f, g, cell, d, frame_of(pf->origin, nf), {}, 0};
@@ -157,6 +143,32 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
     const auto [lo, hi] = depth_range(t, p, x);
     return lo >= -tol && hi <= p.d + tol;
   };
+  // The overlap's rings drop collinear points; put back every vertex of either face that
+  // lies on a ring, so that each segment runs along a single edge of each face.
+  std::vector<Point2> corners;
+  for (AFaceId x : {p.f, p.g})
+    for (const vt::ALoop& l : t.face(x).loops)
+      for (const AOrientedEdge& oe : l.edges) corners.push_back(p.frame.to2(t.vertex(t.edge(oe.edge).start).point));
+  for (kernel::Loop2& ring : rings) {
+    kernel::Loop2 refined;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+      const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+      std::vector<std::pair<double, Point2>> inside;
+      for (const Point2& q : corners) {
+        if (!(len2 > 0)) break;
+        const double s = ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / len2;
+        const double ex = a[0] + s * dx - q[0], ey = a[1] + s * dy - q[1];
+        const double along = s * std::sqrt(len2);
+        if (along > tol && along < std::sqrt(len2) - tol && ex * ex + ey * ey <= tol * tol) inside.emplace_back(s, q);
+      }
+      std::sort(inside.begin(), inside.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      refined.push_back(a);
+      for (const auto& [s, q] : inside)
+        if (std::hypot(q[0] - refined.back()[0], q[1] - refined.back()[1]) > tol) refined.push_back(q);
+    }
+    ring = std::move(refined);
+  }
   for (const kernel::Loop2& ring : rings) {
     std::vector<Segment> segs;
     for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -182,6 +194,17 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
         s.cut = true;
         s.neighbor = s.on_f.valid() ? extension(t, p, s.on_f, p.f, true, tol) : AFaceId();
         if (!s.neighbor.valid() && s.on_g.valid()) s.neighbor = extension(t, p, s.on_g, p.g, false, tol);
+        // No face carries the boundary on, but the face across lies in the pair's own plane
+        // (a pocket's floor beside the face, a face left by a cut at another level): the
+        // piece is the segment projected through the thickness.
+        if (!s.neighbor.valid()) {
+          auto coplanar = [&](AEdgeId e, AFaceId own) {
+            const AFaceId x = e.valid() ? across_in_cell(t, e, own, p.cell) : AFaceId();
+            return x.valid() && kernel::same_surface(t.face(x).surface, t.face(own).surface, 1e-9, tol) ? x : AFaceId();
+          };
+          s.neighbor = coplanar(s.on_f, p.f);
+          if (!s.neighbor.valid()) s.neighbor = coplanar(s.on_g, p.g);
+        }
         // The piece extends the neighbour's surface when that contains the sweep direction
         // (an upright wall over a plate, a hole's cylinder); else (a gusset's slanted face
         // meeting a leg) it is the segment projected through the thickness: the plane through
@@ -533,34 +556,37 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
         if (refused.count({faces[i].value(), faces[j].value()})) continue;
         if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt)) candidates.push_back(std::move(*p));
       }
-    // Largest overlap first; a pair whose slab a side face reaches into waits until the
-    // cells around it have been cut (it is skipped in this round only).
+    // Largest overlap first. A pair whose slab a side face reaches into, or one with a cut
+    // segment that has no surface to run along (a blind pocket's wall ends inside the slab),
+    // waits until the cells around it have been cut: it is skipped in this round only.
     std::sort(candidates.begin(), candidates.end(), [](const Pair& a, const Pair& b) {
       return a.area > b.area || (a.area == b.area && std::pair(a.f, a.g) < std::pair(b.f, b.g));
     });
     std::optional<Pair> chosen;
     std::vector<std::vector<Segment>> rings;
+    std::optional<std::vector<Run>> runs;
+    std::vector<std::string> waiting;
     for (const Pair& c : candidates) {
       rings = classify(t, tr, c, tol);
-      if (!reaches_into_slab(t, c, rings, tol)) {
-        chosen = c;
-        break;
+      const std::string who = reasoner + ": faces " + std::to_string(c.f.value()) + " and " + std::to_string(c.g.value());
+      if (reaches_into_slab(t, c, rings, tol)) {
+        waiting.push_back(who + ": a side face reaches into the slab between them; left residual");
+        continue;
       }
+      runs = runs_of(rings, tol);
+      if (!runs) {
+        waiting.push_back(who + ": a cut has no surface to run along; left residual");
+        continue;
+      }
+      chosen = c;
+      break;
     }
     if (!chosen) {
-      for (const Pair& c : candidates)
-        out.notes.push_back(reasoner + ": faces " + std::to_string(c.f.value()) + " and " + std::to_string(c.g.value()) +
-                            ": a side face reaches into the slab between them; left residual");
+      out.notes.insert(out.notes.end(), waiting.begin(), waiting.end());
       return;
     }
     const Pair p = *chosen;
     const std::string who = reasoner + ": faces " + std::to_string(p.f.value()) + " and " + std::to_string(p.g.value());
-    const auto runs = runs_of(rings, tol);
-    if (!runs) {
-      refused.insert({p.f.value(), p.g.value()});
-      out.notes.push_back(who + ": a cut has no surface to run along; left residual");
-      continue;
-    }
     const AnalysisTopology backup = t;
     try {
       if (runs->empty()) {  // nothing to cut: the cell itself is the sheet
@@ -580,15 +606,20 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
 
 }  // namespace
 
+void run_pairs(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, const ThinSheetOptions& opt,
+               const std::string& reasoner) {
+  extract_pairs(design, t, out, opt, reasoner);
+}
+
 void run_thin_sheet(const kernel::Model& design, AnalysisTopology& t, Decomposition& out,
                     const ThinSheetOptions& opt) {
-  extract_pairs(design, t, out, opt, "thin-sheet");
+  run_pairs(design, t, out, opt, "thin-sheet");
 }
 
 void run_prism(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
   ThinSheetOptions opt;
   opt.max_ratio = std::numeric_limits<double>::infinity();
-  extract_pairs(design, t, out, opt, "prism");
+  run_pairs(design, t, out, opt, "prism");
 }
 
 }  // namespace vtm::reasoners

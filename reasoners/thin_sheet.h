@@ -39,6 +39,8 @@
 /// (a bridge, not a split); a cut segment with no face beyond the slab to run along.
 #pragma once
 
+#include <string>
+
 #include "kernel/model.h"
 #include "reasoners/strategy.h"
 #include "vt/analysis_topology.h"
@@ -48,6 +50,7 @@ namespace vtm::reasoners {
 struct ThinSheetOptions {
   double max_ratio = 0.25;          // thickness / sqrt(overlap area), at most
   double angle_tolerance = 1e-6;    // radians, for "opposite normals"
+  bool along_layers = false;        // only pairs normal to the direction their cell is layered along (layers.h)
 };
 
 /// Pre: t built from `design` (possibly already decomposed by other reasoners).
@@ -66,5 +69,10 @@ void run_thin_sheet(const kernel::Model& design, vt::AnalysisTopology& t, Decomp
 /// their long edges and sweeps them along their length; this one sweeps them across, which
 /// gives the same conformal hexes with interfaces from the pair's imprints.
 void run_prism(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out);
+
+/// Steps 1-4 under any options, the plans named after `reasoner` (the layers reasoner's
+/// slabs: no thinness test, pairs along the layers only).
+void run_pairs(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out, const ThinSheetOptions& options,
+               const std::string& reasoner);
 
 }  // namespace vtm::reasoners

@@ -2,7 +2,9 @@
 #include "vt/analysis_topology.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -251,6 +253,53 @@ SplitEdgeResult AnalysisTopology::split_edge(AEdgeId e, Vec3 p) {
   return {v, {e1, e2}};
 }
 
+/// How many times a closed polyline winds round a cylinder's axis.
+static long winding_about(const kernel::Cylinder& c, const std::vector<Vec3>& ring) {
+  const auto [u, v] = kernel::plane_axes(c.axis);
+  double turn = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec3 p0 = ring[i] - c.origin, p1 = ring[(i + 1) % ring.size()] - c.origin;
+    double d = std::atan2(kernel::dot(p1, v), kernel::dot(p1, u)) - std::atan2(kernel::dot(p0, v), kernel::dot(p0, u));
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d <= -std::numbers::pi) d += 2 * std::numbers::pi;
+    turn += d;
+  }
+  return std::lround(turn / (2 * std::numbers::pi));
+}
+
+bool AnalysisTopology::cylinder_cut_closes_disk(AFaceId f, AVertexId a, AVertexId b, const std::vector<Vec3>& path) const {
+  const AFace& old = face(f);
+  const auto* cylinder = std::get_if<kernel::Cylinder>(&old.surface);
+  if (!cylinder || old.loops.size() < 2) return true;
+  for (const ALoop& l : old.loops) {
+    std::size_t ia = l.edges.size(), ib = l.edges.size();
+    for (std::size_t k = 0; k < l.edges.size(); ++k) {
+      if (start_of(l.edges[k]) == a) ia = k;
+      if (start_of(l.edges[k]) == b) ib = k;
+    }
+    if (ia == l.edges.size() || ib == l.edges.size()) continue;
+    // The two loops split_face would make, as points: round l from one end to the other,
+    // then back along the cut.
+    auto ring = [&](std::size_t from, std::size_t to, bool cut_forward) {
+      std::vector<Vec3> pts;
+      for (std::size_t k = from; k != to; k = (k + 1) % l.edges.size()) {
+        const auto& poly = edge(l.edges[k].edge).polyline;
+        if (l.edges[k].sense == Sense::Forward) pts.insert(pts.end(), poly.begin(), poly.end() - 1);
+        else pts.insert(pts.end(), poly.rbegin(), poly.rend() - 1);
+      }
+      std::vector<Vec3> cut{vertex(a).point};
+      cut.insert(cut.end(), path.begin(), path.end());
+      cut.push_back(vertex(b).point);
+      if (!cut_forward) std::reverse(cut.begin(), cut.end());
+      pts.insert(pts.end(), cut.begin(), cut.end() - 1);
+      return pts;
+    };
+    const long wa = winding_about(*cylinder, ring(ia, ib, false)), wb = winding_about(*cylinder, ring(ib, ia, true));
+    return (wa == 0) != (wb == 0);
+  }
+  return true;  // a bridge between loops: not a split
+}
+
 SplitFaceResult AnalysisTopology::split_face(AFaceId f, AVertexId a, AVertexId b, std::vector<Vec3> path) {
   VTM_REQUIRE(face(f).alive, "split_face: face " + std::to_string(f.value()) + " is not alive");
   VTM_REQUIRE(a != b, "split_face: the parasite edge must join two distinct vertices");
@@ -267,8 +316,12 @@ SplitFaceResult AnalysisTopology::split_face(AFaceId f, AVertexId a, AVertexId b
     if (na == 1 && nb == 1) li = l;
   }
   if (li == old.loops.size()) return bridge_loops(f, a, b, std::move(path));
-  VTM_REQUIRE(li == 0, "split_face: the vertices lie on an inner loop of face " + std::to_string(f.value()) +
-                          "; only a chord of the outer loop splits a face");
+  const auto* plane = std::get_if<kernel::Plane>(&old.surface);
+  const auto* cylinder = std::get_if<kernel::Cylinder>(&old.surface);
+  VTM_REQUIRE(li == 0 || plane || cylinder, "split_face: the vertices lie on an inner loop of face " + std::to_string(f.value()) +
+                                                 ", which is neither planar nor cylindrical");
+  VTM_REQUIRE(old.loops.size() == 1 || plane || cylinder,
+              "split_face: a face with several loops that is neither planar nor cylindrical cannot be split");
   ++operations_;
   path.insert(path.begin(), vertex(a).point);
   path.push_back(vertex(b).point);
@@ -282,21 +335,58 @@ SplitFaceResult AnalysisTopology::split_face(AFaceId f, AVertexId a, AVertexId b
   for (std::size_t k = ib; k != ia; k = (k + 1) % L.size()) loop_b.edges.push_back(L[k]);
   loop_b.edges.push_back({p, Sense::Forward});
 
-  AFace fb{{loop_b}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
-  AFace fa{{loop_a}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
-  // The other loops of f go to the subset face that contains them (li == 0: inner loops).
-  const auto* plane = std::get_if<kernel::Plane>(&old.surface);
-  for (std::size_t l = 0; l < old.loops.size(); ++l) {
-    if (l == li) continue;
-    VTM_REQUIRE(plane, "split_face: a curved face with several loops cannot be split");
+  auto points_of = [&](const ALoop& loop) {
     std::vector<Vec3> ring;
-    for (const AOrientedEdge& oe : fb.loops[0].edges) {
+    for (const AOrientedEdge& oe : loop.edges) {
       const auto& poly = edge(oe.edge).polyline;
       if (oe.sense == Sense::Forward) ring.insert(ring.end(), poly.begin(), poly.end() - 1);
       else ring.insert(ring.end(), poly.rbegin(), poly.rend() - 1);
     }
-    const Vec3 probe = vertex(start_of(old.loops[l].edges[0])).point;
-    (kernel::ring_contains(ring, probe, plane->normal) ? fb : fa).loops.push_back(old.loops[l]);
+    return ring;
+  };
+  AFace fb{{loop_b}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
+  AFace fa{{loop_a}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
+  if (old.loops.size() > 1) {
+    // Which of the two new loops closes off a disk, the other side keeping the rest of f:
+    // on a plane the one turning the way f's outer loop turns (a chord of the outer loop
+    // makes two, and the other loops go where they lie); on a cylinder the one that does not
+    // wind round the axis (the other runs round it as the loop it came from did).
+    std::optional<bool> disk_is_b;  // unset: a chord of a plane's outer loop
+    if (plane) {
+      const auto [u, v] = kernel::plane_axes(plane->normal);
+      auto area = [&](const std::vector<Vec3>& ring) {
+        kernel::Loop2 flat;
+        for (const Vec3& q : ring) flat.push_back({kernel::dot(q, u), kernel::dot(q, v)});
+        return kernel::signed_area(flat);
+      };
+      if (li != 0) disk_is_b = (area(points_of(loop_b)) > 0) == (area(points_of(old.loops[0])) > 0);
+    } else {
+      const long wa = winding_about(*cylinder, points_of(loop_a)), wb = winding_about(*cylinder, points_of(loop_b));
+      VTM_REQUIRE((wa == 0) != (wb == 0), "split_face: the cut on cylindrical face " + std::to_string(f.value()) +
+                                              " closes off no disk (or two)");
+      disk_is_b = wb == 0;
+    }
+    if (!disk_is_b) {
+      for (std::size_t l = 1; l < old.loops.size(); ++l) {
+        const Vec3 probe = vertex(start_of(old.loops[l].edges[0])).point;
+        (kernel::ring_contains(points_of(fb.loops[0]), probe, plane->normal) ? fb : fa).loops.push_back(old.loops[l]);
+      }
+    } else {
+      AFace& disk = *disk_is_b ? fb : fa;
+      AFace& rest = *disk_is_b ? fa : fb;
+      // The rest keeps f's loops in their order, the new loop in place of the one cut.
+      ALoop cut = rest.loops[0];
+      rest.loops.clear();
+      for (std::size_t l = 0; l < old.loops.size(); ++l) {
+        if (l == li) {
+          rest.loops.push_back(cut);
+          continue;
+        }
+        const Vec3 probe = vertex(start_of(old.loops[l].edges[0])).point;
+        const bool inside = plane && l != 0 && kernel::ring_contains(points_of(disk.loops[0]), probe, plane->normal);
+        (inside ? disk : rest).loops.push_back(old.loops[l]);
+      }
+    }
   }
   const AFaceId f0 = add_face(std::move(fb));
   const AFaceId f1 = add_face(std::move(fa));
@@ -355,7 +445,8 @@ AnalysisTopology::ImprintResult AnalysisTopology::imprint_loop(AFaceId f, const 
                                                               const std::vector<std::size_t>& breaks) {
   VTM_REQUIRE(face(f).alive, "imprint_loop: face " + std::to_string(f.value()) + " is not alive");
   const auto* plane = std::get_if<kernel::Plane>(&face(f).surface);
-  VTM_REQUIRE(plane, "imprint_loop: face " + std::to_string(f.value()) + " is not planar");
+  const auto* cylinder = std::get_if<kernel::Cylinder>(&face(f).surface);
+  VTM_REQUIRE(plane || cylinder, "imprint_loop: face " + std::to_string(f.value()) + " is neither planar nor cylindrical");
   VTM_REQUIRE(ring.size() >= 3 && !breaks.empty() && std::is_sorted(breaks.begin(), breaks.end()) &&
                   breaks.back() < ring.size(),
               "imprint_loop: needs a ring of 3 or more points and sorted break indices");
@@ -377,9 +468,23 @@ AnalysisTopology::ImprintResult AnalysisTopology::imprint_loop(AFaceId f, const 
   for (auto it = inner_side.edges.rbegin(); it != inner_side.edges.rend(); ++it) outer_side.edges.push_back({it->edge, Sense::Reversed});
   AFace in{{inner_side}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
   AFace out{{old.loops[0]}, old.cells, old.surface, old.sense, Kind::Subset, {2, f.value(), false}, true};
-  for (std::size_t l = 1; l < old.loops.size(); ++l) {
-    const Vec3 probe = vertex(start_of(old.loops[l].edges[0])).point;
-    (kernel::ring_contains(ring, probe, plane->normal) ? in : out).loops.push_back(old.loops[l]);
+  if (plane) {
+    for (std::size_t l = 1; l < old.loops.size(); ++l) {
+      const Vec3 probe = vertex(start_of(old.loops[l].edges[0])).point;
+      (kernel::ring_contains(ring, probe, plane->normal) ? in : out).loops.push_back(old.loops[l]);
+    }
+  } else {
+    // A ring round a cylinder separates its loops by their height along the axis: the inside
+    // subset holds those on the ring's left (seen from the surface's outer side).
+    const Vec3 tangent = ring[1] - ring[0];
+    const Vec3 left = kernel::cross(kernel::surface_normal(old.surface, ring[0]), tangent);
+    const double side = kernel::dot(left, cylinder->axis) > 0 ? 1 : -1;
+    out.loops.clear();
+    for (const ALoop& l : old.loops) {
+      const double h = kernel::dot(vertex(start_of(l.edges[0])).point - ring[0], cylinder->axis) * side;
+      VTM_REQUIRE(std::abs(h) > 0, "imprint_loop: a loop of face " + std::to_string(f.value()) + " meets the ring");
+      (h > 0 ? in : out).loops.push_back(l);
+    }
   }
   out.loops.push_back(outer_side);
   r.faces = {add_face(std::move(in)), add_face(std::move(out))};

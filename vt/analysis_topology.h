@@ -168,10 +168,16 @@ class AnalysisTopology {
   /// Pre: e alive, p strictly inside e's polyline (projected onto it).
   SplitEdgeResult split_edge(AEdgeId e, kernel::Vec3 p);
   /// Pre: f alive, a != b on loops of f, `path` runs from a's point to b's point on f
-  /// (interior points only, may be empty for a straight segment). On one loop (the outer) the
-  /// parasite edge splits f in two; between two loops it is a bridge that joins them into one
-  /// loop (using the parasite edge both ways): f is replaced by one subset, faces[1] invalid.
+  /// (interior points only, may be empty for a straight segment). On one loop the parasite
+  /// edge splits f in two: a chord of a plane's outer loop into two faces that take the other
+  /// loops where they lie; a chord of an inner loop (a hole's ring, on a plane), or of any loop
+  /// of a cylinder with several loops, closes off a disk and leaves the rest of f with the
+  /// cut loop replaced. Between two loops it is a bridge that joins them into one loop (using
+  /// the parasite edge both ways): f is replaced by one subset, faces[1] invalid.
   SplitFaceResult split_face(AFaceId f, AVertexId a, AVertexId b, std::vector<kernel::Vec3> path = {});
+  /// split_face's precondition on a cylindrical face with several loops: the cut from a to b
+  /// along `path` closes off exactly one disk (true for any other face).
+  bool cylinder_cut_closes_disk(AFaceId f, AVertexId a, AVertexId b, const std::vector<kernel::Vec3>& path) const;
   /// Pre: b alive; `loop` is a closed chain of alive edges, each bounding a face of b, that
   /// separates b's faces into two groups; `surface` is the parasite face's geometry.
   SplitBodyResult split_body(ABodyId b, std::vector<AOrientedEdge> loop, kernel::Surface surface);
@@ -181,7 +187,8 @@ class AnalysisTopology {
   /// Whether the pieces together separate b's faces into two groups (split_body's
   /// precondition; a single cut through a ring-shaped body does not).
   bool separates(ABodyId b, const std::vector<CutPiece>& pieces) const;
-  /// Imprints a closed ring inside a planar face: parasite vertices at ring[k] for every k in
+  /// Imprints a closed ring inside a planar face, or round a cylindrical one (the loops on
+  /// the ring's left, seen from outside, go to faces[0]): parasite vertices at ring[k] for every k in
   /// `breaks` (at least one), parasite edges between them along the ring, and f replaced by
   /// the subset inside the ring (faces[0], whose outer loop runs along the ring) and the subset
   /// outside (faces[1], f's loops plus the ring as an inner loop). f's inner loops inside the

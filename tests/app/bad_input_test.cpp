@@ -93,12 +93,12 @@ TEST_CASE("app/bad_input: a size that would give more than 1e8 hexes is refused 
   CHECK(fs::is_empty(dir.path()));
 }
 
-TEST_CASE("app/bad_input: a reasoner's planned refusal is a note and the part is still claimed", "[app][unit]") {
-  // box_stiffened: the thin-sheet reasoner would split a face along a chord of its hole's ring,
-  // which split_face does not do. It declines that pair (a note) instead of calling the
-  // operator; before, the operator's ContractError was caught and turned into the same note.
+TEST_CASE("app/bad_input: box_stiffened's cut along its hole's ring is made, not refused", "[app][unit]") {
+  // box_stiffened: the thin-sheet reasoner splits a face along a chord of its hole's ring.
+  // split_face once refused such a chord and the reasoner declined the pair with a note; it
+  // now closes off the piece beside the hole, and every cell is claimed without a note.
   const auto r = vtmesh("decompose " + q(model("box_stiffened")));
   INFO(r.output);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.output, Catch::Contains("both ends of a cut lie on an inner loop") && Catch::Contains("0 residual"));
+  CHECK_THAT(r.output, Catch::Contains("0 residual") && !Catch::Contains("note:"));
 }

@@ -3,6 +3,10 @@
 // itself in the VT relation, and merges undo splits (paper §3.3).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <numbers>
+#include <variant>
+
 #include "kernel/build_model.h"
 #include "kernel/error.h"
 #include "tests/support/vt_fixtures.h"
@@ -74,5 +78,59 @@ TEST_CASE("vt/analysis_topology: operators refuse what they cannot do", "[vt][un
   CHECK_THROWS_AS(t.merge_edges(v0), vtm::ContractError);          // a corner bounds 3 edges
   CHECK_THROWS_AS(t.split_edge(edge_through(t, {50, 0, 0}), {0, 0, 0}), vtm::ContractError);  // at an end
   CHECK_THROWS_AS(t.merge_bodies(AFaceId(0)), vtm::ContractError);  // a boundary face
+  CHECK(t.check_valid().empty());
+}
+
+TEST_CASE("vt/analysis_topology: a chord of a hole's ring closes off a disk beside the hole", "[vt][unit]") {
+  // A plate with a square hole; a cut from the hole's right side round to its top side,
+  // through the plate, closes off a piece of the top face; the rest keeps the hole's loop.
+  const kernel::Model m =
+      kernel::build_model("difference() { cube(size = [10, 10, 1]); multmatrix([[1, 0, 0, 4], [0, 1, 0, 4], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [2, 2, 3]); } }",
+                          "hole.csg")
+          .model;
+  AnalysisTopology t = AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  const AVertexId a = t.split_edge(edge_through(t, {6, 5, 1}), {6, 5, 1}).vertex;
+  const AVertexId b = t.split_edge(edge_through(t, {5, 6, 1}), {5, 6, 1}).vertex;
+  const AFaceId top = face_with(t, a, b, {0, 0, 1});
+  REQUIRE(t.face(top).loops.size() == 2);
+  const SplitFaceResult r = t.split_face(top, a, b, {{7, 7, 1}});
+  REQUIRE(r.faces[1].valid());
+  std::size_t disks = 0, with_hole = 0;
+  for (AFaceId f : r.faces) {
+    disks += t.face(f).loops.size() == 1 && t.face(f).loops[0].edges.size() == 3;  // the chord and the two half sides of the hole at its corner
+    with_hole += t.face(f).loops.size() == 2;
+  }
+  CHECK(disks == 1);
+  CHECK(with_hole == 1);
+  CHECK(t.check_valid().empty());
+}
+
+TEST_CASE("vt/analysis_topology: a ring round a hole's cylinder splits it at that height", "[vt][unit]") {
+  const kernel::Model m = kernel::build_model(
+      "difference() { cube(size = [10, 10, 2]); multmatrix([[1, 0, 0, 5], [0, 1, 0, 5], [0, 0, 1, -1], [0, 0, 0, 1]]) "
+      "{ cylinder($fn = 12, h = 4, r1 = 2, r2 = 2, center = false); } }",
+      "bore.csg").model;
+  AnalysisTopology t = AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  AFaceId side;
+  for (AFaceId f : t.faces())
+    if (std::holds_alternative<kernel::Cylinder>(t.face(f).surface)) side = f;
+  REQUIRE(side.valid());
+  REQUIRE(t.face(side).loops.size() == 2);
+  std::vector<Vec3> ring;
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2 * std::numbers::pi * k / 12;
+    ring.push_back({5 + 2 * std::cos(a), 5 + 2 * std::sin(a), 1.5});
+  }
+  const auto r = t.imprint_loop(side, ring, {0});
+  for (AFaceId f : r.faces) {
+    CHECK(t.face(f).loops.size() == 2);  // one of the hole's circles and the ring
+    double lo = 1e300, hi = -1e300;
+    for (const ALoop& l : t.face(f).loops)
+      for (const AOrientedEdge& oe : l.edges)
+        for (const Vec3& p : t.edge(oe.edge).polyline) lo = std::min(lo, p.z), hi = std::max(hi, p.z);
+    CHECK((hi - lo == Approx(1.5) || hi - lo == Approx(0.5)));
+  }
   CHECK(t.check_valid().empty());
 }

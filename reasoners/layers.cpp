@@ -1,0 +1,433 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "reasoners/layers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "kernel/planar_geometry.h"
+#include "reasoners/sheet_geometry.h"
+#include "reasoners/sweepable.h"
+#include "reasoners/thin_sheet.h"
+#include "vt/translator.h"
+
+namespace vtm::reasoners {
+namespace {
+
+using kernel::Point2;
+using kernel::Vec3;
+using vt::ABodyId;
+using vt::AEdgeId;
+using vt::AFaceId;
+using vt::AnalysisTopology;
+using vt::AOrientedEdge;
+using vt::AVertexId;
+
+/// The cell's faces, in the cell's order.
+std::vector<AFaceId> faces_of_cell(const AnalysisTopology& t, ABodyId cell) {
+  std::vector<AFaceId> out;
+  for (const vt::AOrientedFace& of : t.body(cell).faces) out.push_back(of.face);
+  return out;
+}
+
+bool in_cell(const AnalysisTopology& t, AFaceId f, ABodyId cell) {
+  return t.face(f).cells[0] == cell || t.face(f).cells[1] == cell;
+}
+
+/// A plane normal to d: a level face.
+bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
+  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
+  return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;
+}
+
+/// A surface that contains d: a wall.
+bool is_wall(const AnalysisTopology& t, AFaceId f, Vec3 d) { return contains_direction(t.face(f).surface, d); }
+
+/// The height range [min, max] along d of a face's boundary points.
+std::pair<double, double> height_range(const AnalysisTopology& t, AFaceId f, Vec3 d) {
+  double lo = 1e300, hi = -1e300;
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const AOrientedEdge& oe : l.edges)
+      for (const Vec3& q : t.edge(oe.edge).polyline) lo = std::min(lo, kernel::dot(q, d)), hi = std::max(hi, kernel::dot(q, d));
+  return {lo, hi};
+}
+
+}  // namespace
+
+std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell) {
+  const auto faces = faces_of_cell(t, cell);
+  std::optional<Vec3> best;
+  double best_area = 0;
+  for (AFaceId f : faces) {
+    const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
+    if (!p) continue;
+    // d and -d give the same layers: the largest component positive.
+    Vec3 d = p->normal;
+    const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
+                       : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
+                                                                                         : d.z;
+    if (big < 0) d = -d;
+    if (best && std::abs(std::abs(kernel::dot(*best, d)) - 1) < 1e-9) continue;
+    double area = 0;
+    bool layered = true;
+    for (AFaceId x : faces) {
+      if (is_level(t, x, d)) area += tr.face_area(x);
+      else if (!is_wall(t, x, d)) layered = false;
+    }
+    if (layered && area > best_area * (1 + 1e-9)) best = d, best_area = area;
+  }
+  return best;
+}
+
+namespace {
+
+/// The heights of the cell's level faces strictly inside its height range, ascending.
+std::vector<double> interior_levels(const AnalysisTopology& t, ABodyId cell, Vec3 d, double tol) {
+  double lo = 1e300, hi = -1e300;
+  std::vector<double> levels;
+  for (AFaceId f : faces_of_cell(t, cell)) {
+    const auto [a, b] = height_range(t, f, d);
+    lo = std::min(lo, a), hi = std::max(hi, b);
+    if (is_level(t, f, d)) levels.push_back(a);
+  }
+  std::sort(levels.begin(), levels.end());
+  std::vector<double> out;
+  for (double z : levels)
+    if (z > lo + tol && z < hi - tol && (out.empty() || z > out.back() + tol)) out.push_back(z);
+  return out;
+}
+
+/// Step 2a: an edge of the cell that crosses height z, and the point where it does.
+std::optional<std::pair<AEdgeId, Vec3>> crossing_edge(const AnalysisTopology& t, ABodyId cell, Vec3 d, double z, double tol) {
+  for (AFaceId f : faces_of_cell(t, cell))
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const AOrientedEdge& oe : l.edges) {
+        const auto& poly = t.edge(oe.edge).polyline;
+        for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+          const double h0 = kernel::dot(poly[i], d) - z, h1 = kernel::dot(poly[i + 1], d) - z;
+          if ((h0 < -tol && h1 > tol) || (h0 > tol && h1 < -tol)) {
+            const double s = h0 / (h0 - h1);
+            return std::pair(oe.edge, poly[i] + s * (poly[i + 1] - poly[i]));
+          }
+          // A polyline point at the level, between points on both sides of it.
+          if (i > 0 && std::abs(h0) <= tol) {
+            const double hp = kernel::dot(poly[i - 1], d) - z;
+            if ((hp < -tol && h1 > tol) || (hp > tol && h1 < -tol)) return std::pair(oe.edge, poly[i]);
+          }
+        }
+      }
+  return std::nullopt;
+}
+
+bool on_boundary(const AnalysisTopology& t, AFaceId f, Vec3 p, double tol) {
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const AOrientedEdge& oe : l.edges)
+      if (dist_to_polyline(p, t.edge(oe.edge).polyline) <= tol) return true;
+  return false;
+}
+
+/// The distinct vertices of face f at height z.
+std::vector<AVertexId> vertices_at(const AnalysisTopology& t, AFaceId f, Vec3 d, double z, double tol) {
+  std::vector<AVertexId> out;
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const AOrientedEdge& oe : l.edges) {
+      const AVertexId v = oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).start : t.edge(oe.edge).end;
+      if (std::abs(kernel::dot(t.vertex(v).point, d) - z) <= tol && std::find(out.begin(), out.end(), v) == out.end())
+        out.push_back(v);
+    }
+  return out;
+}
+
+/// A cylindrical wall's points at height z, by angle about its axis: its boundary points moved
+/// along d to that height (the facets of a faceted cylinder stand on them).
+struct CylinderSection {
+  const kernel::Cylinder* cyl;
+  Frame frame;
+  std::vector<std::pair<double, Vec3>> points;  // (angle, point), ascending, distinct
+
+  double angle(Vec3 p) const {
+    const Point2 q = frame.to2(p);
+    return std::atan2(q[1], q[0]);
+  }
+};
+
+CylinderSection cylinder_section(const AnalysisTopology& t, AFaceId f, Vec3 d, double z, double tol) {
+  CylinderSection s{std::get_if<kernel::Cylinder>(&t.face(f).surface), {}, {}};
+  s.frame = frame_of(s.cyl->origin, d);
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const AOrientedEdge& oe : l.edges)
+      for (const Vec3& p : t.edge(oe.edge).polyline) {
+        const Vec3 q = p + (z - kernel::dot(p, d)) * d;
+        s.points.emplace_back(s.angle(q), q);
+      }
+  std::sort(s.points.begin(), s.points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const double dtheta = tol / std::max(s.cyl->radius, tol);
+  std::vector<std::pair<double, Vec3>> distinct;
+  for (const auto& p : s.points)
+    if (distinct.empty() || p.first > distinct.back().first + dtheta) distinct.push_back(p);
+  if (distinct.size() > 1 && distinct.back().first - distinct.front().first > 2 * std::numbers::pi - dtheta) distinct.pop_back();
+  s.points = std::move(distinct);
+  return s;
+}
+
+/// Step 2b: gives one wall crossing height z one more section edge; false when it has all.
+bool cut_wall(AnalysisTopology& t, const vt::Translator& tr, AFaceId x, Vec3 d, double z, double tol) {
+  const auto [lo, hi] = height_range(t, x, d);
+  if (!(lo < z - tol && hi > z + tol)) return false;
+  auto at = vertices_at(t, x, d, z, tol);
+  if (const auto* pl = std::get_if<kernel::Plane>(&t.face(x).surface)) {
+    const Vec3 along = kernel::cross(d, pl->normal);
+    std::sort(at.begin(), at.end(), [&](AVertexId a, AVertexId b) {
+      return kernel::dot(t.vertex(a).point, along) < kernel::dot(t.vertex(b).point, along);
+    });
+    for (std::size_t i = 0; i + 1 < at.size(); ++i) {
+      const Vec3 mid = 0.5 * (t.vertex(at[i]).point + t.vertex(at[i + 1]).point);
+      if (on_boundary(t, x, mid, tol) || !tr.face_contains(x, mid)) continue;
+      split_or_refuse(t, x, at[i], at[i + 1]);
+      return true;
+    }
+    return false;
+  }
+  const CylinderSection s = cylinder_section(t, x, d, z, tol);
+  if (s.points.size() < 3) throw Refusal("wall " + std::to_string(x.value()) + " has too few facets to cut");
+  if (at.empty()) {  // a ring round the cylinder that no edge crosses
+    std::vector<Vec3> ring;
+    for (const auto& p : s.points) ring.push_back(p.second);
+    t.imprint_loop(x, ring, {0});
+    return true;
+  }
+  if (at.size() == 1) throw Refusal("wall " + std::to_string(x.value()) + " meets the level at a single vertex");
+  std::vector<std::pair<double, AVertexId>> by_angle;
+  for (AVertexId v : at) by_angle.emplace_back(s.angle(t.vertex(v).point), v);
+  std::sort(by_angle.begin(), by_angle.end());
+  auto between = [](double a, double from, double to) {  // a strictly inside the ccw arc from -> to
+    const double span = std::fmod(to - from + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    const double off = std::fmod(a - from + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    return off > 1e-12 && off < span - 1e-12;
+  };
+  for (std::size_t i = 0; i < by_angle.size(); ++i) {
+    const auto [from, a] = by_angle[i];
+    const auto [to, b] = by_angle[(i + 1) % by_angle.size()];
+    // The arc is on the wall when the wall's boundary has points in its angle range (its
+    // edges above and below the level run over the same angles).
+    std::vector<Vec3> arc;
+    for (const auto& p : s.points)
+      if (between(p.first, from, to)) arc.push_back(p.second);
+    std::sort(arc.begin(), arc.end(), [&](Vec3 p, Vec3 q) {
+      return std::fmod(s.angle(p) - from + 4 * std::numbers::pi, 2 * std::numbers::pi) <
+             std::fmod(s.angle(q) - from + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    });
+    bool covered = false;
+    for (const vt::ALoop& l : t.face(x).loops)
+      for (const AOrientedEdge& oe : l.edges)
+        for (const Vec3& p : t.edge(oe.edge).polyline)
+          covered = covered || (std::abs(kernel::dot(p, d) - z) > tol && between(s.angle(p), from, to));
+    if (!covered) continue;
+    const Vec3 mid = arc.empty() ? 0.5 * (t.vertex(a).point + t.vertex(b).point) : arc[arc.size() / 2];
+    if (on_boundary(t, x, mid, tol)) continue;
+    split_or_refuse(t, x, a, b, arc);
+    return true;
+  }
+  return false;
+}
+
+/// x's normal pointing out of `cell`.
+Vec3 outward(const AnalysisTopology& t, const vt::Translator& tr, AFaceId x, ABodyId cell, Vec3 near) {
+  const Vec3 n = tr.face_normal(x, near);
+  return t.face(x).cells[0] == cell ? n : -n;
+}
+
+/// Step 2c: the edges bounding the cross-section of the cell at height z.
+std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell, Vec3 d, double z,
+                                   double tol) {
+  std::set<AEdgeId> seen;
+  std::vector<AEdgeId> out;
+  for (AFaceId f : faces_of_cell(t, cell))
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const AOrientedEdge& oe : l.edges) {
+        if (!seen.insert(oe.edge).second) continue;
+        const auto& poly = t.edge(oe.edge).polyline;
+        if (std::any_of(poly.begin(), poly.end(), [&](Vec3 p) { return std::abs(kernel::dot(p, d) - z) > tol; })) continue;
+        std::vector<AFaceId> fs;
+        for (AFaceId x : t.faces_of(oe.edge))
+          if (in_cell(t, x, cell)) fs.push_back(x);
+        if (fs.size() != 2) throw Refusal("edge " + std::to_string(oe.edge.value()) + " bounds " + std::to_string(fs.size()) + " faces of the cell");
+        const bool w0 = is_wall(t, fs[0], d), w1 = is_wall(t, fs[1], d);
+        if (w0 && w1) {  // a wall's section: the cell is on both sides of the level there
+          out.push_back(oe.edge);
+          continue;
+        }
+        if (w0 == w1) continue;  // two level faces side by side
+        const AFaceId level = w0 ? fs[1] : fs[0], wall = w0 ? fs[0] : fs[1];
+        // The level face's outside is empty; the cross-section continues beside it only
+        // where the wall rises on that side (a pocket's floor and its wall).
+        const double up = kernel::dot(outward(t, tr, level, cell, poly.front()), d);
+        const auto [lo, hi] = height_range(t, wall, d);
+        if (up > 0 ? hi > z + tol : lo < z - tol) out.push_back(oe.edge);
+      }
+  return out;
+}
+
+/// Step 2c: the section edges chained into pieces: outer loops counter-clockwise about d,
+/// each with the holes it holds directly, clockwise.
+std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::vector<AEdgeId>& edges, Vec3 d, double z) {
+  std::map<AVertexId, std::vector<AEdgeId>> at;
+  for (AEdgeId e : edges) at[t.edge(e).start].push_back(e), at[t.edge(e).end].push_back(e);
+  for (const auto& [v, es] : at)
+    if (es.size() != 2) throw Refusal("the section is pinched at vertex " + std::to_string(v.value()));
+  const Vec3 origin = t.vertex(t.edge(edges.front()).start).point;
+  const Frame fr = frame_of(origin + (z - kernel::dot(origin, d)) * d, d);
+  struct Ring {
+    vt::ALoop loop;
+    kernel::Loop2 flat;
+    double area = 0;
+  };
+  std::vector<Ring> rings;
+  std::set<AEdgeId> used;
+  for (AEdgeId first : edges) {
+    if (used.count(first)) continue;
+    Ring r;
+    AVertexId v = t.edge(first).start;
+    AEdgeId e = first;
+    do {
+      used.insert(e);
+      const bool fwd = t.edge(e).start == v;
+      r.loop.edges.push_back({e, fwd ? kernel::Sense::Forward : kernel::Sense::Reversed});
+      auto poly = t.edge(e).polyline;
+      if (!fwd) std::reverse(poly.begin(), poly.end());
+      for (std::size_t i = 0; i + 1 < poly.size(); ++i) r.flat.push_back(fr.to2(poly[i]));
+      v = fwd ? t.edge(e).end : t.edge(e).start;
+      const auto& next = at.at(v);
+      e = next[0] == e ? next[1] : next[0];
+    } while (v != t.edge(first).start || !used.count(e));
+    r.area = kernel::signed_area(r.flat);
+    rings.push_back(std::move(r));
+  }
+  // Nesting: a ring inside an even number of others is an outer loop.
+  std::vector<int> depth(rings.size(), 0);
+  std::vector<int> parent(rings.size(), -1);
+  for (std::size_t i = 0; i < rings.size(); ++i)
+    for (std::size_t j = 0; j < rings.size(); ++j) {
+      if (i == j || std::abs(rings[j].area) <= std::abs(rings[i].area)) continue;
+      if (!kernel::contains(kernel::Polygon2{rings[j].flat, {}}, rings[i].flat.front())) continue;
+      ++depth[i];
+      if (parent[i] < 0 || std::abs(rings[j].area) < std::abs(rings[static_cast<std::size_t>(parent[i])].area))
+        parent[i] = static_cast<int>(j);
+    }
+  auto orient = [&](Ring& r, bool ccw) {
+    if ((r.area > 0) == ccw) return;
+    std::reverse(r.loop.edges.begin(), r.loop.edges.end());
+    for (AOrientedEdge& oe : r.loop.edges)
+      oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
+  };
+  std::vector<vt::CutPiece> pieces;
+  std::map<std::size_t, std::size_t> piece_of;
+  for (std::size_t i = 0; i < rings.size(); ++i)
+    if (depth[i] % 2 == 0) {
+      orient(rings[i], true);
+      piece_of[i] = pieces.size();
+      pieces.push_back({{rings[i].loop}, kernel::Plane{fr.o, d}});
+    }
+  for (std::size_t i = 0; i < rings.size(); ++i)
+    if (depth[i] % 2 == 1) {
+      orient(rings[i], false);
+      pieces.at(piece_of.at(static_cast<std::size_t>(parent[i]))).loops.push_back(rings[i].loop);
+    }
+  return pieces;
+}
+
+/// Step 2: cuts `cell` at height z. Post: every piece split the cell holding it.
+void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell, Vec3 d, double z, double tol) {
+  while (auto c = crossing_edge(t, cell, d, z, tol)) t.split_edge(c->first, c->second);
+  for (bool again = true; again;) {
+    again = false;
+    const vt::Translator tr(design, t);
+    for (AFaceId x : faces_of_cell(t, cell))
+      if (is_wall(t, x, d) && cut_wall(t, tr, x, d, z, tol)) {
+        again = true;
+        break;
+      }
+  }
+  const vt::Translator tr(design, t);
+  const auto edges = section_edges(t, tr, cell, d, z, tol);
+  if (edges.empty()) throw Refusal("no section at height " + std::to_string(z));
+  std::vector<vt::CutPiece> sheet;
+  for (vt::CutPiece& piece : section_pieces(t, edges, d, z)) {
+    sheet.push_back(std::move(piece));
+    // The cell holding the piece: one whose faces use every edge of it.
+    auto holds = [&](ABodyId c) {
+      for (const vt::CutPiece& p : sheet)
+        for (const vt::ALoop& l : p.loops)
+          for (const AOrientedEdge& oe : l.edges) {
+            const auto fs = t.faces_of(oe.edge);
+            if (std::none_of(fs.begin(), fs.end(), [&](AFaceId f) { return in_cell(t, f, c); })) return false;
+          }
+      return true;
+    };
+    ABodyId holder;
+    for (ABodyId c : t.bodies())
+      if (!holder.valid() && holds(c)) holder = c;
+    if (!holder.valid()) throw Refusal("a level piece lies in no cell");
+    if (!t.separates(holder, sheet)) continue;  // cut together with the next piece
+    t.split_body(holder, std::move(sheet));
+    sheet.clear();
+  }
+  if (!sheet.empty()) throw Refusal("the level pieces do not separate the cell");
+}
+
+}  // namespace
+
+void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
+  const double tol = model_tolerance(design);
+  std::set<ABodyId> refused;
+  for (bool again = true; again;) {
+    again = false;
+    std::set<ABodyId> claimed;
+    for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
+    for (ABodyId cell : t.bodies()) {
+      if (claimed.count(cell) || refused.count(cell)) continue;
+      const vt::Translator tr(design, t);
+      const auto d = layer_direction(t, tr, cell);
+      if (!d) continue;
+      const auto levels = interior_levels(t, cell, *d, tol);
+      if (levels.empty()) continue;
+      const AnalysisTopology backup = t;
+      try {
+        cut_at_level(t, design, cell, *d, levels.front(), tol);
+        again = true;
+        break;
+      } catch (const Refusal& e) {
+        t = backup;
+        refused.insert(cell);
+        out.notes.push_back("layers: cell " + std::to_string(cell.value()) + " at height " + std::to_string(levels.front()) +
+                            ": " + e.what() + "; left residual");
+      }
+    }
+  }
+  // Step 3, repeated: a slab's cut imprints on the level piece it shares with a slab cut
+  // before, so that slab's column no longer has one source and one target. It is released
+  // and cut again along the imprint (a prism cut through a prism always goes through), until
+  // the columns of neighbouring slabs meet face to face.
+  ThinSheetOptions opt;
+  opt.max_ratio = std::numeric_limits<double>::infinity();
+  opt.along_layers = true;
+  for (std::size_t round = 0;; ++round) {
+    run_pairs(design, t, out, opt, "layers");
+    std::vector<SweepPlan> kept;
+    bool released = false;
+    for (const SweepPlan& s : out.sweeps) {
+      if (!t.body(s.cell).alive) continue;
+      if (refresh_plan(t, s)) kept.push_back(s);
+      else released = true;
+    }
+    out.sweeps = std::move(kept);
+    if (!released || round > t.body_count()) break;
+  }
+}
+
+}  // namespace vtm::reasoners

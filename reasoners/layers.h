@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/// The layers reasoner: the many-to-many sweep of a 2.5D cell, decomposed into one-to-one
+/// sweeps (paper §3.4's sweepable cells, §3.6's integrated workflow applied to what the
+/// thin-sheet and prism reasoners leave).
+///
+/// A cell is layered along a direction d when every face of it is either a plane normal to d
+/// (a "level" face) or a surface that contains d (a plane or cylinder parallel to d: a wall).
+/// Most of what the thin sheets leave is: the foot of a rib that a notch or a hole cuts into,
+/// a pocket that a hole crosses, a boss standing over a pocket. Such a cell is a stack of
+/// slabs, one between each pair of consecutive levels (the heights of its level faces), and
+/// within a slab every wall runs from the bottom to the top.
+///
+/// Step 1: the direction. Among the normals of the cell's planar faces, those it is layered
+///         along; the one whose level faces have the largest area (ties: the first face).
+/// Step 2: level cuts. For each level strictly inside the cell's height range, lowest first:
+///         every edge crossing the level is split there (split_edge); every wall crossing it
+///         gets its section as parasite edges (split_face between the section's ends on a
+///         planar wall, along the facets at that height on a cylinder, imprint_loop for a ring
+///         round a cylinder that no edge crosses); the cutting piece is the cross-section of
+///         the cell at that height, bounded by those section edges and by the edges where a
+///         level face meets a wall rising beyond it (a pocket's floor and its wall); each
+///         connected piece splits the cell holding it (split_body), outer loops
+///         counter-clockwise about d, holes clockwise.
+/// Step 3: the slabs. What is left is a set of cells whose walls each span the cell: the
+///         prism reasoner's Steps 1-4 cut each into one-to-one sweeps between a bottom face
+///         and a top face (a column under a pocket, the strip beside it).
+/// A cell that cannot be cut (a pinched section, a cylinder crossed at a single point) keeps
+/// its state, with the reason in Decomposition::notes.
+#pragma once
+
+#include <optional>
+
+#include "kernel/model.h"
+#include "reasoners/strategy.h"
+#include "vt/analysis_topology.h"
+#include "vt/translator.h"
+
+namespace vtm::reasoners {
+
+/// Step 1: the direction `cell` is layered along, if any (deterministic: d and -d are one
+/// direction, given with its largest component positive).
+std::optional<kernel::Vec3> layer_direction(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell);
+
+/// Pre: t built from `design` (possibly decomposed by other reasoners already; claimed cells
+/// are those with a plan in out.sweeps). Post: t valid; new plans appended to out.sweeps.
+void run_layers(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out);
+
+}  // namespace vtm::reasoners

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The layers reasoner on parts the thin sheets leave residual: a blind pocket that a through
+// hole crosses, cut at the pocket's floor and then into columns (reasoners/layers.h).
+#include <catch2/catch.hpp>
+
+#include <map>
+
+#include "kernel/build_model.h"
+#include "reasoners/decompose.h"
+#include "reasoners/layers.h"
+#include "reasoners/sweepable.h"
+#include "tests/support/vt_fixtures.h"
+#include "vt/translator.h"
+
+using namespace vtm;
+using namespace vtm::reasoners;
+
+namespace {
+
+// A plate with a pocket from below that a round hole cuts into (random part 12000277, turned
+// to lie along z).
+constexpr const char* kPocketHoleCsg =
+    "difference() { cube(size = [97.15, 99.61, 5.26]);"
+    " multmatrix([[1, 0, 0, 20.51], [0, 1, 0, 70.07], [0, 0, 1, -1], [0, 0, 0, 1]]) { cylinder($fn = 17, h = 7.26, r1 = 11.55, r2 = 11.55, center = false); }"
+    " multmatrix([[1, 0, 0, 12.92], [0, 1, 0, 52.24], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [15.19, 12.56, 2.84]); } }";
+
+}  // namespace
+
+TEST_CASE("reasoners/layers: a plate with a hole and a cone is layered along its normal only where every face allows", "[reasoners][unit]") {
+  const kernel::Model plate = kernel::build_model(kPocketHoleCsg, "p.csg").model;
+  const vt::AnalysisTopology t = vt::AnalysisTopology::from_design(plate);
+  const auto d = layer_direction(t, vt::Translator(plate, t), t.bodies().front());
+  REQUIRE(d);
+  CHECK(d->z == Approx(1));
+  // A countersink's cone contains no direction: not layered.
+  const kernel::Model cone = kernel::build_model(
+      "difference() { cube(size = [20, 20, 4]); multmatrix([[1, 0, 0, 10], [0, 1, 0, 10], [0, 0, 1, -1], [0, 0, 0, 1]]) "
+      "{ cylinder($fn = 16, h = 6, r1 = 2, r2 = 5, center = false); } }",
+      "c.csg").model;
+  const vt::AnalysisTopology tc = vt::AnalysisTopology::from_design(cone);
+  CHECK_FALSE(layer_direction(tc, vt::Translator(cone, tc), tc.bodies().front()));
+}
+
+TEST_CASE("reasoners/layers: a pocket crossed by a hole becomes columns between its levels", "[reasoners][property]") {
+  const kernel::Model m = kernel::build_model(kPocketHoleCsg, "p.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  Decomposition d;
+  run_layers(m, t, d);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  REQUIRE(!d.sweeps.empty());
+  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
+  const vt::Translator tr(m, t);
+  double volume = 0;
+  for (const SweepPlan& s : d.sweeps) {
+    INFO("cell " << s.cell.value());
+    CHECK(s.reasoner == "layers");
+    CHECK(std::abs(s.direction.z) == Approx(1));  // every column along the plate's normal
+    CHECK(walls_contain(t, s));
+    CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-6));
+    volume += tr.face_area(s.source) * s.length;
+  }
+  // The columns fill the part: the plate less the hole and the pocket (the facets' areas).
+  const double hole = 17 * 0.5 * 11.55 * 11.55 * std::sin(2 * 3.141592653589793 / 17);
+  CHECK(volume == Approx(97.15 * 99.61 * 5.26 - hole * 5.26 - 15.19 * 12.56 * 1.84).epsilon(0.005));
+  // The default sequence leaves nothing residual on it either.
+  vt::AnalysisTopology t2 = vt::AnalysisTopology::from_design(m);
+  const Decomposition d2 = decompose(m, t2);
+  CHECK(d2.residual.empty());
+}
