@@ -45,13 +45,12 @@ int run_decompose(const CommandLine& cl) {
   const kernel::Model& m = p.model;
   const vt::AnalysisTopology& t = p.analysis;
   const reasoners::Decomposition& d = p.decomposition;
-  const reasoners::DecomposeOptions& dopt = p.options;
   if (!cl.cds.empty()) io::write_cds(cl.cds, pipeline_cds(p));
   const reasoners::Recipe& r = p.recipe;
   if (cl.json) {
     nlohmann::ordered_json j;
     j["model"] = cl.model;
-    j["reasoners"] = dopt.sequence;
+    j["reasoners"] = d.sequence;
     j["cells"] = nlohmann::ordered_json::array();
     for (const auto& s : d.sweeps) {
       nlohmann::ordered_json walls = nlohmann::ordered_json::array();
@@ -74,7 +73,7 @@ int run_decompose(const CommandLine& cl) {
     return 0;
   }
   std::cout << fmt::format("{}: {} cells ({} swept, {} residual), reasoners {}\n", cl.model, t.bodies().size(),
-                           d.sweeps.size(), d.residual.size(), fmt::join(dopt.sequence, ","));
+                           d.sweeps.size(), d.residual.size(), fmt::join(d.sequence, ","));
   for (const auto& s : d.sweeps)
     std::cout << fmt::format("  cell {:3}  sweep ({:<10})  {:>8.4g} along ({:+.3g}, {:+.3g}, {:+.3g})  from {}  to {}  {} walls\n",
                              s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,

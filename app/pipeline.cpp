@@ -42,7 +42,10 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   p.brep_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   p.analysis = vt::AnalysisTopology::from_design(p.model);
-  if (!cl.reasoners.empty()) p.options.sequence = split_list(cl.reasoners);
+  if (!cl.reasoners.empty()) {
+    p.options.sequence = split_list(cl.reasoners);
+    p.options.fallback.clear();  // the user's sequence, alone
+  }
   stage("decomposing");
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);
   p.decompose_s = seconds_since(t0);
@@ -61,7 +64,7 @@ vt::Cds pipeline_cds(const Pipeline& p) {
   vt::Cds cds = vt::make_cds(p.model, p.source.source_hash);
   for (const io::Override& o : p.source.overrides) cds.parameters.push_back({o.name, o.value});
   vt::store_analysis(cds, p.model, p.analysis);
-  reasoners::store_strategies(cds, p.decomposition, p.options.sequence);
+  reasoners::store_strategies(cds, p.decomposition, p.decomposition.sequence);
   for (vt::AEdgeId e : p.analysis.edges())
     if (const int n = p.recipe.edge_divisions[e.value()]; n > 0)
       cds.recipe.push_back({vt::entity_of(cds, 1, e.value()), "divisions", static_cast<std::int64_t>(n)});

@@ -64,16 +64,14 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
 
 std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers"}; }
 
-Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options) {
-  const auto known = available_reasoners();
-  for (const std::string& r : options.sequence)
-    if (std::find(known.begin(), known.end(), r) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError("unknown reasoner '" + r + "' (known: " + list + ")");
-    }
+namespace {
+
+/// One sequence of reasoners on t, then the plans read again and the sweeps' ends matched.
+Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<std::string>& sequence,
+                           const DecomposeOptions& options) {
   Decomposition out;
-  for (const std::string& r : options.sequence) {
+  out.sequence = sequence;
+  for (const std::string& r : sequence) {
     if (r == "thin-sheet") run_thin_sheet(design, t, out, options.thin_sheet);
     if (r == "sweepable") run_sweepable(design, t, out);
     if (r == "prism") run_prism(design, t, out);
@@ -97,6 +95,28 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
   for (vt::ABodyId b : t.bodies())
     if (!claimed.count(b)) out.residual.push_back(b);
   return out;
+}
+
+}  // namespace
+
+Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options) {
+  const auto known = available_reasoners();
+  for (const auto* seq : {&options.sequence, &options.fallback})
+    for (const std::string& r : *seq)
+      if (std::find(known.begin(), known.end(), r) == known.end()) {
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw InputError("unknown reasoner '" + r + "' (known: " + list + ")");
+      }
+  const vt::AnalysisTopology start = t;
+  Decomposition out = run_sequence(design, t, options.sequence, options);
+  if (out.residual.empty() || options.fallback.empty() || options.fallback == options.sequence) return out;
+  // Cells left residual: the fallback sequence from the start, kept if it leaves fewer.
+  vt::AnalysisTopology again = start;
+  Decomposition other = run_sequence(design, again, options.fallback, options);
+  if (other.residual.size() >= out.residual.size()) return out;
+  t = std::move(again);
+  return other;
 }
 
 }  // namespace vtm::reasoners

@@ -15,18 +15,23 @@
 namespace vtm::reasoners {
 
 /// The reasoners known to this build, in their default order: "thin-sheet", "sweepable",
-/// "prism".
+/// "prism", "layers".
 std::vector<std::string> available_reasoners();
 
 struct DecomposeOptions {
   std::vector<std::string> sequence = available_reasoners();
+  /// Run from the start when `sequence` leaves residual cells, and kept when it leaves fewer
+  /// (a part that is 2.5D as a whole decomposes best in layers first; most thin-walled parts
+  /// best in sheets first). Empty: none (a sequence the user chose is run alone).
+  std::vector<std::string> fallback = {"layers", "thin-sheet", "sweepable", "prism"};
   ThinSheetOptions thin_sheet;
 };
 
-/// Runs the sequence on t, then gives every sweep's source and target matching vertices (a
-/// vertex of one, moved along the sweep, splits an edge of the other). Throws InputError
-/// naming an unknown reasoner and listing the known.
-/// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan.
+/// Runs the sequence on t (and the fallback, see DecomposeOptions), then gives every sweep's
+/// source and target matching vertices (a vertex of one, moved along the sweep, splits an
+/// edge of the other). Throws InputError naming an unknown reasoner and listing the known.
+/// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan;
+/// out.sequence = the sequence that made it.
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});
 
 }  // namespace vtm::reasoners

@@ -382,9 +382,14 @@ void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
 
 }  // namespace
 
-void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
-  const double tol = model_tolerance(design);
-  std::set<ABodyId> refused;
+namespace {
+
+/// Step 2 on every unclaimed layered cell, lowest level first, until none has an interior
+/// level left; cells that refuse a cut are recorded in `refused` and left as they are.
+/// Returns whether anything was cut.
+bool cut_levels(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, std::set<ABodyId>& refused,
+                double tol) {
+  bool any = false;
   for (bool again = true; again;) {
     again = false;
     std::set<ABodyId> claimed;
@@ -399,7 +404,7 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
       const AnalysisTopology backup = t;
       try {
         cut_at_level(t, design, cell, *d, levels.front(), tol);
-        again = true;
+        again = any = true;
         break;
       } catch (const Refusal& e) {
         t = backup;
@@ -409,14 +414,25 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
       }
     }
   }
-  // Step 3, repeated: a slab's cut imprints on the level piece it shares with a slab cut
-  // before, so that slab's column no longer has one source and one target. It is released
-  // and cut again along the imprint (a prism cut through a prism always goes through), until
-  // the columns of neighbouring slabs meet face to face.
+  return any;
+}
+
+}  // namespace
+
+void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
+  const double tol = model_tolerance(design);
+  std::set<ABodyId> refused;
   ThinSheetOptions opt;
   opt.max_ratio = std::numeric_limits<double>::infinity();
   opt.along_layers = true;
-  for (std::size_t round = 0;; ++round) {
+  // Steps 2 and 3, repeated: a column cut out of a slab may itself be layered along another
+  // direction with levels of its own (a rib's foot that a hole cuts into); and a slab's cut
+  // imprints on the level piece it shares with a slab cut before, so that slab's column no
+  // longer has one source and one target: it is released and cut again along the imprint
+  // (a prism cut through a prism always goes through), until the columns of neighbouring
+  // slabs meet face to face.
+  for (std::size_t round = 0; round <= t.body_count() + 1; ++round) {
+    const bool cut = cut_levels(design, t, out, refused, tol);
     run_pairs(design, t, out, opt, "layers");
     std::vector<SweepPlan> kept;
     bool released = false;
@@ -426,7 +442,7 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
       else released = true;
     }
     out.sweeps = std::move(kept);
-    if (!released || round > t.body_count()) break;
+    if (!cut && !released) break;
   }
 }
 

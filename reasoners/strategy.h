@@ -21,6 +21,7 @@ struct Decomposition {
   std::vector<SweepPlan> sweeps;
   std::vector<vt::ABodyId> residual;   // alive cells without a strategy, ascending
   std::vector<std::string> notes;
+  std::vector<std::string> sequence;   // the reasoners that made it, in order
 };
 
 }  // namespace vtm::reasoners

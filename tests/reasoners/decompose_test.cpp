@@ -54,8 +54,35 @@ TEST_CASE("reasoners/decompose: the L-bracket becomes two sheets and a corner bl
 TEST_CASE("reasoners/decompose: unknown reasoners are named", "[reasoners][unit]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
   vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
-  CHECK_THROWS_WITH(decompose(m, t, {{"thin-sheet", "medial-axis"}, {}}),
-                    Catch::Contains("medial-axis") && Catch::Contains("thin-sheet, sweepable"));
+  DecomposeOptions o;
+  o.sequence = {"thin-sheet", "medial-axis"};
+  CHECK_THROWS_WITH(decompose(m, t, o), Catch::Contains("medial-axis") && Catch::Contains("thin-sheet, sweepable"));
+  o.sequence = {"thin-sheet"};
+  o.fallback = {"layers", "slicer"};
+  CHECK_THROWS_WITH(decompose(m, t, o), Catch::Contains("slicer"));
+}
+
+TEST_CASE("reasoners/decompose: what the sheets leave residual is decomposed again in layers first", "[reasoners][unit]") {
+  // A blind pocket that a rectangular hole cuts into (random part 12000071, along z): sheets
+  // first leave a residual cell beside the hole; layers first claim every cell.
+  const kernel::Model m = kernel::build_model(
+      "difference() { difference() { cube(size = [168.63, 129.47, 6.89]);"
+      " multmatrix([[1, 0, 0, 126.16], [0, 1, 0, 9.13], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [21.76, 10.14, 3.45]); } }"
+      " multmatrix([[1, 0, 0, 122.4], [0, 1, 0, 5.09], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [23.48, 13.01, 8.89]); } }",
+      "pocket.csg").model;
+  DecomposeOptions alone;
+  alone.fallback.clear();
+  vt::AnalysisTopology t1 = vt::AnalysisTopology::from_design(m);
+  const Decomposition first = decompose(m, t1, alone);
+  CHECK_FALSE(first.residual.empty());
+  CHECK(first.sequence == available_reasoners());
+  vt::AnalysisTopology t2 = vt::AnalysisTopology::from_design(m);
+  t2.set_checking(true);
+  const Decomposition d = decompose(m, t2);
+  test::require_valid(t2);
+  CHECK(d.residual.empty());
+  CHECK(d.sequence == DecomposeOptions{}.fallback);
+  check_plans(m, t2, d);
 }
 
 TEST_CASE("reasoners/decompose: every corpus model decomposes into valid cells", "[reasoners][property]") {
