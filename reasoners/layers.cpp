@@ -175,6 +175,29 @@ CylinderSection cylinder_section(const AnalysisTopology& t, AFaceId f, Vec3 d, d
   return s;
 }
 
+/// Whether the point at `angle` about a cylindrical wall's axis and height z lies inside the
+/// wall: a ray up from it in (angle, height) crosses the wall's boundary an odd number of times.
+bool inside_unrolled(const AnalysisTopology& t, AFaceId x, const CylinderSection& s, Vec3 d, double angle, double z) {
+  auto wrap = [](double a) {
+    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+    while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
+    return a;
+  };
+  int crossings = 0;
+  for (const vt::ALoop& l : t.face(x).loops)
+    for (const AOrientedEdge& oe : l.edges) {
+      const auto& poly = t.edge(oe.edge).polyline;
+      for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+        const double a0 = wrap(s.angle(poly[i]) - angle), a1 = a0 + wrap(s.angle(poly[i + 1]) - s.angle(poly[i]));
+        if ((a0 > 0) == (a1 > 0)) continue;  // the segment does not pass the ray's angle
+        const double u = a0 / (a0 - a1);
+        const double h = (1 - u) * kernel::dot(poly[i], d) + u * kernel::dot(poly[i + 1], d);
+        crossings += h > z;
+      }
+    }
+  return crossings % 2 == 1;
+}
+
 /// Step 2b: gives one wall crossing height z one more section edge; false when it has all.
 bool cut_wall(AnalysisTopology& t, const vt::Translator& tr, AFaceId x, Vec3 d, double z, double tol) {
   const auto [lo, hi] = height_range(t, x, d);
@@ -222,12 +245,11 @@ bool cut_wall(AnalysisTopology& t, const vt::Translator& tr, AFaceId x, Vec3 d, 
       return std::fmod(s.angle(p) - from + 4 * std::numbers::pi, 2 * std::numbers::pi) <
              std::fmod(s.angle(q) - from + 4 * std::numbers::pi, 2 * std::numbers::pi);
     });
-    bool covered = false;
-    for (const vt::ALoop& l : t.face(x).loops)
-      for (const AOrientedEdge& oe : l.edges)
-        for (const Vec3& p : t.edge(oe.edge).polyline)
-          covered = covered || (std::abs(kernel::dot(p, d) - z) > tol && between(s.angle(p), from, to));
-    if (!covered) continue;
+    // The arc is on the wall when a point of it is: unrolled about the axis, the wall is a
+    // region in (angle, height), and a ray up from the point crosses its boundary an odd
+    // number of times (a notch's edges and the far rim both count).
+    const double mid_angle = from + 0.5 * std::fmod(to - from + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    if (!inside_unrolled(t, x, s, d, mid_angle, z)) continue;
     const Vec3 mid = arc.empty() ? 0.5 * (t.vertex(a).point + t.vertex(b).point) : arc[arc.size() / 2];
     if (on_boundary(t, x, mid, tol)) continue;
     split_or_refuse(t, x, a, b, arc);
@@ -273,48 +295,24 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
   return out;
 }
 
-/// Step 2c: the section edges chained into pieces: outer loops counter-clockwise about d,
-/// each with the holes it holds directly, clockwise.
-std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::vector<AEdgeId>& edges, Vec3 d, double z) {
-  std::map<AVertexId, std::vector<AEdgeId>> at;
-  for (AEdgeId e : edges) at[t.edge(e).start].push_back(e), at[t.edge(e).end].push_back(e);
-  for (const auto& [v, es] : at)
-    if (es.size() != 2) throw Refusal("the section is pinched at vertex " + std::to_string(v.value()));
-  const Vec3 origin = t.vertex(t.edge(edges.front()).start).point;
-  const Frame fr = frame_of(origin + (z - kernel::dot(origin, d)) * d, d);
-  struct Ring {
-    vt::ALoop loop;
-    kernel::Loop2 flat;
-    double area = 0;
-  };
-  std::vector<Ring> rings;
-  std::set<AEdgeId> used;
-  for (AEdgeId first : edges) {
-    if (used.count(first)) continue;
-    Ring r;
-    AVertexId v = t.edge(first).start;
-    AEdgeId e = first;
-    do {
-      used.insert(e);
-      const bool fwd = t.edge(e).start == v;
-      r.loop.edges.push_back({e, fwd ? kernel::Sense::Forward : kernel::Sense::Reversed});
-      auto poly = t.edge(e).polyline;
-      if (!fwd) std::reverse(poly.begin(), poly.end());
-      for (std::size_t i = 0; i + 1 < poly.size(); ++i) r.flat.push_back(fr.to2(poly[i]));
-      v = fwd ? t.edge(e).end : t.edge(e).start;
-      const auto& next = at.at(v);
-      e = next[0] == e ? next[1] : next[0];
-    } while (v != t.edge(first).start || !used.count(e));
-    r.area = kernel::signed_area(r.flat);
-    rings.push_back(std::move(r));
-  }
+/// A ring of section edges, with its points in the level's frame.
+struct Ring {
+  vt::ALoop loop;
+  kernel::Loop2 flat;
+  double area = 0;
+};
+
+/// The rings nested into pieces (see section_pieces).
+std::vector<vt::CutPiece> pieces_of(std::vector<Ring> rings, const Frame& fr, Vec3 d) {
   // Nesting: a ring inside an even number of others is an outer loop.
   std::vector<int> depth(rings.size(), 0);
   std::vector<int> parent(rings.size(), -1);
   for (std::size_t i = 0; i < rings.size(); ++i)
     for (std::size_t j = 0; j < rings.size(); ++j) {
       if (i == j || std::abs(rings[j].area) <= std::abs(rings[i].area)) continue;
-      if (!kernel::contains(kernel::Polygon2{rings[j].flat, {}}, rings[i].flat.front())) continue;
+      // A probe off the ring's vertices: rings may touch at one.
+      const Point2 a = rings[i].flat[0], b = rings[i].flat[1 % rings[i].flat.size()];
+      if (!kernel::contains(kernel::Polygon2{rings[j].flat, {}}, {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])})) continue;
       ++depth[i];
       if (parent[i] < 0 || std::abs(rings[j].area) < std::abs(rings[static_cast<std::size_t>(parent[i])].area))
         parent[i] = static_cast<int>(j);
@@ -339,6 +337,41 @@ std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::v
       pieces.at(piece_of.at(static_cast<std::size_t>(parent[i]))).loops.push_back(rings[i].loop);
     }
   return pieces;
+}
+
+/// Step 2c: the section edges chained into pieces: outer loops counter-clockwise about d,
+/// each with the holes it holds directly, clockwise. A vertex with other than two section
+/// edges (a section pinched at a point, or an edge missing) is refused.
+std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::vector<AEdgeId>& edges, Vec3 d, double z) {
+  std::map<AVertexId, std::vector<AEdgeId>> at;
+  for (AEdgeId e : edges) at[t.edge(e).start].push_back(e), at[t.edge(e).end].push_back(e);
+  for (const auto& [v, es] : at)
+    if (es.size() != 2)
+      throw Refusal("the section has " + std::to_string(es.size()) + " edges at vertex " + std::to_string(v.value()));
+  const Vec3 origin = t.vertex(t.edge(edges.front()).start).point;
+  const Frame fr = frame_of(origin + (z - kernel::dot(origin, d)) * d, d);
+  std::vector<Ring> rings;
+  std::set<AEdgeId> used;
+  for (AEdgeId first : edges) {
+    if (used.count(first)) continue;
+    Ring r;
+    AVertexId v = t.edge(first).start;
+    AEdgeId e = first;
+    do {
+      used.insert(e);
+      const bool fwd = t.edge(e).start == v;
+      r.loop.edges.push_back({e, fwd ? kernel::Sense::Forward : kernel::Sense::Reversed});
+      auto poly = t.edge(e).polyline;
+      if (!fwd) std::reverse(poly.begin(), poly.end());
+      for (std::size_t i = 0; i + 1 < poly.size(); ++i) r.flat.push_back(fr.to2(poly[i]));
+      v = fwd ? t.edge(e).end : t.edge(e).start;
+      const auto& next = at.at(v);
+      e = next[0] == e ? next[1] : next[0];
+    } while (v != t.edge(first).start || !used.count(e));
+    r.area = kernel::signed_area(r.flat);
+    rings.push_back(std::move(r));
+  }
+  return pieces_of(std::move(rings), fr, d);
 }
 
 /// Step 2: cuts `cell` at height z. Post: every piece split the cell holding it.

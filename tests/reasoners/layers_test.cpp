@@ -69,3 +69,24 @@ TEST_CASE("reasoners/layers: a pocket crossed by a hole becomes columns between 
   const Decomposition d2 = decompose(m, t2);
   CHECK(d2.residual.empty());
 }
+
+TEST_CASE("reasoners/layers: a bore notched below the level is cut only where it stands", "[reasoners][unit]") {
+  // A bored boss on a plate; a rectangular hole through the plate notches the bore up to 1
+  // above the plate's top. At the top's level the bore's wall is there only beside the notch:
+  // its section is the long arc, not the whole circle (random part 12000104, simplified).
+  const kernel::Model m = kernel::build_model(
+      "difference() { union() { cube(size = [51.35, 40, 7.37]);"
+      " multmatrix([[1, 0, 0, 37.65], [0, 1, 0, 16.26], [0, 0, 1, 7.37], [0, 0, 0, 1]]) { cylinder($fn = 21, h = 14.77, r1 = 6.92, r2 = 6.92, center = false); } }"
+      " multmatrix([[1, 0, 0, 37.65], [0, 1, 0, 16.26], [0, 0, 1, -1], [0, 0, 0, 1]]) { cylinder($fn = 32, h = 24.14, r1 = 4.8, r2 = 4.8, center = false); }"
+      " multmatrix([[1, 0, 0, 28.28], [0, 1, 0, 20.46], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [11.04, 16.9, 9.37], center = false); } }",
+      "notch.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  Decomposition d;
+  run_layers(m, t, d);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  CHECK(d.notes.empty());
+  CHECK(d.sweeps.size() == t.bodies().size());
+  CHECK(t.bodies().size() >= 4);  // under the boss, beside the notch, the notch's roof, the boss
+}
