@@ -258,11 +258,6 @@ bool cut_wall(AnalysisTopology& t, const vt::Translator& tr, AFaceId x, Vec3 d, 
   return false;
 }
 
-/// x's normal pointing out of `cell`.
-Vec3 outward(const AnalysisTopology& t, const vt::Translator& tr, AFaceId x, ABodyId cell, Vec3 near) {
-  const Vec3 n = tr.face_normal(x, near);
-  return t.face(x).cells[0] == cell ? n : -n;
-}
 
 /// Step 2c: the edges bounding the cross-section of the cell at height z.
 std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell, Vec3 d, double z,
@@ -288,7 +283,7 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
         const AFaceId level = w0 ? fs[1] : fs[0], wall = w0 ? fs[0] : fs[1];
         // The level face's outside is empty; the cross-section continues beside it only
         // where the wall rises on that side (a pocket's floor and its wall).
-        const double up = kernel::dot(outward(t, tr, level, cell, poly.front()), d);
+        const double up = kernel::dot(outward_normal(t, tr, level, cell, poly.front()), d);
         const auto [lo, hi] = height_range(t, wall, d);
         if (up > 0 ? hi > z + tol : lo < z - tol) out.push_back(oe.edge);
       }
@@ -342,7 +337,8 @@ std::vector<vt::CutPiece> pieces_of(std::vector<Ring> rings, const Frame& fr, Ve
 /// Step 2c: the section edges chained into pieces: outer loops counter-clockwise about d,
 /// each with the holes it holds directly, clockwise. A vertex with other than two section
 /// edges (a section pinched at a point, or an edge missing) is refused.
-std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::vector<AEdgeId>& edges, Vec3 d, double z) {
+std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::vector<AEdgeId>& edges, Vec3 d, double z,
+                                         double tol) {
   std::map<AVertexId, std::vector<AEdgeId>> at;
   for (AEdgeId e : edges) at[t.edge(e).start].push_back(e), at[t.edge(e).end].push_back(e);
   for (const auto& [v, es] : at)
@@ -369,6 +365,14 @@ std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::v
       e = next[0] == e ? next[1] : next[0];
     } while (v != t.edge(first).start || !used.count(e));
     r.area = kernel::signed_area(r.flat);
+    // A ring without area runs along itself: two faces of the cell coincide at this height
+    // (a sliver an earlier cut left), and the piece would be a face of no area.
+    double perimeter = 0;
+    for (std::size_t i = 0; i < r.flat.size(); ++i)
+      perimeter += std::hypot(r.flat[(i + 1) % r.flat.size()][0] - r.flat[i][0], r.flat[(i + 1) % r.flat.size()][1] - r.flat[i][1]);
+    if (r.flat.size() < 3 || std::abs(r.area) <= tol * perimeter)
+      throw Refusal("a ring of the section through vertex " + std::to_string(t.edge(first).start.value()) +
+                    " has no area (two faces of the cell coincide there)");
     rings.push_back(std::move(r));
   }
   return pieces_of(std::move(rings), fr, d);
@@ -390,7 +394,7 @@ void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   const auto edges = section_edges(t, tr, cell, d, z, tol);
   if (edges.empty()) throw Refusal("no section at height " + std::to_string(z));
   std::vector<vt::CutPiece> sheet;
-  for (vt::CutPiece& piece : section_pieces(t, edges, d, z)) {
+  for (vt::CutPiece& piece : section_pieces(t, edges, d, z, tol)) {
     sheet.push_back(std::move(piece));
     // The cell holding the piece: one whose faces use every edge of it.
     auto holds = [&](ABodyId c) {

@@ -74,6 +74,11 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
   return {};
 }
 
+Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell, Vec3 near) {
+  const Vec3 n = tr.face_normal(x, near);
+  return t.face(x).cells[0] == cell ? n : -n;
+}
+
 vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
                                     std::vector<Vec3> path) {
   if (a == b) throw Refusal("a cut on face " + std::to_string(f.value()) + " would join vertex " + std::to_string(a.value()) + " to itself");

@@ -32,6 +32,10 @@ struct Frame {
   friend bool operator==(const Frame&, const Frame&) = default;
 };
 
+/// Face x's normal near `near`, pointing out of `cell` (x bounds it).
+kernel::Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell,
+                            kernel::Vec3 near);
+
 /// u is the cross product of n with the coordinate axis least aligned with n (deterministic).
 Frame frame_of(kernel::Vec3 origin, kernel::Vec3 normal);
 

@@ -62,11 +62,6 @@ vt::ABodyId open_side(const AnalysisTopology& t, AFaceId x, const std::set<vt::A
   return {};
 }
 
-/// x's normal pointing out of `cell`.
-Vec3 outward(const AnalysisTopology& t, const vt::Translator& tr, AFaceId x, vt::ABodyId cell, Vec3 near) {
-  const Vec3 n = tr.face_normal(x, near);
-  return t.face(x).cells[0] == cell ? n : -n;
-}
 
 std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& tr, AFaceId f, AFaceId g,
                               const std::set<vt::ABodyId>& claimed, const ThinSheetOptions& opt) {
@@ -84,7 +79,7 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
   } else if (!cell.valid() || open_side(t, g, claimed) != cell) {
     return std::nullopt;
   }
-  const Vec3 nf = outward(t, tr, f, cell, pf->origin), ng = outward(t, tr, g, cell, pg->origin);
+  const Vec3 nf = outward_normal(t, tr, f, cell, pf->origin), ng = outward_normal(t, tr, g, cell, pg->origin);
   if (kernel::dot(nf, ng) > -1 + opt.angle_tolerance) return std::nullopt;
   if (opt.along_layers) {
     const auto d = layer_direction(t, tr, cell);
