@@ -380,7 +380,12 @@ std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::v
 
 /// Step 2: cuts `cell` at height z. Post: every piece split the cell holding it.
 void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell, Vec3 d, double z, double tol) {
-  while (auto c = crossing_edge(t, cell, d, z, tol)) t.split_edge(c->first, c->second);
+  while (auto c = crossing_edge(t, cell, d, z, tol)) {
+    const auto& poly = t.edge(c->first).polyline;
+    if (kernel::distance(c->second, poly.front()) <= tol || kernel::distance(c->second, poly.back()) <= tol)
+      throw Refusal("edge " + std::to_string(c->first.value()) + " crosses the level at its end");
+    t.split_edge(c->first, c->second);
+  }
   for (bool again = true; again;) {
     again = false;
     const vt::Translator tr(design, t);
