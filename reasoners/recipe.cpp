@@ -99,6 +99,7 @@ class Builder {
     std::size_t a, b;  // indices into d_.sweeps
     vt::AFaceId wall;
     double lo, hi;     // positions along the axis
+    bool across = false;  // not shared: both climb in `wall` of a cell swept across (add_cross_links)
   };
 
   /// Levels of every cell: the heights of its walls' vertices; then, where two cells swept
@@ -128,6 +129,7 @@ class Builder {
             }
           shared_.push_back({cs[x], cs[y], w, lo, hi});
         }
+    add_cross_links();
     auto take = [&](std::vector<double>& into, const std::vector<double>& from, double lo, double hi) {
       bool changed = false;
       for (double q : from) {
@@ -160,6 +162,70 @@ class Builder {
     }
   }
 
+  /// Two cells swept along one axis whose walls do not meet, but whose climbing edges lie in
+  /// the walls of a third cell swept across that axis, on one line along its sweep (a strip
+  /// swept past a floor cell stepped by a pocket and past a plain one): the third cell carries
+  /// its source's nodes unchanged through all its layers, so both cells' layer nodes along
+  /// those edges must meet. Linked as if they shared a wall over the edges' common extent.
+  void add_cross_links() {
+    std::map<vt::AEdgeId, std::vector<std::size_t>> climbing_in;  // edge -> cells it climbs in
+    for (std::size_t i = 0; i < d_.sweeps.size(); ++i)
+      for (vt::AFaceId w : d_.sweeps[i].walls)
+        for (const vt::ALoop& l : t_.face(w).loops)
+          for (const vt::AOrientedEdge& oe : l.edges) {
+            const vt::AEdge& e = t_.edge(oe.edge);
+            const SweepPlan& s = d_.sweeps[i];
+            if (std::abs(height(s, tr_.point(e.start)) - height(s, tr_.point(e.end))) <= tol_) continue;
+            auto& cs = climbing_in[oe.edge];
+            if (std::find(cs.begin(), cs.end(), i) == cs.end()) cs.push_back(i);
+          }
+    struct Foot {  // a climbing edge of cell `cell` moved down onto the crossing cell's source
+      std::size_t cell;
+      Vec3 a, b;
+      vt::AFaceId wall;
+    };
+    for (const SweepPlan& c : d_.sweeps) {
+      std::vector<Foot> feet;
+      std::set<vt::AEdgeId> seen;
+      for (vt::AFaceId w : c.walls)
+        for (const vt::ALoop& l : t_.face(w).loops)
+          for (const vt::AOrientedEdge& oe : l.edges) {
+            const vt::AEdge& e = t_.edge(oe.edge);
+            const Vec3 p = tr_.point(e.start), q = tr_.point(e.end);
+            const double hp = height(c, p), hq = height(c, q);
+            if (std::abs(hp - hq) > tol_ || !seen.insert(oe.edge).second) continue;
+            const auto it = climbing_in.find(oe.edge);
+            if (it == climbing_in.end()) continue;
+            for (std::size_t a : it->second)
+              if (kernel::norm(axis_of(d_.sweeps[a]).canonical - axis_of(c).canonical) > 1e-9)
+                feet.push_back({a, p - hp * c.direction, q - hp * c.direction, w});
+          }
+      for (std::size_t x = 0; x < feet.size(); ++x)
+        for (std::size_t y = x + 1; y < feet.size(); ++y) link_feet(feet[x].cell, feet[y].cell, feet[x].a, feet[x].b,
+                                                                     feet[y].a, feet[y].b, feet[x].wall);
+    }
+  }
+
+  /// Links cells a and b (one axis) over the common extent of two collinear feet.
+  void link_feet(std::size_t a, std::size_t b, Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, vt::AFaceId wall) {
+    if (a == b) return;
+    const Axis ax = axis_of(d_.sweeps[a]);
+    if (kernel::norm(ax.canonical - axis_of(d_.sweeps[b]).canonical) > 1e-9) return;
+    auto off_line = [&](Vec3 p) {
+      const Vec3 d = p - a0;
+      return kernel::norm(d - kernel::dot(d, ax.canonical) * ax.canonical) > tol_;
+    };
+    if (off_line(a1) || off_line(b0) || off_line(b1)) return;
+    const double pa = kernel::dot(a0, ax.canonical), qa = kernel::dot(a1, ax.canonical);
+    const double pb = kernel::dot(b0, ax.canonical), qb = kernel::dot(b1, ax.canonical);
+    const double lo = std::max(std::min(pa, qa), std::min(pb, qb)), hi = std::min(std::max(pa, qa), std::max(pb, qb));
+    if (hi - lo <= tol_) return;
+    for (const SharedWall& sw : shared_)
+      if (((sw.a == a && sw.b == b) || (sw.a == b && sw.b == a)) && std::abs(sw.lo - lo) <= tol_ && std::abs(sw.hi - hi) <= tol_)
+        return;
+    shared_.push_back({a, b, wall, lo, hi, true});
+  }
+
   /// The band of a cell between two positions along its axis, or -1.
   int band_at(const SweepPlan& s, double q0, double q1) const {
     const Axis ax = axis_of(s);
@@ -185,7 +251,8 @@ class Builder {
       for (std::size_t j = 1; j < qs.size(); ++j) {
         const int va = band_at(a, qs[j - 1], qs[j]), vb = band_at(b, qs[j - 1], qs[j]);
         if (va >= 0 && vb >= 0 && va != vb)
-          p_.equalities.push_back({{va}, {vb}, "wall face " + std::to_string(sw.wall.value()) + " shared by cells " +
+          p_.equalities.push_back({{va}, {vb}, "wall face " + std::to_string(sw.wall.value()) +
+                                                   (sw.across ? " swept across by cells " : " shared by cells ") +
                                                    std::to_string(a.cell.value()) + " and " + std::to_string(b.cell.value()) +
                                                    ": same layers"});
       }
