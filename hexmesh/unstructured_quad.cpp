@@ -28,6 +28,11 @@ using Quad = std::array<std::uint32_t, 4>;
 // The smoother keeps the worst ratio >= min(start, edge_ratio_floor), so this fires only when
 // the split itself leaves such a sliver.
 constexpr double kMinEdgeRatio = 0.05;
+// A quad corner whose sine (planar_quad_quality) is at most this is flat, not convex: a coarse
+// vertex alone in its triangle on a straight boundary gives a corner of exactly 180 degrees,
+// which rounding in the plane's frame may show as +1e-16, and the hex swept from it has a
+// zero Jacobian at that corner.
+constexpr double kMinCornerSine = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
 // A region angle above this (150 degrees) at a coarse vertex is too flat for one quad corner.
 constexpr double kFlatCorner = 2.618;
@@ -289,7 +294,7 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
   for (std::size_t f = 0; f < m.quads.size(); ++f) {
     const Quad& q = m.quads[f];
-    if (!(quad_quality(m, q) > 0))
+    if (!(quad_quality(m, q) > kMinCornerSine))
       return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
     const double ratio = made_edge_ratio(m, q, fine);
     if (!(ratio >= kMinEdgeRatio))
@@ -318,7 +323,7 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
   if (loops[0].size() == 4) {  // the only loop: one quad
     const Loop2& r = fine.value()[0];
     const Quad q = kernel::signed_area(r) > 0 ? Quad{0, 1, 2, 3} : Quad{0, 3, 2, 1};
-    if (!(planar_quad_quality({r[q[0]], r[q[1]], r[q[2]], r[q[3]]}) > 0))
+    if (!(planar_quad_quality({r[q[0]], r[q[1]], r[q[2]], r[q[3]]}) > kMinCornerSine))
       return quad_error("inverted", "the four-node loop is not a convex quad");
     mesh.quads.push_back(q);
     return mesh;
