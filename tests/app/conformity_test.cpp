@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Regressions of issue 8's random parts (tests/support/shape_generator.h) that `vtmesh mesh`
+// used to end with an internal error (exit 4: its own mesh failed the self-check), one part
+// per cause, as the generator printed it (`build/tests/vtmesh_shapes SEED`). Each must now
+// mesh all-hex and pass `vtmesh check` against its own surface.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+
+#include "tests/support/external_tools.h"
+#include "tests/support/test_paths.h"
+
+using namespace vtm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// `vtmesh mesh` exits 0 and `vtmesh check --ref` passes on its deck.
+void require_valid(const std::string& name, const std::string& source) {
+  INFO("part " << name << ":\n" << source);
+  test::TempDir dir;
+  const fs::path scad = dir.path() / (name + ".scad"), run = dir.path() / "run";
+  std::ofstream(scad) << source;
+  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  INFO(mesh.output);
+  REQUIRE(mesh.exit_code == 0);
+  const auto check = test::vtmesh_check(dir.path(), q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+}
+
+}  // namespace
+
+TEST_CASE("app/conformity: cells swept along one axis past a cell swept across them get the same layers",
+          "[app][property]") {
+  // Seed 12000295: the plate's floor cell under the bottom pocket has its layers split at the
+  // pocket's depth; the plate cells beside it (under the wall) do not touch it, but the rib
+  // swept along the plate's length crosses all of them and carries its source's nodes on
+  // unchanged: before, its walls over the plain cells met their evenly spaced layers without
+  // sharing nodes (boundary_manifold, coincident_boundary_faces).
+  require_valid("s12000295", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([77.48, 170.00, 4.47]);
+    translate([71.19, 0.00, 4.47]) cube([6.29, 170.00, 43.79]);
+    translate([0.00, 0.00, 4.47]) cube([77.48, 7.38, 10.68]);
+    translate([62.37, 0.00, 4.47]) cube([2.59, 170.00, 23.61]);
+  }
+  translate([18.56, 82.06, -1.00]) cube([23.51, 55.52, 2.71]);
+  translate([6.40, 58.22, -1.00]) cube([22.29, 47.69, 6.47]);
+}
+)");
+  // Seed 11000165: the same across a rib under the plate and a wall on it.
+  require_valid("s11000165", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    difference() {
+      cube([184.74, 115.89, 6.17]);
+      translate([162.83, 100.41, -1.00]) cylinder(r = 11.52, h = 8.17, $fn = 29);
+    }
+    translate([0.00, 24.34, 6.17]) cube([184.74, 2.53, 48.38]);
+    translate([125.79, 18.89, -20.08]) cube([6.96, 97.00, 20.08]);
+    translate([52.16, 99.28, 6.17]) cylinder(r = 5.50, h = 4.36, $fn = 17);
+  }
+  translate([52.16, 99.28, -1.00]) cylinder(r = 2.87, h = 12.53, $fn = 30);
+  translate([29.76, 74.11, -1.00]) cylinder(r = 9.62, h = 8.17, $fn = 30);
+  translate([58.10, 76.39, -1.00]) cube([55.71, 16.28, 3.21]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a paved source has no flat quad corner on a straight boundary", "[app][property]") {
+  // Seed 12000197: the notch cuts the boss's floor; the paver left a quad with a corner of
+  // 180 degrees at a lone coarse vertex on a facet of the hole (its sine +1e-16 in the plane,
+  // accepted as positive), and the four hexes swept from it had two zero corner Jacobians.
+  require_valid("s12000197", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([57.71, 155.10, 2.09]);
+    translate([4.21, 0.00, 0.00]) cube([49.10, 7.00, 72.32]);
+    translate([12.99, 139.18, 2.09]) cylinder(r = 9.24, h = 4.24, $fn = 25);
+  }
+  translate([12.99, 139.18, -1.00]) cylinder(r = 6.36, h = 8.33, $fn = 25);
+  translate([15.28, 138.72, -1.00]) cube([11.08, 17.38, 4.09]);
+}
+)");
+}
