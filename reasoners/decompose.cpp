@@ -6,6 +6,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/cell_sides.h"
 #include "reasoners/layers.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
@@ -90,6 +91,14 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
                           ": a later cut split its source or target, or left a wall that does not map along the sweep; left residual");
   }
   match_sources_and_targets(design, t, fresh);
+  // Cells that overlap (a face they share with both on one side of it) are not meshed.
+  std::set<vt::ABodyId> overlapping;
+  for (const OneSidedFace& o : one_sided_faces(t, vt::Translator(design, t), fresh, model_tolerance(design))) {
+    overlapping.insert(o.a), overlapping.insert(o.b);
+    out.notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) + " share face " +
+                        std::to_string(o.face.value()) + " but do not lie on its two sides (they overlap); left residual");
+  }
+  std::erase_if(fresh, [&](const SweepPlan& s) { return overlapping.count(s.cell) > 0; });
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
   std::set<vt::ABodyId> claimed;
