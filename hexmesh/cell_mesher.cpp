@@ -12,6 +12,7 @@
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
 #include "hexmesh/quality.h"
+#include "hexmesh/ring_quad.h"
 #include "hexmesh/sweep.h"
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
@@ -352,6 +353,13 @@ class Mesher {
     auto q = unstructured_quad(loops, outward, a_.size);
     for (double factor : {0.7, 0.5})
       if (!q.has_value()) q = unstructured_quad(loops, outward, factor * a_.size);
+    // A ring (one hole, as many nodes as the outer loop) the paver cannot fill: rows between
+    // the rings (a narrow annulus of facets, whose thin triangles split into folded quads).
+    if (!q.has_value())
+      if (auto ring = ring_quad(loops, outward.normal, a_.size)) {
+        faces_[f] = register_mesh(*ring);
+        return;
+      }
     if (!q.has_value())
       throw Unpaved{{"unpaved", "face " + std::to_string(f.value()) + ": " + q.error().message, {std::to_string(f.value())}}};
     faces_[f] = register_mesh(q.value());

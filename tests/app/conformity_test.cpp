@@ -110,3 +110,18 @@ union() {
   CHECK(mesh.output.find("box (54.46, 0, -35.26) .. (54.65, 5.78, -27.98)") != std::string::npos);
   CHECK(!fs::exists(run));
 }
+
+TEST_CASE("app/conformity: a boss's narrow top around its hole is meshed as rows", "[app][property]") {
+  // Seed 11000952: the boss top, an annulus 1.66 wide of 16 facets around a hole of 16, is
+  // the source of the cell swept down through the plate; the paver folded a quad at every
+  // size (exit 4); ring_quad meshes it.
+  require_valid("s11000952", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([49.95, 39.68, 7.65]);
+    translate([16.47, 19.98, 7.65]) cylinder(r = 7.62, h = 14.88, $fn = 16);
+  }
+  translate([16.47, 19.98, -1.00]) cylinder(r = 5.96, h = 24.53, $fn = 16);
+}
+)");
+}
