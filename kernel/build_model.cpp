@@ -8,6 +8,7 @@
 #include "kernel/boolean_eval.h"
 #include "kernel/csg_tree.h"
 #include "kernel/error.h"
+#include "kernel/point_snap.h"
 #include "kernel/solid_program.h"
 
 namespace vtm::kernel {
@@ -26,7 +27,8 @@ BuildResult build_model(std::string_view csg_text, std::string_view source, cons
   r.timings.parse_s = seconds_since(t0);
   try {
     t0 = std::chrono::steady_clock::now();
-    const SolidProgram program = flatten_csg(root);
+    SolidProgram program = flatten_csg(root);
+    snap_points(program);  // faces meant to coincide, a rounding apart, meet exactly
     r.primitives = program.leaves.size();
     r.timings.flatten_s = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();

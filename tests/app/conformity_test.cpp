@@ -125,3 +125,18 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a gusset against a wall a rounding away is glued in the model too", "[app][property]") {
+  // Seed 12000133: the second gusset starts at y = 41.45, the wall it leans on ends at
+  // 34.55 + 6.90, an ulp short. The mesh glued them; the model's surface (the self-check's
+  // reference) held the contact twice, 1.7 % more area than the mesh's boundary (exit 4).
+  require_valid("s12000133", R"(rotate([-90, 0, 0])
+union() {
+  cube([62.22, 72.69, 6.74]);
+  translate([0.00, 0.00, 0.00]) cube([6.69, 72.69, 35.88]);
+  translate([0.00, 34.55, 6.74]) cube([62.22, 6.90, 56.28]);
+  translate([36.08, 34.55, 6.74]) rotate([90, 0, 90]) linear_extrude(height = 3.74) polygon([[3.37, 36.86], [0.00, 36.86], [-29.40, 0.00], [-29.40, -3.37], [3.37, -3.37]]);
+  translate([17.59, 41.45, 6.74]) rotate([90, 0, 90]) linear_extrude(height = 7.17) polygon([[0.00, 0.00], [14.43, 0.00], [0.00, 28.30]]);
+}
+)");
+}
