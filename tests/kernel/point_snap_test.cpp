@@ -21,26 +21,33 @@ double surface_area(const Model& m) {
 
 }  // namespace
 
-TEST_CASE("kernel/point_snap: the spacing is the power of two just below 1e-10 of the diagonal", "[kernel][unit]") {
-  for (double d : {1e-3, 1.0, 173.2, 1e5}) {
-    const double g = snap_spacing(d);
-    int e = 0;
-    CHECK(std::frexp(g, &e) == 0.5);  // a power of two
-    CHECK(g <= 1e-10 * d);
-    CHECK(g > 0.5e-10 * d);
-  }
-}
-
-TEST_CASE("kernel/point_snap: two coordinates an ulp apart land on one grid point, grid points stay", "[kernel][unit]") {
+TEST_CASE("kernel/point_snap: values an ulp apart become the more frequent one, lone values stay", "[kernel][unit]") {
   SolidProgram p;
-  p.leaves.resize(1);
-  p.leaves[0].mesh.points = {{0, 0, 0}, {100, 0, 0}, {0, 34.55 + 6.9, 0}, {0, 41.45, 0.5}, {3, 7.25, 12}};
+  p.leaves.resize(2);
+  // y: 41.449999999999996 twice, 41.45 three times; x: 1e-6 apart, far above the gap (about
+  // 1.1e-8 here): both stay.
+  p.leaves[0].mesh.points = {{0, 0, 0}, {100, 34.55 + 6.9, 0}, {0, 34.55 + 6.9, 10}};
+  p.leaves[1].mesh.points = {{3.000001, 41.45, 0}, {3, 41.45, 5}, {7.25, 41.45, 12}};
   REQUIRE(34.55 + 6.9 != 41.45);
   snap_points(p);
-  const auto& q = p.leaves[0].mesh.points;
-  CHECK(q[2].y == q[3].y);
-  CHECK(std::abs(q[3].y - 41.45) <= snap_spacing(diagonal(q)));
-  CHECK((q[0] == Vec3{0, 0, 0} && q[1] == Vec3{100, 0, 0} && q[4] == Vec3{3, 7.25, 12} && q[3].z == 0.5));
+  const auto &a = p.leaves[0].mesh.points, &b = p.leaves[1].mesh.points;
+  CHECK(a[1].y == 41.45);
+  CHECK(a[2].y == 41.45);
+  CHECK((b[0].x == 3.000001 && b[1].x == 3 && b[2] == Vec3{7.25, 41.45, 12}));
+  CHECK((a[0] == Vec3{0, 0, 0} && a[1].x == 100 && a[2].z == 10));
+  CHECK(snap_gap(173.2) == Approx(1.732e-8));
+}
+
+TEST_CASE("kernel/point_snap: the result does not depend on the order of the points", "[kernel][unit]") {
+  SolidProgram p, q;
+  p.leaves.resize(1);
+  q.leaves.resize(1);
+  p.leaves[0].mesh.points = {{34.55 + 6.9, 0, 0}, {41.45, 1, 0}, {10, 2, 0}};
+  q.leaves[0].mesh.points = {{10, 2, 0}, {41.45, 1, 0}, {34.55 + 6.9, 0, 0}};
+  snap_points(p);
+  snap_points(q);
+  CHECK(p.leaves[0].mesh.points[0].x == q.leaves[0].mesh.points[2].x);
+  CHECK(p.leaves[0].mesh.points[0].x == p.leaves[0].mesh.points[1].x);
 }
 
 TEST_CASE("kernel/point_snap: a block placed against a wall a rounding away is glued, not cracked", "[kernel][unit]") {
