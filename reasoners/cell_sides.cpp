@@ -44,4 +44,37 @@ std::vector<OneSidedFace> one_sided_faces(const vt::AnalysisTopology& t, const v
   return out;
 }
 
+std::vector<OverlappingCells> overlapping_cells(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                                const std::vector<SweepPlan>& sweeps, double tol) {
+  std::map<std::pair<vt::ABodyId, vt::ABodyId>, vt::AFaceId> found;
+  for (const SweepPlan& s : sweeps)
+    for (const vt::AOrientedFace& of : t.body(s.cell).faces) {
+      if (!std::holds_alternative<kernel::Plane>(t.face(of.face).surface)) continue;
+      const Vec3 c = tr.face_centroid(of.face);
+      const Vec3 n = tr.face_normal(of.face, c) * (t.face(of.face).cells[0] == s.cell ? 1.0 : -1.0);  // out of s
+      std::vector<Vec3> samples{c};
+      const auto rings = tr.face_rings(of.face);
+      if (!rings.empty())
+        for (std::size_t i = 0, m = rings[0].size(); i < m; ++i) {
+          const Vec3 v = rings[0][i];
+          const Vec3 d = kernel::normalized(rings[0][(i + m - 1) % m] - v) + kernel::normalized(rings[0][(i + 1) % m] - v);
+          if (kernel::norm(d) > 1e-9) samples.push_back(v + (100 * tol) * kernel::normalized(d));
+        }
+      for (const Vec3& q : samples) {
+        if (!tr.face_contains(of.face, q)) continue;
+        const Vec3 in = q - (10 * tol) * n;
+        if (!in_prism(t, tr, s, in, tol)) {
+          found.try_emplace({s.cell, vt::ABodyId{}}, of.face);
+          continue;
+        }
+        for (const SweepPlan& o : sweeps)
+          if (o.cell != s.cell && in_prism(t, tr, o, in, tol))
+            found.try_emplace(std::minmax(s.cell, o.cell), of.face);
+      }
+    }
+  std::vector<OverlappingCells> out;
+  for (const auto& [cells, f] : found) out.push_back({cells.first, cells.second, f});
+  return out;
+}
+
 }  // namespace vtm::reasoners

@@ -30,4 +30,20 @@ struct OneSidedFace {
 std::vector<OneSidedFace> one_sided_faces(const vt::AnalysisTopology& t, const vt::Translator& tr,
                                           const std::vector<SweepPlan>& sweeps, double tol);
 
+/// Two swept cells whose prisms overlap, or a face of a cell that leaves the cell's prism,
+/// found from the inside: points just inside each planar face of a cell (off its centroid
+/// and near each convex corner of its outer loop, 100 x tol in from the corner, 10 x tol in
+/// from the face, where they lie in the face) must lie in the cell's own prism (else the face
+/// reaches beyond the cell: a cut that did not split a face across its path) and in no other
+/// cell's prism. Catches what the faces' centroids miss (a strip along one side).
+struct OverlappingCells {
+  vt::ABodyId a, b;  // a < b; b invalid: `face` of cell a leaves a's prism
+  vt::AFaceId face;  // the face of a whose sample lies in b (or outside a)
+};
+
+/// Pre: as one_sided_faces. Post: one entry per overlapping pair, ascending; deterministic.
+/// Complexity: O(samples x cells x source size).
+std::vector<OverlappingCells> overlapping_cells(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                                const std::vector<SweepPlan>& sweeps, double tol);
+
 }  // namespace vtm::reasoners

@@ -98,6 +98,17 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
     out.notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) + " share face " +
                         std::to_string(o.face.value()) + " but do not lie on its two sides (they overlap); left residual");
   }
+  for (const OverlappingCells& o : overlapping_cells(t, vt::Translator(design, t), fresh, model_tolerance(design))) {
+    overlapping.insert(o.a);
+    if (!o.b.valid()) {
+      out.notes.push_back("cell " + std::to_string(o.a.value()) + ": its face " + std::to_string(o.face.value()) +
+                          " reaches beyond the cell's prism (a cut did not split it); left residual");
+      continue;
+    }
+    overlapping.insert(o.b);
+    out.notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) +
+                        " overlap (a point just inside face " + std::to_string(o.face.value()) + " lies in both); left residual");
+  }
   std::erase_if(fresh, [&](const SweepPlan& s) { return overlapping.count(s.cell) > 0; });
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
