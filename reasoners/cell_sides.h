@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/// A consistency check of a decomposition before it is meshed: every planar face that two
+/// swept cells share must have one cell on each side. A cell is the prism its plan describes
+/// (its source face moved along its direction over its length); just off the face's centroid,
+/// on the side of cells[0] the point must lie in cells[0]'s prism, on the other side in
+/// cells[1]'s. A face both cells hold on one side means the cells overlap (a cut that left
+/// a cell's faces claiming a strip that another cell holds too): meshed, the overlap would
+/// be a face in four hexes.
+///
+/// Limitations: only planar faces whose centroid lies inside the face are tested (a ring's
+/// centroid lies in its hole); curved faces are not tested.
+#pragma once
+
+#include <vector>
+
+#include "reasoners/strategy.h"
+#include "vt/analysis_topology.h"
+#include "vt/translator.h"
+
+namespace vtm::reasoners {
+
+/// A face shared by two swept cells that do not lie on its two sides.
+struct OneSidedFace {
+  vt::AFaceId face;
+  vt::ABodyId a, b;  // its cells
+};
+
+/// Pre: every plan's cell, source and target are alive; tol > 0 (the reasoners' tolerance).
+/// Post: the faces failing the test, ascending by face id; deterministic.
+std::vector<OneSidedFace> one_sided_faces(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                          const std::vector<SweepPlan>& sweeps, double tol);
+
+/// Two swept cells whose prisms overlap, or a face of a cell that leaves the cell's prism,
+/// found from the inside: points just inside each planar face of a cell (off its centroid
+/// and near each convex corner of its outer loop, 100 x tol in from the corner, 10 x tol in
+/// from the face, where they lie in the face) must lie in the cell's own prism (else the face
+/// reaches beyond the cell: a cut that did not split a face across its path) and in no other
+/// cell's prism. Catches what the faces' centroids miss (a strip along one side).
+struct OverlappingCells {
+  vt::ABodyId a, b;  // a < b; b invalid: `face` of cell a leaves a's prism
+  vt::AFaceId face;  // the face of a whose sample lies in b (or outside a)
+};
+
+/// Pre: as one_sided_faces. Post: one entry per overlapping pair, ascending; deterministic.
+/// Complexity: O(samples x cells x source size).
+std::vector<OverlappingCells> overlapping_cells(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                                const std::vector<SweepPlan>& sweeps, double tol);
+
+}  // namespace vtm::reasoners

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Regressions of issue 8's random parts (tests/support/shape_generator.h) that `vtmesh mesh`
+// used to end with an internal error (exit 4: its own mesh failed the self-check), one part
+// per cause, as the generator printed it (`build/tests/vtmesh_shapes SEED`). Each must now
+// mesh all-hex and pass `vtmesh check` against its own surface.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+
+#include "tests/support/external_tools.h"
+#include "tests/support/test_paths.h"
+
+using namespace vtm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// `vtmesh mesh` exits 0 and `vtmesh check --ref` passes on its deck.
+void require_valid(const std::string& name, const std::string& source) {
+  INFO("part " << name << ":\n" << source);
+  test::TempDir dir;
+  const fs::path scad = dir.path() / (name + ".scad"), run = dir.path() / "run";
+  std::ofstream(scad) << source;
+  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  INFO(mesh.output);
+  REQUIRE(mesh.exit_code == 0);
+  const auto check = test::vtmesh_check(dir.path(), q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+}
+
+}  // namespace
+
+TEST_CASE("app/conformity: cells swept along one axis past a cell swept across them get the same layers",
+          "[app][property]") {
+  // Seed 12000295: the plate's floor cell under the bottom pocket has its layers split at the
+  // pocket's depth; the plate cells beside it (under the wall) do not touch it, but the rib
+  // swept along the plate's length crosses all of them and carries its source's nodes on
+  // unchanged: before, its walls over the plain cells met their evenly spaced layers without
+  // sharing nodes (boundary_manifold, coincident_boundary_faces).
+  require_valid("s12000295", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([77.48, 170.00, 4.47]);
+    translate([71.19, 0.00, 4.47]) cube([6.29, 170.00, 43.79]);
+    translate([0.00, 0.00, 4.47]) cube([77.48, 7.38, 10.68]);
+    translate([62.37, 0.00, 4.47]) cube([2.59, 170.00, 23.61]);
+  }
+  translate([18.56, 82.06, -1.00]) cube([23.51, 55.52, 2.71]);
+  translate([6.40, 58.22, -1.00]) cube([22.29, 47.69, 6.47]);
+}
+)");
+  // Seed 11000165: the same across a rib under the plate and a wall on it.
+  require_valid("s11000165", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    difference() {
+      cube([184.74, 115.89, 6.17]);
+      translate([162.83, 100.41, -1.00]) cylinder(r = 11.52, h = 8.17, $fn = 29);
+    }
+    translate([0.00, 24.34, 6.17]) cube([184.74, 2.53, 48.38]);
+    translate([125.79, 18.89, -20.08]) cube([6.96, 97.00, 20.08]);
+    translate([52.16, 99.28, 6.17]) cylinder(r = 5.50, h = 4.36, $fn = 17);
+  }
+  translate([52.16, 99.28, -1.00]) cylinder(r = 2.87, h = 12.53, $fn = 30);
+  translate([29.76, 74.11, -1.00]) cylinder(r = 9.62, h = 8.17, $fn = 30);
+  translate([58.10, 76.39, -1.00]) cube([55.71, 16.28, 3.21]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a paved source has no flat quad corner on a straight boundary", "[app][property]") {
+  // Seed 12000197: the notch cuts the boss's floor; the paver left a quad with a corner of
+  // 180 degrees at a lone coarse vertex on a facet of the hole (its sine +1e-16 in the plane,
+  // accepted as positive), and the four hexes swept from it had two zero corner Jacobians.
+  require_valid("s12000197", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([57.71, 155.10, 2.09]);
+    translate([4.21, 0.00, 0.00]) cube([49.10, 7.00, 72.32]);
+    translate([12.99, 139.18, 2.09]) cylinder(r = 9.24, h = 4.24, $fn = 25);
+  }
+  translate([12.99, 139.18, -1.00]) cylinder(r = 6.36, h = 8.33, $fn = 25);
+  translate([15.28, 138.72, -1.00]) cube([11.08, 17.38, 4.09]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: overlapping cells are refused with their region, not meshed", "[app][property]") {
+  // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
+  // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
+  // one side). Meshed, its faces were in four hexes (face_multiplicity, exit 4); now the
+  // overlapping cells are residual and the part is refused (exit 1) naming them.
+  test::TempDir dir;
+  const fs::path scad = dir.path() / "s11000974.scad", run = dir.path() / "run";
+  std::ofstream(scad) << R"(rotate([-90, 0, 0])
+union() {
+  cube([59.99, 50.43, 5.78]);
+  translate([54.46, 0.66, 5.78]) cube([5.53, 42.62, 72.79]);
+  translate([0.00, 27.98, -6.39]) cube([54.65, 7.28, 6.39]);
+}
+)";
+  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  INFO(mesh.output);
+  CHECK(mesh.exit_code == 1);
+  CHECK(mesh.output.find("residual cell") != std::string::npos);
+  CHECK(mesh.output.find("box (54.46, 0, -35.26) .. (54.65, 5.78, -27.98)") != std::string::npos);
+  CHECK(!fs::exists(run));
+}
+
+TEST_CASE("app/conformity: a boss's narrow top around its hole is meshed as rows", "[app][property]") {
+  // Seed 11000952: the boss top, an annulus 1.66 wide of 16 facets around a hole of 16, is
+  // the source of the cell swept down through the plate; the paver folded a quad at every
+  // size (exit 4); ring_quad meshes it.
+  require_valid("s11000952", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([49.95, 39.68, 7.65]);
+    translate([16.47, 19.98, 7.65]) cylinder(r = 7.62, h = 14.88, $fn = 16);
+  }
+  translate([16.47, 19.98, -1.00]) cylinder(r = 5.96, h = 24.53, $fn = 16);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a gusset against a wall a rounding away is glued in the model too", "[app][property]") {
+  // Seed 12000133: the second gusset starts at y = 41.45, the wall it leans on ends at
+  // 34.55 + 6.90, an ulp short. The mesh glued them; the model's surface (the self-check's
+  // reference) held the contact twice, 1.7 % more area than the mesh's boundary (exit 4).
+  require_valid("s12000133", R"(rotate([-90, 0, 0])
+union() {
+  cube([62.22, 72.69, 6.74]);
+  translate([0.00, 0.00, 0.00]) cube([6.69, 72.69, 35.88]);
+  translate([0.00, 34.55, 6.74]) cube([62.22, 6.90, 56.28]);
+  translate([36.08, 34.55, 6.74]) rotate([90, 0, 90]) linear_extrude(height = 3.74) polygon([[3.37, 36.86], [0.00, 36.86], [-29.40, 0.00], [-29.40, -3.37], [3.37, -3.37]]);
+  translate([17.59, 41.45, 6.74]) rotate([90, 0, 90]) linear_extrude(height = 7.17) polygon([[0.00, 0.00], [14.43, 0.00], [0.00, 28.30]]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a cell with a face reaching beyond it is refused with its region", "[app][property]") {
+  // Seed 13000172: the rib on the plate starts at y = 23.89, inside the y range of the rib
+  // under the plate (19.09 .. 24.01); the cut at y = 24.01 did not split the rib's foot face,
+  // so the plate cell under the rib (from 24.01) held a face reaching to 23.89, over its
+  // neighbour's top, and their meshes met without sharing nodes (exit 4). Now that cell is
+  // residual and the part refused naming it.
+  test::TempDir dir;
+  const fs::path scad = dir.path() / "s13000172.scad", run = dir.path() / "run";
+  std::ofstream(scad) << R"(difference() {
+  union() {
+    cube([126.33, 51.99, 4.48]);
+    translate([0.00, 19.09, -14.40]) cube([126.33, 4.92, 14.40]);
+    translate([54.44, 23.89, 4.48]) cube([7.46, 10.38, 5.37]);
+    translate([87.78, 35.38, 4.48]) cylinder(r = 8.14, h = 4.38, $fn = 19);
+    translate([15.93, 33.00, 4.48]) cylinder(r = 5.05, h = 9.36, $fn = 28);
+  }
+  translate([-1.00, 13.27, -1.00]) cube([24.59, 10.54, 6.48]);
+}
+)";
+  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  INFO(mesh.output);
+  CHECK(mesh.exit_code == 1);
+  CHECK(mesh.output.find("box (54.44, 23.89, 0) .. (61.9, 34.27, 4.48)") != std::string::npos);
+  CHECK(!fs::exists(run));
+}
