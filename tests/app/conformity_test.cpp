@@ -93,7 +93,9 @@ TEST_CASE("app/conformity: overlapping cells are refused with their region, not 
   // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
   // one side). Meshed, its faces were in four hexes (face_multiplicity, exit 4); now the
-  // overlapping cells are residual and the part is refused (exit 1) naming them.
+  // overlapping cells are residual and the part is refused (exit 1) naming them. The sheets'
+  // sequence alone (no fallback) shows it; by default the layers-first decomposition that
+  // follows meshes the part, checked valid.
   test::TempDir dir;
   const fs::path scad = dir.path() / "s11000974.scad", run = dir.path() / "run";
   std::ofstream(scad) << R"(rotate([-90, 0, 0])
@@ -103,12 +105,19 @@ union() {
   translate([0.00, 27.98, -6.39]) cube([54.65, 7.28, 6.39]);
 }
 )";
-  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run) +
+                                      " --reasoners thin-sheet,sweepable,prism,layers");
   INFO(mesh.output);
   CHECK(mesh.exit_code == 1);
   CHECK(mesh.output.find("residual cell") != std::string::npos);
   CHECK(mesh.output.find("box (54.46, 0, -35.26) .. (54.65, 5.78, -27.98)") != std::string::npos);
   CHECK(!fs::exists(run));
+  const auto fallback = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+  INFO(fallback.output);
+  REQUIRE(fallback.exit_code == 0);
+  const auto check = test::run_command(q(test::vtmesh_binary()) + " check " + q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
 }
 
 TEST_CASE("app/conformity: a boss's narrow top around its hole is meshed as rows", "[app][property]") {
