@@ -7,6 +7,9 @@
 
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "tests/support/external_tools.h"
 #include "tests/support/test_paths.h"
@@ -174,4 +177,32 @@ TEST_CASE("app/conformity: a cell with a face reaching beyond it is refused with
   CHECK(mesh.exit_code == 1);
   CHECK(mesh.output.find("box (54.44, 23.89, 0) .. (61.9, 34.27, 4.48)") != std::string::npos);
   CHECK(!fs::exists(run));
+}
+
+TEST_CASE("app/conformity: the three parts of issue 8 mesh all-hex and pass check against their surface", "[app][property]") {
+  // 1: a rib running into an end wall; 2: a rib and a blind pocket apart from it; 3: a through
+  // hole that cuts the edge of a blind pocket (the top face's cut runs from the hole's ring
+  // back to it, closing off the piece beside the hole).
+  const std::vector<std::string> parts = {
+      "union() { cube([185.82,53.21,5.64]); translate([0,13.53,5.63]) cube([185.82,3.94,32.87]); cube([5.64,53.21,55.61]); }",
+      "difference() { union() { cube([99,77,5]); translate([48,0,4.99]) cube([4,77,10]); } translate([70,24,-1]) cube([12,23,3.5]); }",
+      "difference() { cube([190.66,57,4.52]); translate([28.63,13.59,-1]) cube([12.59,23.28,3.26]); "
+      "translate([43.77,29.67,-1]) cylinder(r=4.49,h=6.52,$fn=24); }"};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    test::TempDir dir;
+    const fs::path scad = dir.path() / ("part" + std::to_string(i + 1) + ".scad"), run = dir.path() / "run";
+    std::ofstream(scad) << parts[i] << "\n";
+    const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
+    INFO("part " << i + 1 << ": " << mesh.output);
+    REQUIRE(mesh.exit_code == 0);
+    const auto check = test::run_command(q(test::vtmesh_binary()) + " check " + q(run / "mesh.bdf") + " --ref " +
+                                         q(run / "model.stl") + " --json " + q(dir.path() / "check.json"));
+    INFO(check.output);
+    CHECK(check.exit_code == 0);
+    const auto j = nlohmann::json::parse(test::read_bytes(dir.path() / "check.json"));
+    CHECK(j["elements"]["CHEXA"].get<int>() > 0);
+    int all = 0;
+    for (const auto& [kind, n] : j["elements"].items()) all += n.get<int>();
+    CHECK(all == j["elements"]["CHEXA"].get<int>());
+  }
 }
