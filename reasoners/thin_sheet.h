@@ -34,9 +34,15 @@
 /// thickness), so that every wall of the new cell contains the sweep direction. Cutting sheets
 /// that do not separate a ring-shaped cell on their own are cut together.
 ///
+/// A segment with no face beyond the slab whose face across lies in the pair's own plane (a
+/// pocket's floor beside it, a level piece of the layers reasoner) is cut along its projection
+/// through the thickness. The overlap's rings get back every vertex of either face that lies
+/// on them (the Booleans drop collinear points), so that each segment runs along one edge.
+///
 /// Limitations (reported in Decomposition::notes, never silent; the cell stays residual): an
 /// overlap made of several polygons; an imprint that would join two different loops of a face
-/// (a bridge, not a split); a cut segment with no face beyond the slab to run along.
+/// (a bridge, not a split); a cut segment with no surface to run along (the pair waits for
+/// later rounds, and is noted if nothing else can be cut).
 #pragma once
 
 #include <string>
