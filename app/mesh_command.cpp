@@ -67,7 +67,8 @@ hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfP
 
 /// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.
 /// "size": the element size used, and where it came from ("--size", "default", or "finer
-/// than the default" with the default and the face it was too coarse for).
+/// than the default" with the default and the face it was too coarse for). "reasoners": the
+/// sequence that made the decomposition (the default, its fallback, or --reasoners).
 nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
                                    const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
                                    const MeshVerdict* check) {
@@ -75,6 +76,7 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
   report["model"] = cl.model;
   report["size"] = {{"used", p.recipe.size}, {"from", cl.size > 0 ? "--size" : p.coarse_default > 0 ? "finer than the default" : "default"}};
   if (p.coarse_default > 0) report["size"].update({{"default", p.coarse_default}, {"too_coarse_for", p.coarse_face}});
+  report["reasoners"] = p.decomposition.sequence;
   report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
   report["nodes"] = cm.volume.nodes.size();
   report["cells"] = nlohmann::ordered_json::array();

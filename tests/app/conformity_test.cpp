@@ -118,6 +118,8 @@ union() {
   const auto fallback = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
   INFO(fallback.output);
   REQUIRE(fallback.exit_code == 0);
+  const auto report = nlohmann::json::parse(test::read_bytes(run / "report.json"));
+  CHECK(report["reasoners"] == nlohmann::json({"layers", "thin-sheet", "sweepable", "prism"}));
   const auto check = test::run_command(q(test::vtmesh_binary()) + " check " + q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
   INFO(check.output);
   CHECK(check.exit_code == 0);
