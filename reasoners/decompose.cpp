@@ -61,6 +61,33 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
   }
 }
 
+/// Plans whose cells are not the prisms they claim (reasoners/cell_sides.h: two cells on one
+/// side of a face they share, overlapping prisms, a face reaching beyond its cell) are
+/// dropped with a note: meshed, they would give faces in four hexes or non-conformal faces.
+void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& t, std::vector<SweepPlan>& plans,
+                       std::vector<std::string>& notes) {
+  const vt::Translator tr(design, t);
+  const double tol = model_tolerance(design);
+  std::set<vt::ABodyId> dropped;
+  for (const OneSidedFace& o : one_sided_faces(t, tr, plans, tol)) {
+    dropped.insert(o.a), dropped.insert(o.b);
+    notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) + " share face " +
+                    std::to_string(o.face.value()) + " but do not lie on its two sides (they overlap); left residual");
+  }
+  for (const OverlappingCells& o : overlapping_cells(t, tr, plans, tol)) {
+    dropped.insert(o.a);
+    if (!o.b.valid()) {
+      notes.push_back("cell " + std::to_string(o.a.value()) + ": its face " + std::to_string(o.face.value()) +
+                      " reaches beyond the cell's prism (a cut did not split it); left residual");
+      continue;
+    }
+    dropped.insert(o.b);
+    notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) +
+                    " overlap (a point just inside face " + std::to_string(o.face.value()) + " lies in both); left residual");
+  }
+  std::erase_if(plans, [&](const SweepPlan& s) { return dropped.count(s.cell) > 0; });
+}
+
 }  // namespace
 
 std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers"}; }
@@ -91,25 +118,7 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
                           ": a later cut split its source or target, or left a wall that does not map along the sweep; left residual");
   }
   match_sources_and_targets(design, t, fresh);
-  // Cells that overlap (a face they share with both on one side of it) are not meshed.
-  std::set<vt::ABodyId> overlapping;
-  for (const OneSidedFace& o : one_sided_faces(t, vt::Translator(design, t), fresh, model_tolerance(design))) {
-    overlapping.insert(o.a), overlapping.insert(o.b);
-    out.notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) + " share face " +
-                        std::to_string(o.face.value()) + " but do not lie on its two sides (they overlap); left residual");
-  }
-  for (const OverlappingCells& o : overlapping_cells(t, vt::Translator(design, t), fresh, model_tolerance(design))) {
-    overlapping.insert(o.a);
-    if (!o.b.valid()) {
-      out.notes.push_back("cell " + std::to_string(o.a.value()) + ": its face " + std::to_string(o.face.value()) +
-                          " reaches beyond the cell's prism (a cut did not split it); left residual");
-      continue;
-    }
-    overlapping.insert(o.b);
-    out.notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) +
-                        " overlap (a point just inside face " + std::to_string(o.face.value()) + " lies in both); left residual");
-  }
-  std::erase_if(fresh, [&](const SweepPlan& s) { return overlapping.count(s.cell) > 0; });
+  drop_inconsistent(design, t, fresh, out.notes);
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
   std::set<vt::ABodyId> claimed;

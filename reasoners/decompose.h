@@ -24,7 +24,8 @@ struct DecomposeOptions {
 };
 
 /// Runs the sequence on t, then gives every sweep's source and target matching vertices (a
-/// vertex of one, moved along the sweep, splits an edge of the other). Throws InputError
+/// vertex of one, moved along the sweep, splits an edge of the other), and drops the plans
+/// whose cells are not the prisms they claim (reasoners/cell_sides.h), with a note each. Throws InputError
 /// naming an unknown reasoner and listing the known.
 /// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan.
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});
