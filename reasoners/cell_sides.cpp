@@ -63,10 +63,7 @@ std::vector<OverlappingCells> overlapping_cells(const vt::AnalysisTopology& t, c
       for (const Vec3& q : samples) {
         if (!tr.face_contains(of.face, q)) continue;
         const Vec3 in = q - (10 * tol) * n;
-        if (!in_prism(t, tr, s, in, tol)) {
-          found.try_emplace({s.cell, vt::ABodyId{}}, of.face);
-          continue;
-        }
+        if (!in_prism(t, tr, s, in, tol)) continue;  // a face reaching beyond its cell: see the header
         for (const SweepPlan& o : sweeps)
           if (o.cell != s.cell && in_prism(t, tr, o, in, tol))
             found.try_emplace(std::minmax(s.cell, o.cell), of.face);

@@ -30,15 +30,20 @@ struct OneSidedFace {
 std::vector<OneSidedFace> one_sided_faces(const vt::AnalysisTopology& t, const vt::Translator& tr,
                                           const std::vector<SweepPlan>& sweeps, double tol);
 
-/// Two swept cells whose prisms overlap, or a face of a cell that leaves the cell's prism,
-/// found from the inside: points just inside each planar face of a cell (off its centroid
-/// and near each convex corner of its outer loop, 100 x tol in from the corner, 10 x tol in
-/// from the face, where they lie in the face) must lie in the cell's own prism (else the face
-/// reaches beyond the cell: a cut that did not split a face across its path) and in no other
-/// cell's prism. Catches what the faces' centroids miss (a strip along one side).
+/// Two swept cells whose prisms overlap, found from the inside: points just inside each
+/// planar face of a cell (off its centroid and near each convex corner of its outer loop,
+/// 100 x tol in from the corner, 10 x tol in from the face, where they lie in the face and in
+/// the cell's own prism) must lie in no other cell's prism. Catches overlaps the faces'
+/// centroids miss (a strip along one side).
+///
+/// Not an error here: a face that reaches beyond its cell's prism (a cut that did not split a
+/// face across its path). The mesh is then valid when the neighbour's layers happen to meet
+/// the face's nodes (seed 13000464: two pocket columns side by side) and not otherwise (seed
+/// 13000172: a rib's foot face over a neighbour's top); telling the two apart needs the
+/// meshes, so such faces are left to the self-check.
 struct OverlappingCells {
-  vt::ABodyId a, b;  // a < b; b invalid: `face` of cell a leaves a's prism
-  vt::AFaceId face;  // the face of a whose sample lies in b (or outside a)
+  vt::ABodyId a, b;  // a < b
+  vt::AFaceId face;  // the face of a whose sample lies in b
 };
 
 /// Pre: as one_sided_faces. Post: one entry per overlapping pair, ascending; deterministic.

@@ -61,9 +61,9 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
   }
 }
 
-/// Plans whose cells are not the prisms they claim (reasoners/cell_sides.h: two cells on one
-/// side of a face they share, overlapping prisms, a face reaching beyond its cell) are
-/// dropped with a note: meshed, they would give faces in four hexes or non-conformal faces.
+/// Plans whose cells overlap (reasoners/cell_sides.h: two cells on one side of a face they
+/// share, or a point inside both prisms) are dropped with a note: meshed, their hexes would
+/// overlap (faces in four hexes).
 void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& t, std::vector<SweepPlan>& plans,
                        std::vector<std::string>& notes) {
   const vt::Translator tr(design, t);
@@ -75,13 +75,7 @@ void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& 
                     std::to_string(o.face.value()) + " but do not lie on its two sides (they overlap); left residual");
   }
   for (const OverlappingCells& o : overlapping_cells(t, tr, plans, tol)) {
-    dropped.insert(o.a);
-    if (!o.b.valid()) {
-      notes.push_back("cell " + std::to_string(o.a.value()) + ": its face " + std::to_string(o.face.value()) +
-                      " reaches beyond the cell's prism (a cut did not split it); left residual");
-      continue;
-    }
-    dropped.insert(o.b);
+    dropped.insert(o.a), dropped.insert(o.b);
     notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) +
                     " overlap (a point just inside face " + std::to_string(o.face.value()) + " lies in both); left residual");
   }

@@ -140,29 +140,3 @@ union() {
 }
 )");
 }
-
-TEST_CASE("app/conformity: a cell with a face reaching beyond it is refused with its region", "[app][property]") {
-  // Seed 13000172: the rib on the plate starts at y = 23.89, inside the y range of the rib
-  // under the plate (19.09 .. 24.01); the cut at y = 24.01 did not split the rib's foot face,
-  // so the plate cell under the rib (from 24.01) held a face reaching to 23.89, over its
-  // neighbour's top, and their meshes met without sharing nodes (exit 4). Now that cell is
-  // residual and the part refused naming it.
-  test::TempDir dir;
-  const fs::path scad = dir.path() / "s13000172.scad", run = dir.path() / "run";
-  std::ofstream(scad) << R"(difference() {
-  union() {
-    cube([126.33, 51.99, 4.48]);
-    translate([0.00, 19.09, -14.40]) cube([126.33, 4.92, 14.40]);
-    translate([54.44, 23.89, 4.48]) cube([7.46, 10.38, 5.37]);
-    translate([87.78, 35.38, 4.48]) cylinder(r = 8.14, h = 4.38, $fn = 19);
-    translate([15.93, 33.00, 4.48]) cylinder(r = 5.05, h = 9.36, $fn = 28);
-  }
-  translate([-1.00, 13.27, -1.00]) cube([24.59, 10.54, 6.48]);
-}
-)";
-  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
-  INFO(mesh.output);
-  CHECK(mesh.exit_code == 1);
-  CHECK(mesh.output.find("box (54.44, 23.89, 0) .. (61.9, 34.27, 4.48)") != std::string::npos);
-  CHECK(!fs::exists(run));
-}

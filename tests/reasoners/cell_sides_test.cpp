@@ -45,18 +45,13 @@ TEST_CASE("reasoners/cell_sides: the L-bracket's cells do not overlap; a copied 
   const vt::Translator tr(m, t);
   const double tol = model_tolerance(m);
   CHECK(overlapping_cells(t, tr, d.sweeps, tol).empty());
-  // Cell 1's plan given to cell 0 as well: cell 1's faces lie in both prisms, and cell 0's
-  // faces lie outside the prism it now claims.
+  // Cell 1's plan given to cell 0 as well: cell 1's faces lie in both prisms.
   std::vector<SweepPlan> plans = d.sweeps;
   const vt::ABodyId c0 = plans[0].cell, c1 = plans[1].cell;
   plans[0] = plans[1];
   plans[0].cell = c0;
   const auto found = overlapping_cells(t, tr, plans, tol);
-  bool overlap = false, stray = false;
-  for (const OverlappingCells& o : found) {
-    overlap = overlap || (o.a == std::min(c0, c1) && o.b == std::max(c0, c1));
-    stray = stray || (o.a == c0 && !o.b.valid());
-  }
-  CHECK(overlap);
-  CHECK(stray);
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].a == std::min(c0, c1));
+  CHECK(found[0].b == std::max(c0, c1));
 }
