@@ -35,10 +35,6 @@ std::vector<AFaceId> faces_of_cell(const AnalysisTopology& t, ABodyId cell) {
   return out;
 }
 
-bool in_cell(const AnalysisTopology& t, AFaceId f, ABodyId cell) {
-  return t.face(f).cells[0] == cell || t.face(f).cells[1] == cell;
-}
-
 /// A plane normal to d: a level face.
 bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
   const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
@@ -47,15 +43,6 @@ bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
 
 /// A surface that contains d: a wall.
 bool is_wall(const AnalysisTopology& t, AFaceId f, Vec3 d) { return contains_direction(t.face(f).surface, d); }
-
-/// The height range [min, max] along d of a face's boundary points.
-std::pair<double, double> height_range(const AnalysisTopology& t, AFaceId f, Vec3 d) {
-  double lo = 1e300, hi = -1e300;
-  for (const vt::ALoop& l : t.face(f).loops)
-    for (const AOrientedEdge& oe : l.edges)
-      for (const Vec3& q : t.edge(oe.edge).polyline) lo = std::min(lo, kernel::dot(q, d)), hi = std::max(hi, kernel::dot(q, d));
-  return {lo, hi};
-}
 
 }  // namespace
 
@@ -91,7 +78,7 @@ std::vector<double> interior_levels(const AnalysisTopology& t, ABodyId cell, Vec
   double lo = 1e300, hi = -1e300;
   std::vector<double> levels;
   for (AFaceId f : faces_of_cell(t, cell)) {
-    const auto [a, b] = height_range(t, f, d);
+    const auto [a, b] = extent_along(t, f, d);
     lo = std::min(lo, a), hi = std::max(hi, b);
     if (is_level(t, f, d)) levels.push_back(a);
   }
@@ -200,7 +187,7 @@ bool inside_unrolled(const AnalysisTopology& t, AFaceId x, const CylinderSection
 
 /// Step 2b: gives one wall crossing height z one more section edge; false when it has all.
 bool cut_wall(AnalysisTopology& t, const vt::Translator& tr, AFaceId x, Vec3 d, double z, double tol) {
-  const auto [lo, hi] = height_range(t, x, d);
+  const auto [lo, hi] = extent_along(t, x, d);
   if (!(lo < z - tol && hi > z + tol)) return false;
   auto at = vertices_at(t, x, d, z, tol);
   if (const auto* pl = std::get_if<kernel::Plane>(&t.face(x).surface)) {
@@ -272,7 +259,7 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
         if (std::any_of(poly.begin(), poly.end(), [&](Vec3 p) { return std::abs(kernel::dot(p, d) - z) > tol; })) continue;
         std::vector<AFaceId> fs;
         for (AFaceId x : t.faces_of(oe.edge))
-          if (in_cell(t, x, cell)) fs.push_back(x);
+          if (bounds(t, x, cell)) fs.push_back(x);
         if (fs.size() != 2) throw Refusal("edge " + std::to_string(oe.edge.value()) + " bounds " + std::to_string(fs.size()) + " faces of the cell");
         const bool w0 = is_wall(t, fs[0], d), w1 = is_wall(t, fs[1], d);
         if (w0 && w1) {  // a wall's section: the cell is on both sides of the level there
@@ -284,7 +271,7 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
         // The level face's outside is empty; the cross-section continues beside it only
         // where the wall rises on that side (a pocket's floor and its wall).
         const double up = kernel::dot(outward_normal(t, tr, level, cell, poly.front()), d);
-        const auto [lo, hi] = height_range(t, wall, d);
+        const auto [lo, hi] = extent_along(t, wall, d);
         if (up > 0 ? hi > z + tol : lo < z - tol) out.push_back(oe.edge);
       }
   return out;
@@ -401,19 +388,7 @@ void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   std::vector<vt::CutPiece> sheet;
   for (vt::CutPiece& piece : section_pieces(t, edges, d, z, tol)) {
     sheet.push_back(std::move(piece));
-    // The cell holding the piece: one whose faces use every edge of it.
-    auto holds = [&](ABodyId c) {
-      for (const vt::CutPiece& p : sheet)
-        for (const vt::ALoop& l : p.loops)
-          for (const AOrientedEdge& oe : l.edges) {
-            const auto fs = t.faces_of(oe.edge);
-            if (std::none_of(fs.begin(), fs.end(), [&](AFaceId f) { return in_cell(t, f, c); })) return false;
-          }
-      return true;
-    };
-    ABodyId holder;
-    for (ABodyId c : t.bodies())
-      if (!holder.valid() && holds(c)) holder = c;
+    const ABodyId holder = cell_holding(t, sheet);
     if (!holder.valid()) throw Refusal("a level piece lies in no cell");
     if (!t.separates(holder, sheet)) continue;  // cut together with the next piece
     t.split_body(holder, std::move(sheet));

@@ -74,6 +74,34 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
   return {};
 }
 
+bool bounds(const vt::AnalysisTopology& t, vt::AFaceId f, vt::ABodyId c) {
+  return t.face(f).cells[0] == c || t.face(f).cells[1] == c;
+}
+
+std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceId f, Vec3 d) {
+  double lo = 1e300, hi = -1e300;
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const vt::AOrientedEdge& oe : l.edges)
+      for (const Vec3& q : t.edge(oe.edge).polyline) lo = std::min(lo, kernel::dot(q, d)), hi = std::max(hi, kernel::dot(q, d));
+  return {lo, hi};
+}
+
+vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet) {
+  auto holds = [&](vt::ABodyId c) {
+    for (const vt::CutPiece& piece : sheet)
+      for (const vt::ALoop& l : piece.loops)
+        for (const vt::AOrientedEdge& oe : l.edges) {
+          if (t.edge(oe.edge).kind == vt::Kind::Orphan) continue;
+          const auto fs = t.faces_of(oe.edge);
+          if (std::none_of(fs.begin(), fs.end(), [&](vt::AFaceId f) { return bounds(t, f, c); })) return false;
+        }
+    return true;
+  };
+  for (vt::ABodyId c : t.bodies())
+    if (holds(c)) return c;
+  return {};
+}
+
 Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell, Vec3 near) {
   const Vec3 n = tr.face_normal(x, near);
   return t.face(x).cells[0] == cell ? n : -n;

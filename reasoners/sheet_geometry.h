@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "kernel/model.h"
@@ -31,6 +32,16 @@ struct Frame {
   kernel::Vec3 to3(kernel::Point2 q, double offset = 0) const { return o + q[0] * u + q[1] * v + offset * n; }
   friend bool operator==(const Frame&, const Frame&) = default;
 };
+
+/// Whether face f bounds cell c (either side).
+bool bounds(const vt::AnalysisTopology& t, vt::AFaceId f, vt::ABodyId c);
+
+/// The range [min, max] of dot(q, d) over the points q of face f's boundary polylines.
+std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceId f, kernel::Vec3 d);
+
+/// The alive cell, lowest id first, whose faces use every edge of a cutting sheet that is not
+/// an orphan (orphans run through the cell's inside); invalid if none.
+vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet);
 
 /// Face x's normal near `near`, pointing out of `cell` (x bounds it).
 kernel::Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell,

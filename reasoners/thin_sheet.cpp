@@ -74,7 +74,7 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
     // that both faces bound.
     cell = {};
     for (vt::ABodyId c : t.face(f).cells)
-      if (c.valid() && !claimed.count(c) && (t.face(g).cells[0] == c || t.face(g).cells[1] == c)) cell = c;
+      if (c.valid() && !claimed.count(c) && bounds(t, g, c)) cell = c;
     if (!cell.valid()) return std::nullopt;
   } else if (!cell.valid() || open_side(t, g, claimed) != cell) {
     return std::nullopt;
@@ -113,7 +113,7 @@ std::pair<double, double> depth_range(const AnalysisTopology& t, const Pair& p, 
 /// (in the whole cellular model an interface edge bounds more).
 AFaceId across_in_cell(const AnalysisTopology& t, AEdgeId e, AFaceId f, vt::ABodyId cell) {
   for (AFaceId x : t.faces_of(e))
-    if (x != f && (t.face(x).cells[0] == cell || t.face(x).cells[1] == cell)) return x;
+    if (x != f && bounds(t, x, cell)) return x;
   return {};
 }
 
@@ -506,21 +506,7 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
     for (std::size_t i = 0; i < pieces.size(); ++i)
       if (group[i] == g) sheet.push_back(pieces[i]);
     if (sheet.empty()) continue;
-    // The cell holding this sheet: the one whose faces use every non-orphan edge of it.
-    auto holds = [&](vt::ABodyId c) {
-      for (const vt::CutPiece& piece : sheet)
-        for (const vt::ALoop& l : piece.loops)
-          for (const AOrientedEdge& oe : l.edges) {
-            if (t.edge(oe.edge).kind == vt::Kind::Orphan) continue;
-            const auto fs = t.faces_of(oe.edge);
-            if (std::none_of(fs.begin(), fs.end(), [&](AFaceId f) { return t.face(f).cells[0] == c || t.face(f).cells[1] == c; }))
-              return false;
-          }
-      return true;
-    };
-    vt::ABodyId cell;
-    for (vt::ABodyId c : t.bodies())
-      if (!cell.valid() && holds(c)) cell = c;
+    const vt::ABodyId cell = cell_holding(t, sheet);
     if (!cell.valid()) throw Refusal("a cutting sheet lies in no cell");
     if (!t.separates(cell, sheet)) continue;
     const auto split = t.split_body(cell, std::move(sheet));
