@@ -38,10 +38,42 @@ void print_faces(const kernel::Model& m, const vt::AnalysisTopology& t, const re
   }
 }
 
+/// The cells of the decomposition, one line each (with --faces every face of every swept
+/// cell), the residual cells and the reasoners' notes.
+void print_cells(const CommandLine& cl, const Pipeline& p) {
+  const kernel::Model& m = p.model;
+  const vt::AnalysisTopology& t = p.analysis;
+  const reasoners::Decomposition& d = p.decomposition;
+  std::cout << fmt::format("{}: {} cells ({} swept, {} residual), reasoners {}\n", cl.model, t.bodies().size(),
+                           d.sweeps.size(), d.residual.size(), fmt::join(d.sequence, ","));
+  for (const auto& s : d.sweeps)
+    std::cout << fmt::format("  cell {:3}  sweep ({:<10})  {:>8.4g} along ({:+.3g}, {:+.3g}, {:+.3g})  from {}  to {}  {} walls\n",
+                             s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,
+                             s.direction.z + 0.0, face_label(m, t, s.source), face_label(m, t, s.target), s.walls.size());
+  if (cl.faces)
+    for (const auto& s : d.sweeps) {
+      std::cout << fmt::format("  cell {} faces:\n", s.cell.value());
+      print_faces(m, t, s);
+    }
+  for (vt::ABodyId b : d.residual) {
+    const CellExtent e = cell_extent(t, b);
+    std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",
+                             b.value(), e.faces, e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0, e.hi.x + 0.0, e.hi.y + 0.0,
+                             e.hi.z + 0.0);
+  }
+  for (const std::string& n : d.notes) std::cout << "  note: " << n << "\n";
+}
+
 }  // namespace
 
 int run_decompose(const CommandLine& cl) {
-  const Pipeline p = run_pipeline(cl);
+  Pipeline p = decompose_model(cl);
+  try {
+    solve_recipe(cl, p);
+  } catch (const InputError&) {
+    if (!cl.json) print_cells(cl, p);  // what the recipe was asked to mesh, before the error
+    throw;
+  }
   const kernel::Model& m = p.model;
   const vt::AnalysisTopology& t = p.analysis;
   const reasoners::Decomposition& d = p.decomposition;
@@ -72,24 +104,7 @@ int run_decompose(const CommandLine& cl) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << fmt::format("{}: {} cells ({} swept, {} residual), reasoners {}\n", cl.model, t.bodies().size(),
-                           d.sweeps.size(), d.residual.size(), fmt::join(d.sequence, ","));
-  for (const auto& s : d.sweeps)
-    std::cout << fmt::format("  cell {:3}  sweep ({:<10})  {:>8.4g} along ({:+.3g}, {:+.3g}, {:+.3g})  from {}  to {}  {} walls\n",
-                             s.cell.value(), s.reasoner, s.length, s.direction.x + 0.0, s.direction.y + 0.0,
-                             s.direction.z + 0.0, face_label(m, t, s.source), face_label(m, t, s.target), s.walls.size());
-  if (cl.faces)
-    for (const auto& s : d.sweeps) {
-      std::cout << fmt::format("  cell {} faces:\n", s.cell.value());
-      print_faces(m, t, s);
-    }
-  for (vt::ABodyId b : d.residual) {
-    const CellExtent e = cell_extent(t, b);
-    std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",
-                             b.value(), e.faces, e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0, e.hi.x + 0.0, e.hi.y + 0.0,
-                             e.hi.z + 0.0);
-  }
-  for (const std::string& n : d.notes) std::cout << "  note: " << n << "\n";
+  print_cells(cl, p);
   std::cout << fmt::format("recipe: size {:.4g}, {} variables, {} equalities, {} even sums: {} (objective {:.4g}, {:.3f} s)\n",
                            r.size, r.problem.vars.size(), r.problem.equalities.size(), r.problem.even_sums.size(),
                            r.solution.solver_status, r.solution.objective, r.solution.stats.seconds);

@@ -10,11 +10,6 @@
 #include "vt/analysis_cds.h"
 
 namespace vtm::app {
-namespace {
-
-
-}  // namespace
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -26,7 +21,7 @@ std::vector<std::string> split_list(const std::string& s) {
   }
 }
 
-Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
+Pipeline decompose_model(const CommandLine& cl, Progress* progress) {
   auto stage = [&](const std::string& what) {
     if (progress) progress->stage(what);
   };
@@ -49,14 +44,23 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   stage("decomposing");
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);
   p.decompose_s = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  stage("solving the meshing recipe (lp_solve)");
+  return p;
+}
+
+void solve_recipe(const CommandLine& cl, Pipeline& p, Progress* progress) {
+  if (progress) progress->stage("solving the meshing recipe (lp_solve)");
+  const auto t0 = std::chrono::steady_clock::now();
   reasoners::RecipeOptions ropt;
   ropt.size = cl.size;
   auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
   if (!recipe) throw InputError(cl.model + ": meshing recipe: " + recipe.error().message);
   p.recipe = std::move(recipe).value();
   p.recipe_s = seconds_since(t0);
+}
+
+Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
+  Pipeline p = decompose_model(cl, progress);
+  solve_recipe(cl, p, progress);
   return p;
 }
 

@@ -36,8 +36,15 @@ struct Pipeline {
 /// "thin-sheet,sweepable,prism" -> {"thin-sheet", "sweepable", "prism"}.
 std::vector<std::string> split_list(const std::string& s);
 
-/// Throws InputError naming the model for a recipe that cannot be solved.
-/// `progress`, if given, gets a stage() call before each of the three stages.
+/// The first two stages: the B-rep of the model and its decomposition (`recipe` left empty).
+/// `progress`, if given, gets a stage() call before each stage.
+Pipeline decompose_model(const CommandLine& cl, Progress* progress = nullptr);
+
+/// The third stage: solves `p.recipe` for `p.decomposition`.
+/// Throws InputError naming the model for a recipe that cannot be solved (`p` keeps its cells).
+void solve_recipe(const CommandLine& cl, Pipeline& p, Progress* progress = nullptr);
+
+/// decompose_model, then solve_recipe.
 Pipeline run_pipeline(const CommandLine& cl, Progress* progress = nullptr);
 
 /// The CDS of the run: design and analysis topology, VT relation, strategies, the reasoner
