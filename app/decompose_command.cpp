@@ -23,14 +23,15 @@
 namespace vtm::app {
 namespace {
 
-/// The faces of a swept cell, one line each: role, label, area, centroid, the cell across.
-void print_faces(const kernel::Model& m, const vt::AnalysisTopology& t, const reasoners::SweepPlan& s) {
+/// The faces of a cell, one line each: role (source, target, wall of the sweep `s`, or "-" in
+/// a residual cell, s == nullptr), label, area, centroid, the cell across.
+void print_faces(const kernel::Model& m, const vt::AnalysisTopology& t, vt::ABodyId cell, const reasoners::SweepPlan* s) {
   const vt::Translator tr(m, t);
-  for (const vt::AOrientedFace& of : t.body(s.cell).faces) {
+  for (const vt::AOrientedFace& of : t.body(cell).faces) {
     const vt::AFaceId f = of.face;
-    const char* role = f == s.source ? "source" : f == s.target ? "target" : "wall";
+    const char* role = !s ? "-" : f == s->source ? "source" : f == s->target ? "target" : "wall";
     const auto& c = t.face(f).cells;
-    const vt::ABodyId across = c[0] == s.cell ? c[1] : c[0];
+    const vt::ABodyId across = c[0] == cell ? c[1] : c[0];
     const kernel::Vec3 g = tr.face_centroid(f);
     std::cout << fmt::format("      {:<6} {:<28} area {:>9.4g}  centroid ({:.4g}, {:.4g}, {:.4g})  {}\n", role,
                              face_label(m, t, f), tr.face_area(f), g.x + 0.0, g.y + 0.0, g.z + 0.0,
@@ -53,13 +54,14 @@ void print_cells(const CommandLine& cl, const Pipeline& p) {
   if (cl.faces)
     for (const auto& s : d.sweeps) {
       std::cout << fmt::format("  cell {} faces:\n", s.cell.value());
-      print_faces(m, t, s);
+      print_faces(m, t, s.cell, &s);
     }
   for (vt::ABodyId b : d.residual) {
     const CellExtent e = cell_extent(t, b);
     std::cout << fmt::format("  cell {:3}  residual  {} faces, box ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g})\n",
                              b.value(), e.faces, e.lo.x + 0.0, e.lo.y + 0.0, e.lo.z + 0.0, e.hi.x + 0.0, e.hi.y + 0.0,
                              e.hi.z + 0.0);
+    if (cl.faces) print_faces(m, t, b, nullptr);
   }
   for (const std::string& n : d.notes) std::cout << "  note: " << n << "\n";
 }

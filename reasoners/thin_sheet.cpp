@@ -88,8 +88,9 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
   const double d = kernel::dot(nf, pf->origin - pg->origin);
   if (d <= 0) return std::nullopt;
   Pair p{f, g, cell, d, frame_of(pf->origin, nf), {}, 0};
-  const auto r = kernel::polygon_boolean({face_polygon(tr, f, p.frame)}, {face_polygon(tr, g, p.frame)},
-                                         kernel::BooleanOp::Intersection);
+  const kernel::Polygon2 a = face_polygon(tr, f, p.frame), b = face_polygon(tr, g, p.frame);
+  if (a.outer.size() < 3 || b.outer.size() < 3) return std::nullopt;  // a slit: no area to pair
+  const auto r = kernel::polygon_boolean({a}, {b}, kernel::BooleanOp::Intersection);
   if (r.size() != 1) return std::nullopt;
   p.overlap = r[0];
   p.area = kernel::area(r[0]);
@@ -317,17 +318,6 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     const auto corners = kernel::polyline_corners(closed);  // indices into `closed`: ring index + 1
     is_break[corners.empty() ? 0 : corners.front() - 1] = true;
   }
-  // imprint_loop wants the ring counter-clockwise seen from the face's outside.
-  kernel::Loop2 flat;
-  for (const Segment& sg : segs) flat.push_back(sg.a);
-  if ((kernel::signed_area(flat) > 0) != first_face) {
-    std::reverse(ring.begin(), ring.end());
-    std::reverse(is_break.begin(), is_break.end());
-    std::rotate(is_break.begin(), is_break.end() - 1, is_break.end());  // a break marks a segment start
-  }
-  std::vector<std::size_t> breaks;
-  for (std::size_t i = 0; i < is_break.size(); ++i)
-    if (is_break[i]) breaks.push_back(i);
   const vt::Translator tr(design, t);
   const kernel::Surface plane = t.face(first_face ? p.f : p.g).surface;
   for (const vt::AOrientedFace& of : t.body(p.cell).faces) {
@@ -336,6 +326,17 @@ void imprint_ring(AnalysisTopology& t, const kernel::Model& design, const std::v
     if (!q || std::abs(std::abs(kernel::dot(q->normal, pl->normal)) - 1) > 1e-9 ||
         std::abs(kernel::dot(q->origin - pl->origin, pl->normal)) > tol || !tr.face_contains(of.face, ring[0]))
       continue;
+    // imprint_loop wants the ring counter-clockwise about the face's own loop normal, which
+    // for a face between two cells may point into the pair's cell.
+    Vec3 newell;
+    for (std::size_t i = 0; i < ring.size(); ++i) newell = newell + kernel::cross(ring[i], ring[(i + 1) % ring.size()]);
+    if (kernel::dot(newell, tr.face_normal(of.face, ring[0])) < 0) {
+      std::reverse(ring.begin(), ring.end());
+      std::reverse(is_break.begin(), is_break.end());  // a break is a property of its vertex
+    }
+    std::vector<std::size_t> breaks;
+    for (std::size_t i = 0; i < is_break.size(); ++i)
+      if (is_break[i]) breaks.push_back(i);
     t.imprint_loop(of.face, ring, breaks);
     return;
   }

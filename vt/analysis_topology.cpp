@@ -10,6 +10,7 @@
 
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
+#include "kernel/union_find.h"
 
 namespace vtm::vt {
 namespace {
@@ -522,30 +523,54 @@ static Sense piece_sense(const AnalysisTopology& t, const CutPiece& piece) {
 }
 
 std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const {
-  std::set<AEdgeId> cut;
+  std::map<AEdgeId, int> cut;  // edge -> how many times the pieces' loops use it
   for (const CutPiece& piece : pieces)
     for (const ALoop& loop : piece.loops)
-      for (const AOrientedEdge& oe : loop.edges) cut.insert(oe.edge);
+      for (const AOrientedEdge& oe : loop.edges) ++cut[oe.edge];
   const ABody& old = body(b);
-  // Group the body's faces: neighbours across an edge that is not cut are on one side.
   std::map<AEdgeId, std::vector<std::size_t>> users;  // edge -> indices into old.faces
   for (std::size_t i = 0; i < old.faces.size(); ++i)
     for (const ALoop& l : face(old.faces[i].face).loops)
       for (const AOrientedEdge& oe : l.edges) users[oe.edge].push_back(i);
-  std::vector<int> side(old.faces.size(), -1);
-  std::vector<std::size_t> stack{0};
-  side[0] = 0;
-  while (!stack.empty()) {
-    const std::size_t i = stack.back();
-    stack.pop_back();
-    for (const ALoop& l : face(old.faces[i].face).loops)
-      for (const AOrientedEdge& oe : l.edges)
-        if (!cut.count(oe.edge))
-          for (std::size_t j : users[oe.edge])
-            if (side[j] < 0) side[j] = 0, stack.push_back(j);
+  // Two faces meeting at an edge that is not cut are on one side: components. Two faces
+  // meeting at an edge that one piece starts from are on opposite sides: the cell is a wedge
+  // between them there, and the piece runs into it. The second rule places faces whose every
+  // edge is cut (a pocket's floor in the plane of a level cut), which the first cannot reach.
+  // A component opposite itself (a ring cell with one cut: the sheet does not separate it)
+  // leaves every face on side 0.
+  kernel::UnionFind same(old.faces.size());
+  std::vector<std::pair<std::size_t, std::size_t>> opposite;
+  for (const auto& [e, u] : users) {
+    const auto c = cut.find(e);
+    if (c == cut.end()) {
+      for (std::size_t j : u) same.unite(static_cast<std::uint32_t>(u[0]), static_cast<std::uint32_t>(j));
+    } else if (c->second == 1 && u.size() == 2 && u[0] != u[1]) {
+      opposite.emplace_back(u[0], u[1]);
+    }
   }
-  for (int& s : side)
-    if (s < 0) s = 1;
+  auto comp = [&](std::size_t i) { return static_cast<std::size_t>(same.find(static_cast<std::uint32_t>(i))); };
+  std::map<std::size_t, std::vector<std::size_t>> across;  // component -> components opposite it
+  for (const auto& [i, j] : opposite) across[comp(i)].push_back(comp(j)), across[comp(j)].push_back(comp(i));
+  std::map<std::size_t, int> colour;
+  std::vector<std::size_t> stack{comp(0)};
+  colour[comp(0)] = 0;
+  while (!stack.empty()) {
+    const std::size_t c = stack.back();
+    stack.pop_back();
+    for (std::size_t o : across[c]) {
+      if (const auto it = colour.find(o); it != colour.end()) {
+        if (it->second == colour[c]) return std::vector<int>(old.faces.size(), 0);
+        continue;
+      }
+      colour[o] = 1 - colour[c];
+      stack.push_back(o);
+    }
+  }
+  std::vector<int> side(old.faces.size());
+  for (std::size_t i = 0; i < side.size(); ++i) {
+    const auto it = colour.find(comp(i));
+    side[i] = it == colour.end() ? 1 : it->second;
+  }
   return side;
 }
 

@@ -90,3 +90,53 @@ TEST_CASE("reasoners/layers: a bore notched below the level is cut only where it
   CHECK(d.sweeps.size() == t.bodies().size());
   CHECK(t.bodies().size() >= 4);  // under the boss, beside the notch, the notch's roof, the boss
 }
+
+TEST_CASE("reasoners/layers: a pocket's ceiling goes with the slab above the level through it", "[reasoners][property]") {
+  // Cut at the ceiling's height, the ceiling has no edge that is not on the cut: it is placed
+  // by the wedge rule of split_body (the faces at a cut edge lie on its two sides), not left
+  // to whichever side the flood fill did not reach.
+  const kernel::Model m = kernel::build_model(
+      "difference() { cube(size = [60, 40, 6]); multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, -1], [0, 0, 0, 1]]) "
+      "{ cube(size = [15, 12, 3]); } }",
+      "p.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  Decomposition d;
+  run_layers(m, t, d);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
+  const vt::Translator tr(m, t);
+  double volume = 0;
+  for (const SweepPlan& s : d.sweeps) {
+    CHECK(walls_contain(t, s));
+    volume += tr.face_area(s.source) * s.length;
+  }
+  CHECK(volume == Approx(60 * 40 * 6 - 15 * 12 * 2));
+}
+
+TEST_CASE("reasoners/layers: pockets from both faces become columns through the middle slab", "[reasoners][property]") {
+  // The middle slab's columns imprint their rings on level pieces shared with the slabs
+  // below and above, whose loops run the other way round from the slab's side (imprint_ring
+  // orients by the face's own normal).
+  const kernel::Model m = kernel::build_model(
+      "difference() { cube(size = [60, 40, 6]); multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, -1], [0, 0, 0, 1]]) "
+      "{ cube(size = [15, 12, 3]); } multmatrix([[1, 0, 0, 5], [0, 1, 0, 5], [0, 0, 1, 4], [0, 0, 0, 1]]) "
+      "{ cube(size = [10, 20, 3]); } }",
+      "p.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  Decomposition d;
+  run_layers(m, t, d);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
+  const vt::Translator tr(m, t);
+  double volume = 0;
+  for (const SweepPlan& s : d.sweeps) {
+    CHECK(walls_contain(t, s));
+    CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-9));
+    volume += tr.face_area(s.source) * s.length;
+  }
+  CHECK(volume == Approx(60 * 40 * 6 - 15 * 12 * 2 - 10 * 20 * 2));
+}
