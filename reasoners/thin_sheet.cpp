@@ -159,10 +159,13 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
         if (along > tol && along < std::sqrt(len2) - tol && ex * ex + ey * ey <= tol * tol) inside.emplace_back(s, q);
       }
       std::sort(inside.begin(), inside.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-      refined.push_back(a);
+      if (refined.empty() || std::hypot(a[0] - refined.back()[0], a[1] - refined.back()[1]) > tol) refined.push_back(a);
       for (const auto& [s, q] : inside)
         if (std::hypot(q[0] - refined.back()[0], q[1] - refined.back()[1]) > tol) refined.push_back(q);
     }
+    // No segment shorter than the tolerance (the booleans may leave two points that close).
+    while (refined.size() > 3 && std::hypot(refined.front()[0] - refined.back()[0], refined.front()[1] - refined.back()[1]) <= tol)
+      refined.pop_back();
     ring = std::move(refined);
   }
   for (const kernel::Loop2& ring : rings) {

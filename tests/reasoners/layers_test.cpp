@@ -140,3 +140,21 @@ TEST_CASE("reasoners/layers: pockets from both faces become columns through the 
   }
   CHECK(volume == Approx(60 * 40 * 6 - 15 * 12 * 2 - 10 * 20 * 2));
 }
+
+TEST_CASE("reasoners/layers: an overlap ring with two points closer than the tolerance has no empty segment", "[reasoners][property]") {
+  // A pocket from each face, 1 mm apart (random part 21000116 moved apart, turned to z): the
+  // top slab's overlap ring came back from the booleans with a segment of no length, which
+  // was classified as a cut with nothing to run along.
+  const kernel::Model m = kernel::build_model(
+      "difference() { cube(size = [137.75, 185.36, 5.96]);"
+      " multmatrix([[1, 0, 0, 45.29], [0, 1, 0, 6.84], [0, 0, 1, 4.02], [0, 0, 0, 1]]) { cube(size = [38.89, 32.47, 2.94]); }"
+      " multmatrix([[1, 0, 0, 85.18], [0, 1, 0, 11.15], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [8.41, 26.91, 3.05]); } }",
+      "p.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  Decomposition d;
+  run_layers(m, t, d);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
+}
