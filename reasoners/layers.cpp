@@ -44,10 +44,28 @@ bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
 /// A surface that contains d: a wall.
 bool is_wall(const AnalysisTopology& t, AFaceId f, Vec3 d) { return contains_direction(t.face(f).surface, d); }
 
+/// Whether every edge of wall f runs along d (a straight segment parallel to it) or at one
+/// height: a wall the levels cut into strips that sweep along d. A plane containing d with a
+/// hole's rim across it (a rib's foot over a hole, taken along the rib's thickness) is not.
+bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const AOrientedEdge& oe : l.edges) {
+      const auto& poly = t.edge(oe.edge).polyline;
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& p : poly) lo = std::min(lo, kernel::dot(p, d)), hi = std::max(hi, kernel::dot(p, d));
+      if (hi - lo <= tol) continue;  // at one height
+      const Vec3 foot = poly.front() - kernel::dot(poly.front(), d) * d;
+      for (const Vec3& p : poly)
+        if (kernel::norm(p - kernel::dot(p, d) * d - foot) > tol) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell) {
   const auto faces = faces_of_cell(t, cell);
+  const double tol = model_tolerance(tr.design());
   std::optional<Vec3> best;
   double best_area = 0;
   for (AFaceId f : faces) {
@@ -64,7 +82,7 @@ std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Transla
     bool layered = true;
     for (AFaceId x : faces) {
       if (is_level(t, x, d)) area += tr.face_area(x);
-      else if (!is_wall(t, x, d)) layered = false;
+      else if (!is_wall(t, x, d) || !edges_follow(t, x, d, tol)) layered = false;
     }
     if (layered && area > best_area * (1 + 1e-9)) best = d, best_area = area;
   }

@@ -20,6 +20,8 @@ class Translator {
  public:
   /// Both must outlive the translator.
   Translator(const kernel::Model& design, const AnalysisTopology& analysis) : design_(design), t_(analysis) {}
+  /// The design model the analysis entities are translated onto.
+  const kernel::Model& design() const { return design_; }
 
   kernel::Vec3 point(AVertexId v) const { return t_.vertex(v).point; }
   double edge_length(AEdgeId e) const;
