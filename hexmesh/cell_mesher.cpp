@@ -343,12 +343,12 @@ class Mesher {
     }
     // A four-sided patch with equal opposite sides (the recipe maps them where it can) gets a
     // structured grid by TFI; anything else is paved.
-    if (auto mapped = mapped_if_four_sided(loops)) {
+    kernel::Plane outward = *plane;
+    outward.normal = tr_.face_normal(f, plane->origin);
+    if (auto mapped = mapped_if_four_sided(loops, outward.normal)) {
       faces_[f] = register_mesh(*mapped);
       return;
     }
-    kernel::Plane outward = *plane;
-    outward.normal = tr_.face_normal(f, plane->origin);
     // A finer interior sometimes succeeds where the first try leaves a folded quad.
     auto q = unstructured_quad(loops, outward, a_.size);
     for (double factor : {0.7, 0.5})
@@ -366,8 +366,9 @@ class Mesher {
   }
 
   /// A face with one loop that turns at exactly four nodes, opposite sides with equal node
-  /// counts: mapped by TFI instead of paved.
-  static std::optional<QuadMesh> mapped_if_four_sided(const std::vector<std::vector<Vec3>>& loops) {
+  /// counts: mapped by TFI instead of paved, unless a quad of the TFI is not positive (a
+  /// concave face with four corners, such as a disk notched from its side, folds).
+  static std::optional<QuadMesh> mapped_if_four_sided(const std::vector<std::vector<Vec3>>& loops, Vec3 normal) {
     if (loops.size() != 1) return std::nullopt;
     const auto& l = loops[0];
     const std::size_t n = l.size();
@@ -384,7 +385,14 @@ class Mesher {
         if (i == corners[(k + 1) % 4]) break;
       }
     if (sides[0].size() != sides[2].size() || sides[1].size() != sides[3].size()) return std::nullopt;
-    return mapped_quad(sides);
+    QuadMesh m = mapped_quad(sides);
+    auto all_positive = [&](Vec3 n) {
+      return std::all_of(m.quads.begin(), m.quads.end(), [&](const auto& q) {
+        return quad_scaled_jacobian({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]}, n) > 0;
+      });
+    };
+    if (!all_positive(normal) && !all_positive(-1.0 * normal)) return std::nullopt;
+    return m;
   }
 
   /// The sources (and the targets other sweeps start from): a face meshed already (a mapped

@@ -8,6 +8,7 @@
 #include "kernel/error.h"
 #include "reasoners/cell_sides.h"
 #include "reasoners/layers.h"
+#include "reasoners/plan_check.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 
@@ -110,6 +111,11 @@ Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t,
                           ": a later cut split its source or target, or left a wall that does not map along the sweep; left residual");
   }
   match_sources_and_targets(design, t, fresh);
+  // A plan the sweep cannot mesh (reasoners/plan_check.h) leaves its cell residual.
+  for (const PlanDefect& d : plan_defects(t, fresh, model_tolerance(design))) {
+    out.notes.push_back("cell " + std::to_string(d.cell.value()) + ": not a sweep: " + d.reason + "; left residual");
+    std::erase_if(fresh, [&](const SweepPlan& s) { return s.cell == d.cell; });
+  }
   drop_inconsistent(design, t, fresh, out.notes);
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });

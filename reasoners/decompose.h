@@ -29,8 +29,8 @@ struct DecomposeOptions {
 
 /// Runs the sequence on t (and the fallback, see DecomposeOptions), then gives every sweep's
 /// source and target matching vertices (a vertex of one, moved along the sweep, splits an
-/// edge of the other), and drops the plans whose cells overlap (reasoners/cell_sides.h), with
-/// a note each. Throws InputError naming an unknown reasoner and listing the known.
+/// edge of the other), and drops the plans a sweep cannot mesh (reasoners/plan_check.h) and
+/// the plans whose cells overlap (reasoners/cell_sides.h), with a note each. Throws InputError naming an unknown reasoner and listing the known.
 /// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan;
 /// out.sequence = the sequence that made it.
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});

@@ -92,6 +92,21 @@ difference() {
 )");
 }
 
+TEST_CASE("app/conformity: a concave source with four corners is paved, not mapped", "[app][property]") {
+  // Seed 21000456: the boss's top is a disk notched by the rib's end, its loop turns at the
+  // notch's four corners only (the facets turn less); the mesher mapped it by TFI, which
+  // folded over the notch, and the sweep down through the plate had 32 of 56 hexes with a
+  // non-positive corner (exit 4). A TFI with a non-positive quad is now paved instead.
+  require_valid("s21000456", R"(rotate([-90, 0, 0])
+union() {
+  cube([158.91, 34.54, 2.59]);
+  translate([0.00, 0.00, 2.59]) cube([5.61, 34.54, 9.00]);
+  translate([0.00, 5.85, 2.59]) cube([116.81, 3.64, 18.66]);
+  translate([116.81, 7.67, 2.59]) cylinder(r = 3.47, h = 8.99, $fn = 16);
+}
+)");
+}
+
 TEST_CASE("app/conformity: overlapping cells are refused with their region, not meshed", "[app][property]") {
   // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
