@@ -410,21 +410,47 @@ class Mesher {
       bool changed = false;
       for (const auto& s : a_.sweeps) {
         const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
+        const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
-          copy_across(s.target, s.source, -s.length * s.direction);
-          translated_.insert(s.cell), changed = true;
+          if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
+          else mesh_paved(s.source);  // swept onto the target's own mesh (target_points)
+          changed = true;
         } else if (src && !tgt && shared(s, s.target)) {
-          copy_across(s.source, s.target, s.length * s.direction);
-          translated_.insert(s.cell), changed = true;
+          if (copy_fits(s.source, s.target, shift)) copy_across(s.source, s.target, shift), translated_.insert(s.cell);
+          else mesh_paved(s.target);
+          changed = true;
         }
       }
       if (changed) continue;
       const auto next = std::find_if(a_.sweeps.begin(), a_.sweeps.end(), [&](const auto& s) { return !faces_.count(s.source); });
-      if (next == a_.sweeps.end()) return;
+      if (next == a_.sweeps.end()) break;
       mesh_paved(next->source);
       // A source paved on its own sweeps by translation unless its target was meshed apart.
       if (!faces_.count(next->target)) translated_.insert(next->cell);
     }
+    // A target left to the sweep whose edges do not carry the source's nodes moved (see
+    // copy_fits) is meshed on its own; the sweep blends onto it.
+    for (const auto& s : a_.sweeps)
+      if (!faces_.count(s.target) && !copy_fits(s.source, s.target, s.length * s.direction)) {
+        mesh_paved(s.target);
+        translated_.erase(s.cell);
+      }
+  }
+
+  /// Whether the edges of face `to` have the nodes of their twins on `from` moved by shift,
+  /// so that a copy of from's mesh meets them. Not so when the two got their nodes from
+  /// different sweeps they climb (lateral edges of two cells swept across this one whose
+  /// layers differ): `to` is then meshed on its own and the sweep blends between the two.
+  bool copy_fits(vt::AFaceId from, vt::AFaceId to, Vec3 shift) const {
+    for (const auto& tw : tr_.translated_edges(from, to, shift, tol_)) {
+      const auto a = edge_points(tw.edge), b = edge_points(tw.image);
+      if (a.size() != b.size()) return false;
+      // As sets: a closed edge (a hole's ring) may run either way round its twin.
+      for (const Vec3& q : b)
+        if (std::none_of(a.begin(), a.end(), [&](const Vec3& p) { return kernel::distance(p + shift, q) <= tol_; }))
+          return false;
+    }
+    return true;
   }
 
   /// Face `to` meshed as the image of face `from` (meshed already) moved by `shift`.

@@ -65,6 +65,10 @@ class Checker {
     if (auto d = covered(s_.target, "target", s_.source, "source", -1.0 * shift)) return d;
     for (vt::AFaceId w : s_.walls)
       if (auto d = wall(w)) return d;
+    if (auto d = slit(s_.source, "source")) return d;
+    if (auto d = slit(s_.target, "target")) return d;
+    for (vt::AFaceId w : s_.walls)
+      if (auto d = slit(w, "wall")) return d;
     return std::nullopt;
   }
 
@@ -107,6 +111,24 @@ class Checker {
       if (off_level > tol_ && off_line > tol_)
         return defect(w, face_name("wall", w) + ": edge " + std::to_string(e.value()) +
                              " is neither level nor along the sweep (it leaves the line along it by " + number(off_line) + ")");
+    }
+    return std::nullopt;
+  }
+
+  /// No two edges of f overlap: the midpoint of every segment of an edge lies on no other
+  /// edge of f (a loop that runs out along a line and back, around a piece split off the face
+  /// without splitting the edges it touches).
+  std::optional<PlanDefect> slit(vt::AFaceId f, const char* role) const {
+    const auto edges = edges_of(t_, f);
+    for (vt::AEdgeId e : edges) {
+      const auto& poly = t_.edge(e).polyline;
+      for (std::size_t i = 1; i < poly.size(); ++i) {
+        const Vec3 m = 0.5 * (poly[i - 1] + poly[i]);
+        for (vt::AEdgeId o : edges)
+          if (o != e && kernel::dist_to_polyline(m, t_.edge(o).polyline) <= tol_)
+            return defect(f, face_name(role, f) + ": edges " + std::to_string(e.value()) + " and " + std::to_string(o.value()) +
+                                 " overlap (its loop runs along a line and back)");
+      }
     }
     return std::nullopt;
   }

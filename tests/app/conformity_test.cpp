@@ -107,6 +107,57 @@ union() {
 )");
 }
 
+TEST_CASE("app/conformity: a face whose edges got other nodes than its twin's is meshed on its own", "[app][property]") {
+  // Seed 21000537: the plate's strips under the wall are swept along y; their edges across
+  // the plate climb the cells swept along x beside them, whose layers differ (one steps at
+  // the bottom pocket's depth 0.98, the other is divided evenly), so a strip's source edge
+  // and its twin on the target carry other nodes. The mesher copied the target's mesh onto
+  // the source (or swept the source onto an unmeshed target) as if they matched: the strip's
+  // hexes and the next strip's met on a wall without sharing nodes (exit 4). Such a face is
+  // now meshed from its own edges and the sweep blends between the two ends.
+  require_valid("s21000537", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([167.56, 82.82, 3.10]);
+    translate([0.00, 30.24, 2.60]) cube([167.56, 2.60, 76.58]);
+    translate([0.00, 74.95, 3.10]) cube([167.56, 7.87, 61.52]);
+    translate([90.37, 0.00, 3.10]) cube([7.41, 82.82, 24.22]);
+  }
+  translate([16.77, 7.46, -1.00]) cube([21.70, 16.99, 5.10]);
+  translate([85.50, 60.87, -1.00]) cube([9.74, 16.77, 1.98]);
+  translate([73.32, 31.44, -1.00]) cube([19.80, 23.53, 5.10]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and back is not swept", "[app][property]") {
+  // Seed 21000863: the cross rib sinks 0.05 into the plate and ends 0.41 over the rib below
+  // it; the cut left the plate cell between them a top face whose loop runs out along the
+  // rib's foot and back (its edges were not split where the foot's piece was split off), and
+  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h now
+  // leaves that cell residual in the sheets' sequence, and the layers-first fallback meshes
+  // the part.
+  test::TempDir dir;
+  const fs::path scad = dir.path() / "s21000863.scad";
+  const std::string source = R"(union() {
+  difference() {
+    cube([140.98, 120.97, 5.63]);
+    translate([92.30, -1.00, -1.00]) cube([26.51, 8.66, 7.63]);
+  }
+  translate([123.57, 0.00, 5.63]) cube([3.52, 120.97, 22.66]);
+  translate([37.98, 32.93, 5.58]) cube([41.76, 4.21, 17.41]);
+  translate([31.32, 0.00, -20.04]) cube([7.07, 120.97, 20.04]);
+}
+)";
+  std::ofstream(scad) << source;
+  const auto sheets = test::run_command(q(test::vtmesh_binary()) + " decompose " + q(scad) +
+                                        " --reasoners thin-sheet,sweepable,prism,layers");
+  INFO(sheets.output);
+  CHECK(sheets.exit_code == 0);
+  CHECK(sheets.output.find("overlap (its loop runs along a line and back); left residual") != std::string::npos);
+  require_valid("s21000863", source);
+}
+
 TEST_CASE("app/conformity: overlapping cells are refused with their region, not meshed", "[app][property]") {
   // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
