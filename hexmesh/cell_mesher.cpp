@@ -437,19 +437,20 @@ class Mesher {
       }
   }
 
-  /// Whether the edges of face `to` have the nodes of their twins on `from` moved by shift,
-  /// so that a copy of from's mesh meets them. Not so when the two got their nodes from
-  /// different sweeps they climb (lateral edges of two cells swept across this one whose
-  /// layers differ): `to` is then meshed on its own and the sweep blends between the two.
+  /// Whether every node of the edges of face `to` is a node of face `from`'s mesh moved by
+  /// shift, so that a copy of that mesh meets them. Not so when an edge and its twin got
+  /// their nodes from different sweeps they climb (lateral edges of two cells swept across
+  /// this one whose layers differ), or when `to` has a vertex `from` has not: `to` is then
+  /// meshed on its own and the sweep blends between the two ends.
   bool copy_fits(vt::AFaceId from, vt::AFaceId to, Vec3 shift) const {
-    for (const auto& tw : tr_.translated_edges(from, to, shift, tol_)) {
-      const auto a = edge_points(tw.edge), b = edge_points(tw.image);
-      if (a.size() != b.size()) return false;
-      // As sets: a closed edge (a hole's ring) may run either way round its twin.
-      for (const Vec3& q : b)
-        if (std::none_of(a.begin(), a.end(), [&](const Vec3& p) { return kernel::distance(p + shift, q) <= tol_; }))
-          return false;
-    }
+    NodeRegistry moved(tol_);
+    std::uint32_t n = 0;
+    for (const auto& q : faces_.at(from).quads)
+      for (std::uint32_t id : q) n = std::max(n, moved.at(nodes_.points()[id - 1] + shift));
+    for (const vt::ALoop& l : t_.face(to).loops)
+      for (const auto& oe : l.edges)
+        for (const Vec3& p : edge_points(oe.edge))
+          if (moved.at(p) > n) return false;
     return true;
   }
 

@@ -130,6 +130,26 @@ difference() {
 )");
 }
 
+TEST_CASE("app/conformity: a face with a vertex its twin across the sweep lacks is not a copy", "[app][property]") {
+  // Seed 21000591: the wall's strip beside the end rib is a chain of three cells swept along
+  // -x; the first one's source has vertices on its edge along the wall's face (where the rib
+  // and a plate cell meet it) that the faces down the chain lack. Each face was meshed as a
+  // copy of the next one's mesh, which has no node at those vertices, and the rib's hexes met
+  // the wall's without sharing nodes (exit 4). A copy must now meet every node of the face's
+  // edges, else the face is meshed on its own.
+  require_valid("s21000591", R"(rotate([-90, 0, 0])
+union() {
+  cube([119.89, 37.22, 5.93]);
+  translate([0.00, 29.06, 5.93]) cube([119.89, 4.41, 76.04]);
+  translate([117.23, 0.00, 5.93]) cube([2.66, 31.27, 18.05]);
+  translate([0.00, 5.90, 5.93]) cube([119.89, 6.25, 22.68]);
+  translate([97.99, 0.00, 5.93]) cube([7.87, 37.22, 18.64]);
+  translate([12.71, 10.54, 5.93]) cube([5.88, 18.52, 66.12]);
+  translate([110.85, 29.06, 5.93]) rotate([90, 0, 90]) linear_extrude(height = 5.35) polygon([[2.21, 17.35], [0.00, 17.35], [-21.70, 0.00], [-21.70, -2.21], [2.21, -2.21]]);
+}
+)");
+}
+
 TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and back is not swept", "[app][property]") {
   // Seed 21000863: the cross rib sinks 0.05 into the plate and ends 0.41 over the rib below
   // it; the cut left the plate cell between them a top face whose loop runs out along the
