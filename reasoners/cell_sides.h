@@ -51,4 +51,19 @@ struct OverlappingCells {
 std::vector<OverlappingCells> overlapping_cells(const vt::AnalysisTopology& t, const vt::Translator& tr,
                                                 const std::vector<SweepPlan>& sweeps, double tol);
 
+/// A boundary face of a swept cell with another swept cell's prism just beyond it: points
+/// just outside the face (its samples as in overlapping_cells, 10 x tol out) lie in the other
+/// cell. The face should have been split where the other cell stands on it (seed 13000172: a
+/// prism cut left the plate cell's top face reaching under a rib's foot); meshed, the strip
+/// would be a boundary face and an interface at once, whose nodes need not meet.
+struct CoveredBoundaryFace {
+  vt::AFaceId face;
+  vt::ABodyId cell, other;  // the face's cell; the first cell (in the plans' order) beyond it
+};
+
+/// Pre: as one_sided_faces. Post: ascending by face; deterministic.
+/// Complexity: O(boundary samples x cells x source size).
+std::vector<CoveredBoundaryFace> covered_boundary_faces(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                                       const std::vector<SweepPlan>& sweeps, double tol);
+
 }  // namespace vtm::reasoners

@@ -80,6 +80,11 @@ void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& 
     notes.push_back("cells " + std::to_string(o.a.value()) + " and " + std::to_string(o.b.value()) +
                     " overlap (a point just inside face " + std::to_string(o.face.value()) + " lies in both); left residual");
   }
+  for (const CoveredBoundaryFace& c : covered_boundary_faces(t, tr, plans, tol)) {
+    dropped.insert(c.cell), dropped.insert(c.other);
+    notes.push_back("cell " + std::to_string(c.cell.value()) + ": its boundary face " + std::to_string(c.face.value()) +
+                    " reaches over cell " + std::to_string(c.other.value()) + " (a face not split where that cell stands on it); left residual");
+  }
   std::erase_if(plans, [&](const SweepPlan& s) { return dropped.count(s.cell) > 0; });
 }
 
