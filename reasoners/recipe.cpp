@@ -383,7 +383,7 @@ class Builder {
       for (const vt::ALoop& l : t_.face(f).loops) {
         EvenSum even{{}, "face " + std::to_string(f.value()) + " paved loop"};
         for (const vt::AOrientedEdge& oe : l.edges) even.vars.push_back(edge_var(oe.edge));
-        if (t_.face(f).loops.size() > 1) at_least_six(even.vars);
+        if (t_.face(f).loops.size() > 1 || !four_sides(f)) at_least_six(even.vars);
         p_.even_sums.push_back(std::move(even));
       }
       if (!map_four_sided_) continue;
@@ -400,7 +400,8 @@ class Builder {
 
   /// A loop of a paved face with holes needs >= 6 nodes (hexmesh/unstructured_quad.h: a ring
   /// of 4 is one quad, a face of its own): a small hole of four straight edges would get one
-  /// division a side. Where the goals (rounded) make fewer than 6, its free edges get lower
+  /// division a side. So does the loop of a face that does not turn at four corners: four
+  /// nodes on it are no convex quad (seed 21001007: a triangle 0.6 wide, 2 + 1 + 1). Where the goals (rounded) make fewer than 6, its free edges get lower
   /// bounds that make 6; a loop of fixed (polygonal) edges only has each facet divided in two.
   void at_least_six(const std::vector<int>& loop) {
     int least = 0, free = 0, goal = 0;

@@ -178,6 +178,26 @@ TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and b
   require_valid("s21000863", source);
 }
 
+TEST_CASE("app/conformity: a small triangular source gets six nodes, not four", "[app][property]") {
+  // Seed 21001007: the top pocket's corner, the bottom pocket and the rectangular hole leave
+  // a triangle 0.6 wide on the plate's underside, the source of a prism cell. The recipe gave
+  // its loop 2 + 1 + 1 nodes, which are no convex quad, at every size (exit 4); a paved loop
+  // that does not turn at four corners now gets at least six.
+  require_valid("s21001007", R"(difference() {
+  union() {
+    cube([139.55, 74.61, 7.10]);
+    translate([0.00, 0.00, -15.37]) cube([139.55, 3.45, 76.21]);
+    translate([-3.33, -3.33, -10.72]) cube([3.33, 81.27, 72.26]);
+    translate([89.63, 26.58, -9.78]) cylinder(r = 9.88, h = 9.78, $fn = 25);
+  }
+  translate([89.63, 26.58, -10.78]) cylinder(r = 7.53, h = 18.88, $fn = 25);
+  translate([86.72, 23.78, -1.00]) cube([25.57, 5.60, 9.10]);
+  translate([82.50, 19.20, 4.52]) cube([23.56, 9.16, 3.58]);
+  translate([73.71, 26.77, -1.00]) cube([31.84, 19.38, 4.13]);
+}
+)");
+}
+
 TEST_CASE("app/conformity: overlapping cells are refused with their region, not meshed", "[app][property]") {
   // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
