@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "hexmesh/fan_quad.h"
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
@@ -358,6 +359,12 @@ class Mesher {
     if (!q.has_value())
       if (auto ring = ring_quad(loops, outward.normal, a_.size)) {
         faces_[f] = register_mesh(*ring);
+        return;
+      }
+    // A sliver a few nodes round: quads around one centre node.
+    if (!q.has_value() && loops.size() == 1)
+      if (auto fan = fan_quad(loops[0], outward.normal)) {
+        faces_[f] = register_mesh(*fan);
         return;
       }
     if (!q.has_value())
