@@ -3,8 +3,11 @@
 /// sweep at the cell's layer heights, an edge on a source or target with the nodes of its
 /// twin across the sweep), then every wall and interface face (mapped quads by transfinite
 /// interpolation; a hole's side as rows between its rings), then the source faces (TFI for a
-/// four-sided patch with equal opposite sides, else unstructured quads keeping their
-/// boundary nodes), then hexes by hexmesh::sweep (one-to-one, by translation) from each
+/// four-sided patch with equal opposite sides whose TFI has positive quads, else unstructured
+/// quads keeping their boundary nodes, rows for a ring, quads around one node for a small
+/// loop; a face at the other end of a sweep from a meshed one is a copy of it only where the
+/// copy meets every node of its edges, else meshed on its own and the sweep blends between
+/// the two), then hexes by hexmesh::sweep (one-to-one, by translation) from each
 /// source to its target, layer by layer over the cell's bands; the layer nodes meet the wall
 /// meshes' nodes in the registry. Interfaces are meshed once and
 /// shared, so neighbouring cells are conformal by construction; every node lives in one
