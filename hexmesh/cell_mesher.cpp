@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "hexmesh/fan_quad.h"
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
@@ -343,12 +344,12 @@ class Mesher {
     }
     // A four-sided patch with equal opposite sides (the recipe maps them where it can) gets a
     // structured grid by TFI; anything else is paved.
-    if (auto mapped = mapped_if_four_sided(loops)) {
+    kernel::Plane outward = *plane;
+    outward.normal = tr_.face_normal(f, plane->origin);
+    if (auto mapped = mapped_if_four_sided(loops, outward.normal)) {
       faces_[f] = register_mesh(*mapped);
       return;
     }
-    kernel::Plane outward = *plane;
-    outward.normal = tr_.face_normal(f, plane->origin);
     // A finer interior sometimes succeeds where the first try leaves a folded quad.
     auto q = unstructured_quad(loops, outward, a_.size);
     for (double factor : {0.7, 0.5})
@@ -360,14 +361,21 @@ class Mesher {
         faces_[f] = register_mesh(*ring);
         return;
       }
+    // A sliver a few nodes round: quads around one centre node.
+    if (!q.has_value() && loops.size() == 1)
+      if (auto fan = fan_quad(loops[0], outward.normal)) {
+        faces_[f] = register_mesh(*fan);
+        return;
+      }
     if (!q.has_value())
       throw Unpaved{{"unpaved", "face " + std::to_string(f.value()) + ": " + q.error().message, {std::to_string(f.value())}}};
     faces_[f] = register_mesh(q.value());
   }
 
   /// A face with one loop that turns at exactly four nodes, opposite sides with equal node
-  /// counts: mapped by TFI instead of paved.
-  static std::optional<QuadMesh> mapped_if_four_sided(const std::vector<std::vector<Vec3>>& loops) {
+  /// counts: mapped by TFI instead of paved, unless a quad of the TFI is not positive (a
+  /// concave face with four corners, such as a disk notched from its side, folds).
+  static std::optional<QuadMesh> mapped_if_four_sided(const std::vector<std::vector<Vec3>>& loops, Vec3 normal) {
     if (loops.size() != 1) return std::nullopt;
     const auto& l = loops[0];
     const std::size_t n = l.size();
@@ -384,7 +392,14 @@ class Mesher {
         if (i == corners[(k + 1) % 4]) break;
       }
     if (sides[0].size() != sides[2].size() || sides[1].size() != sides[3].size()) return std::nullopt;
-    return mapped_quad(sides);
+    QuadMesh m = mapped_quad(sides);
+    auto all_positive = [&](Vec3 n) {
+      return std::all_of(m.quads.begin(), m.quads.end(), [&](const auto& q) {
+        return quad_scaled_jacobian({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]}, n) > 0;
+      });
+    };
+    if (!all_positive(normal) && !all_positive(-1.0 * normal)) return std::nullopt;
+    return m;
   }
 
   /// The sources (and the targets other sweeps start from): a face meshed already (a mapped
@@ -402,21 +417,48 @@ class Mesher {
       bool changed = false;
       for (const auto& s : a_.sweeps) {
         const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
+        const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
-          copy_across(s.target, s.source, -s.length * s.direction);
-          translated_.insert(s.cell), changed = true;
+          if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
+          else mesh_paved(s.source);  // swept onto the target's own mesh (target_points)
+          changed = true;
         } else if (src && !tgt && shared(s, s.target)) {
-          copy_across(s.source, s.target, s.length * s.direction);
-          translated_.insert(s.cell), changed = true;
+          if (copy_fits(s.source, s.target, shift)) copy_across(s.source, s.target, shift), translated_.insert(s.cell);
+          else mesh_paved(s.target);
+          changed = true;
         }
       }
       if (changed) continue;
       const auto next = std::find_if(a_.sweeps.begin(), a_.sweeps.end(), [&](const auto& s) { return !faces_.count(s.source); });
-      if (next == a_.sweeps.end()) return;
+      if (next == a_.sweeps.end()) break;
       mesh_paved(next->source);
       // A source paved on its own sweeps by translation unless its target was meshed apart.
       if (!faces_.count(next->target)) translated_.insert(next->cell);
     }
+    // A target left to the sweep whose edges do not carry the source's nodes moved (see
+    // copy_fits) is meshed on its own; the sweep blends onto it.
+    for (const auto& s : a_.sweeps)
+      if (!faces_.count(s.target) && !copy_fits(s.source, s.target, s.length * s.direction)) {
+        mesh_paved(s.target);
+        translated_.erase(s.cell);
+      }
+  }
+
+  /// Whether every node of the edges of face `to` is a node of face `from`'s mesh moved by
+  /// shift, so that a copy of that mesh meets them. Not so when an edge and its twin got
+  /// their nodes from different sweeps they climb (lateral edges of two cells swept across
+  /// this one whose layers differ), or when `to` has a vertex `from` has not: `to` is then
+  /// meshed on its own and the sweep blends between the two ends.
+  bool copy_fits(vt::AFaceId from, vt::AFaceId to, Vec3 shift) const {
+    NodeRegistry moved(tol_);
+    std::uint32_t n = 0;
+    for (const auto& q : faces_.at(from).quads)
+      for (std::uint32_t id : q) n = std::max(n, moved.at(nodes_.points()[id - 1] + shift));
+    for (const vt::ALoop& l : t_.face(to).loops)
+      for (const auto& oe : l.edges)
+        for (const Vec3& p : edge_points(oe.edge))
+          if (moved.at(p) > n) return false;
+    return true;
   }
 
   /// Face `to` meshed as the image of face `from` (meshed already) moved by `shift`.

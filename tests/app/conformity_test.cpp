@@ -92,6 +92,112 @@ difference() {
 )");
 }
 
+TEST_CASE("app/conformity: a concave source with four corners is paved, not mapped", "[app][property]") {
+  // Seed 21000456: the boss's top is a disk notched by the rib's end, its loop turns at the
+  // notch's four corners only (the facets turn less); the mesher mapped it by TFI, which
+  // folded over the notch, and the sweep down through the plate had 32 of 56 hexes with a
+  // non-positive corner (exit 4). A TFI with a non-positive quad is now paved instead.
+  require_valid("s21000456", R"(rotate([-90, 0, 0])
+union() {
+  cube([158.91, 34.54, 2.59]);
+  translate([0.00, 0.00, 2.59]) cube([5.61, 34.54, 9.00]);
+  translate([0.00, 5.85, 2.59]) cube([116.81, 3.64, 18.66]);
+  translate([116.81, 7.67, 2.59]) cylinder(r = 3.47, h = 8.99, $fn = 16);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a face whose edges got other nodes than its twin's is meshed on its own", "[app][property]") {
+  // Seed 21000537: the plate's strips under the wall are swept along y; their edges across
+  // the plate climb the cells swept along x beside them, whose layers differ (one steps at
+  // the bottom pocket's depth 0.98, the other is divided evenly), so a strip's source edge
+  // and its twin on the target carry other nodes. The mesher copied the target's mesh onto
+  // the source (or swept the source onto an unmeshed target) as if they matched: the strip's
+  // hexes and the next strip's met on a wall without sharing nodes (exit 4). Such a face is
+  // now meshed from its own edges and the sweep blends between the two ends.
+  require_valid("s21000537", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([167.56, 82.82, 3.10]);
+    translate([0.00, 30.24, 2.60]) cube([167.56, 2.60, 76.58]);
+    translate([0.00, 74.95, 3.10]) cube([167.56, 7.87, 61.52]);
+    translate([90.37, 0.00, 3.10]) cube([7.41, 82.82, 24.22]);
+  }
+  translate([16.77, 7.46, -1.00]) cube([21.70, 16.99, 5.10]);
+  translate([85.50, 60.87, -1.00]) cube([9.74, 16.77, 1.98]);
+  translate([73.32, 31.44, -1.00]) cube([19.80, 23.53, 5.10]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a face with a vertex its twin across the sweep lacks is not a copy", "[app][property]") {
+  // Seed 21000591: the wall's strip beside the end rib is a chain of three cells swept along
+  // -x; the first one's source has vertices on its edge along the wall's face (where the rib
+  // and a plate cell meet it) that the faces down the chain lack. Each face was meshed as a
+  // copy of the next one's mesh, which has no node at those vertices, and the rib's hexes met
+  // the wall's without sharing nodes (exit 4). A copy must now meet every node of the face's
+  // edges, else the face is meshed on its own.
+  require_valid("s21000591", R"(rotate([-90, 0, 0])
+union() {
+  cube([119.89, 37.22, 5.93]);
+  translate([0.00, 29.06, 5.93]) cube([119.89, 4.41, 76.04]);
+  translate([117.23, 0.00, 5.93]) cube([2.66, 31.27, 18.05]);
+  translate([0.00, 5.90, 5.93]) cube([119.89, 6.25, 22.68]);
+  translate([97.99, 0.00, 5.93]) cube([7.87, 37.22, 18.64]);
+  translate([12.71, 10.54, 5.93]) cube([5.88, 18.52, 66.12]);
+  translate([110.85, 29.06, 5.93]) rotate([90, 0, 90]) linear_extrude(height = 5.35) polygon([[2.21, 17.35], [0.00, 17.35], [-21.70, 0.00], [-21.70, -2.21], [2.21, -2.21]]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and back is not swept", "[app][property]") {
+  // Seed 21000863: the cross rib sinks 0.05 into the plate and ends 0.41 over the rib below
+  // it; the cut left the plate cell between them a top face whose loop runs out along the
+  // rib's foot and back (its edges were not split where the foot's piece was split off), and
+  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h now
+  // leaves that cell residual in the sheets' sequence, and the layers-first fallback meshes
+  // the part.
+  test::TempDir dir;
+  const fs::path scad = dir.path() / "s21000863.scad";
+  const std::string source = R"(union() {
+  difference() {
+    cube([140.98, 120.97, 5.63]);
+    translate([92.30, -1.00, -1.00]) cube([26.51, 8.66, 7.63]);
+  }
+  translate([123.57, 0.00, 5.63]) cube([3.52, 120.97, 22.66]);
+  translate([37.98, 32.93, 5.58]) cube([41.76, 4.21, 17.41]);
+  translate([31.32, 0.00, -20.04]) cube([7.07, 120.97, 20.04]);
+}
+)";
+  std::ofstream(scad) << source;
+  const auto sheets = test::run_command(q(test::vtmesh_binary()) + " decompose " + q(scad) +
+                                        " --reasoners thin-sheet,sweepable,prism,layers");
+  INFO(sheets.output);
+  CHECK(sheets.exit_code == 0);
+  CHECK(sheets.output.find("overlap (its loop runs along a line and back); left residual") != std::string::npos);
+  require_valid("s21000863", source);
+}
+
+TEST_CASE("app/conformity: a small triangular source gets six nodes, not four", "[app][property]") {
+  // Seed 21001007: the top pocket's corner, the bottom pocket and the rectangular hole leave
+  // a triangle 0.6 wide on the plate's underside, the source of a prism cell. The recipe gave
+  // its loop 2 + 1 + 1 nodes, which are no convex quad, at every size (exit 4); a paved loop
+  // that does not turn at four corners now gets at least six.
+  require_valid("s21001007", R"(difference() {
+  union() {
+    cube([139.55, 74.61, 7.10]);
+    translate([0.00, 0.00, -15.37]) cube([139.55, 3.45, 76.21]);
+    translate([-3.33, -3.33, -10.72]) cube([3.33, 81.27, 72.26]);
+    translate([89.63, 26.58, -9.78]) cylinder(r = 9.88, h = 9.78, $fn = 25);
+  }
+  translate([89.63, 26.58, -10.78]) cylinder(r = 7.53, h = 18.88, $fn = 25);
+  translate([86.72, 23.78, -1.00]) cube([25.57, 5.60, 9.10]);
+  translate([82.50, 19.20, 4.52]) cube([23.56, 9.16, 3.58]);
+  translate([73.71, 26.77, -1.00]) cube([31.84, 19.38, 4.13]);
+}
+)");
+}
+
 TEST_CASE("app/conformity: overlapping cells are refused with their region, not meshed", "[app][property]") {
   // Seed 11000974: the rib under the plate ends 0.19 inside the wall's foot; the prism
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
