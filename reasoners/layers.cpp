@@ -421,32 +421,33 @@ namespace {
 
 /// Step 2 on every unclaimed layered cell, lowest level first, until none has an interior
 /// level left; cells that refuse a cut are recorded in `refused` and left as they are.
-/// Returns whether anything was cut.
+/// Returns whether anything was cut. One pass in id order: the pieces of a cut come after the
+/// cells already seen (a cut does not change another cell's levels or direction).
 bool cut_levels(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, std::set<ABodyId>& refused,
                 double tol) {
   bool any = false;
-  for (bool again = true; again;) {
-    again = false;
-    std::set<ABodyId> claimed;
-    for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
-    for (ABodyId cell : t.bodies()) {
-      if (claimed.count(cell) || refused.count(cell)) continue;
-      const vt::Translator tr(design, t);
-      const auto d = layer_direction(t, tr, cell);
-      if (!d) continue;
-      const auto levels = interior_levels(t, cell, *d, tol);
-      if (levels.empty()) continue;
-      const AnalysisTopology backup = t;
-      try {
-        cut_at_level(t, design, cell, *d, levels.front(), tol);
-        again = any = true;
-        break;
-      } catch (const Refusal& e) {
-        t = backup;
-        refused.insert(cell);
-        out.notes.push_back("layers: cell " + std::to_string(cell.value()) + " at height " + std::to_string(levels.front()) +
-                            ": " + e.what() + "; left residual");
-      }
+  std::set<ABodyId> claimed;
+  for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
+  std::vector<ABodyId> work = t.bodies();
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    const ABodyId cell = work[i];
+    if (!t.body(cell).alive || claimed.count(cell) || refused.count(cell)) continue;
+    const vt::Translator tr(design, t);
+    const auto d = layer_direction(t, tr, cell);
+    if (!d) continue;
+    const auto levels = interior_levels(t, cell, *d, tol);
+    if (levels.empty()) continue;
+    const AnalysisTopology backup = t;
+    const std::size_t before = t.body_count();
+    try {
+      cut_at_level(t, design, cell, *d, levels.front(), tol);
+      any = true;
+      for (std::size_t b = before; b < t.body_count(); ++b) work.push_back(ABodyId(static_cast<std::uint32_t>(b)));
+    } catch (const Refusal& e) {
+      t = backup;
+      refused.insert(cell);
+      out.notes.push_back("layers: cell " + std::to_string(cell.value()) + " at height " + std::to_string(levels.front()) +
+                          ": " + e.what() + "; left residual");
     }
   }
   return any;
@@ -466,7 +467,9 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
   // longer has one source and one target: it is released and cut again along the imprint
   // (a prism cut through a prism always goes through), until the columns of neighbouring
   // slabs meet face to face.
-  for (std::size_t round = 0; round <= t.body_count() + 1; ++round) {
+  // Bounded by the cells there are at the start (each round cuts or releases something).
+  const std::size_t rounds = t.body_count() + 2;
+  for (std::size_t round = 0; round < rounds; ++round) {
     const bool cut = cut_levels(design, t, out, refused, tol);
     run_pairs(design, t, out, opt, "layers");
     std::vector<SweepPlan> kept;

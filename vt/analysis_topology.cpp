@@ -532,45 +532,41 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
   for (std::size_t i = 0; i < old.faces.size(); ++i)
     for (const ALoop& l : face(old.faces[i].face).loops)
       for (const AOrientedEdge& oe : l.edges) users[oe.edge].push_back(i);
-  // Two faces meeting at an edge that is not cut are on one side: components. Two faces
-  // meeting at an edge that one piece starts from are on opposite sides: the cell is a wedge
-  // between them there, and the piece runs into it. The second rule places faces whose every
-  // edge is cut (a pocket's floor in the plane of a level cut), which the first cannot reach.
-  // A component opposite itself (a ring cell with one cut: the sheet does not separate it)
-  // leaves every face on side 0.
+  // Two faces meeting at an edge that is not cut are on one side: components. The first
+  // face's component is side 0, every other component side 1 — except a component whose
+  // every edge is cut (a pocket's ceiling in the plane of a level cut), which no uncut edge
+  // ties to either side. It lies across each of its cut edges from the face there: the cell
+  // is a wedge between two faces at an edge a piece starts from, and the piece runs into it.
   kernel::UnionFind same(old.faces.size());
   std::vector<std::pair<std::size_t, std::size_t>> opposite;
+  std::vector<bool> tied(old.faces.size(), false);  // has an uncut edge
   for (const auto& [e, u] : users) {
     const auto c = cut.find(e);
     if (c == cut.end()) {
-      for (std::size_t j : u) same.unite(static_cast<std::uint32_t>(u[0]), static_cast<std::uint32_t>(j));
+      for (std::size_t j : u) same.unite(static_cast<std::uint32_t>(u[0]), static_cast<std::uint32_t>(j)), tied[j] = true;
     } else if (c->second == 1 && u.size() == 2 && u[0] != u[1]) {
       opposite.emplace_back(u[0], u[1]);
     }
   }
   auto comp = [&](std::size_t i) { return static_cast<std::size_t>(same.find(static_cast<std::uint32_t>(i))); };
-  std::map<std::size_t, std::vector<std::size_t>> across;  // component -> components opposite it
-  for (const auto& [i, j] : opposite) across[comp(i)].push_back(comp(j)), across[comp(j)].push_back(comp(i));
-  std::map<std::size_t, int> colour;
-  std::vector<std::size_t> stack{comp(0)};
-  colour[comp(0)] = 0;
-  while (!stack.empty()) {
-    const std::size_t c = stack.back();
-    stack.pop_back();
-    for (std::size_t o : across[c]) {
-      if (const auto it = colour.find(o); it != colour.end()) {
-        if (it->second == colour[c]) return std::vector<int>(old.faces.size(), 0);
-        continue;
-      }
-      colour[o] = 1 - colour[c];
-      stack.push_back(o);
-    }
+  std::set<std::size_t> anchored;  // components with an uncut edge
+  for (std::size_t i = 0; i < tied.size(); ++i)
+    if (tied[i] || comp(i) == comp(0)) anchored.insert(comp(i));
+  std::vector<int> side(old.faces.size(), -1);
+  for (std::size_t i = 0; i < side.size(); ++i)
+    if (anchored.count(comp(i))) side[i] = comp(i) == comp(0) ? 0 : 1;
+  for (bool placed = true; placed;) {  // floating components, from their placed neighbours
+    placed = false;
+    for (const auto& [i, j] : opposite)
+      for (const auto& [x, y] : {std::pair(i, j), std::pair(j, i)})
+        if (side[x] >= 0 && side[y] < 0) {
+          for (std::size_t k = 0; k < side.size(); ++k)
+            if (comp(k) == comp(y)) side[k] = 1 - side[x];
+          placed = true;
+        }
   }
-  std::vector<int> side(old.faces.size());
-  for (std::size_t i = 0; i < side.size(); ++i) {
-    const auto it = colour.find(comp(i));
-    side[i] = it == colour.end() ? 1 : it->second;
-  }
+  for (int& s : side)
+    if (s < 0) s = 1;
   return side;
 }
 

@@ -246,10 +246,9 @@ class AnalysisTopology {
   }
 
  private:
-  /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges: 0 for b's first
-  /// face; faces sharing an uncut edge on one side, faces on either side of an edge a piece
-  /// starts from on opposite sides; faces neither rule reaches from the first face on side 1.
-  /// All 0 when the rules contradict each other (the pieces do not separate b).
+  /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges: 0 for the faces
+  /// reached from b's first face without crossing a cut edge, 1 for the others; a group of
+  /// faces whose every edge is cut goes opposite the face across one of its cut edges.
   std::vector<int> sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const;
   void after_operation(const char* op) const;
   AVertexId add_vertex(AVertex v);
