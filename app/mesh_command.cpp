@@ -134,14 +134,30 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
                    "(meshing residual cells is not supported yet). The region no strategy covers:" + cells + why);
 }
 
-/// The self-check (app/mesh_verification.h) against the model's own surface.
-/// The nodes are checked as mesh.bdf will hold them (io::as_written).
+/// The nodes as mesh.bdf will hold them (io::as_written), converted on two threads: a fixed
+/// split, each node converted alone, so the same result whichever finishes first.
+std::vector<hexmesh::Node> written_nodes(const std::vector<hexmesh::Node>& nodes) {
+  std::vector<hexmesh::Node> out(nodes.size());
+  const auto convert = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) out[i] = {nodes[i].id, io::as_written(nodes[i].point)};
+  };
+  const std::size_t half = nodes.size() / 2;
+  auto second = std::async(std::launch::async, convert, half, nodes.size());
+  convert(0, half);
+  second.get();
+  return out;
+}
+
+/// The self-check (app/mesh_verification.h) against the model's own surface, of the nodes as
+/// mesh.bdf will hold them. Its seconds include the conversion of the nodes.
 MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
+  const auto t0 = std::chrono::steady_clock::now();
   hexmesh::ReferenceSurface ref{p.model.points(), {}};
   for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
-  hexmesh::CellMeshes written = cm;
-  for (hexmesh::Node& n : written.volume.nodes) n.point = io::as_written(n.point);
-  return verify_mesh(written, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  MeshVerdict v = verify_mesh(cm, written_nodes(cm.volume.nodes), ref,
+                              [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  v.seconds = seconds_since(t0);
+  return v;
 }
 
 /// An invalid mesh: written into --keep-invalid DIR if given, then refused as an internal

@@ -31,7 +31,8 @@ std::string cell_list(const std::vector<std::uint32_t>& cells) {
 /// Names the sites of the check's examples in terms of the analysis cells and faces.
 class SiteNamer {
  public:
-  SiteNamer(const hexmesh::CellMeshes& cm, const FaceLabel& face_label) : cm_(cm), face_label_(face_label) {}
+  SiteNamer(const hexmesh::CellMeshes& cm, const std::vector<hexmesh::Node>& nodes, const FaceLabel& face_label)
+      : cm_(cm), nodes_(nodes), face_label_(face_label) {}
 
   /// The analysis cells of the site's elements (or, with none, of the elements using its
   /// GRIDs), distinct, in order of appearance.
@@ -98,13 +99,14 @@ class SiteNamer {
 
  private:
   std::optional<Vec3> node(std::uint32_t id) const {
-    const auto& ns = cm_.volume.nodes;
+    const auto& ns = nodes_;
     const auto it = std::lower_bound(ns.begin(), ns.end(), id, [](const hexmesh::Node& n, std::uint32_t v) { return n.id < v; });
     if (it == ns.end() || it->id != id) return std::nullopt;
     return it->point;
   }
 
   const hexmesh::CellMeshes& cm_;
+  const std::vector<hexmesh::Node>& nodes_;
   const FaceLabel& face_label_;
 };
 
@@ -155,14 +157,21 @@ std::string failure_message(const hexmesh::MeshCheck& mc, const SiteNamer& namer
 
 MeshVerdict verify_mesh(const hexmesh::CellMeshes& cm, const hexmesh::ReferenceSurface& reference,
                         const FaceLabel& face_label) {
+  return verify_mesh(cm, cm.volume.nodes, reference, face_label);
+}
+
+MeshVerdict verify_mesh(const hexmesh::CellMeshes& cm, const std::vector<hexmesh::Node>& nodes,
+                        const hexmesh::ReferenceSurface& reference, const FaceLabel& face_label) {
+  VTM_REQUIRE(nodes.size() == cm.volume.nodes.size(),
+              fmt::format("verify_mesh: {} nodes given for a mesh of {}", nodes.size(), cm.volume.nodes.size()));
   for (const hexmesh::Element& e : cm.volume.elements)
     VTM_REQUIRE(e.property >= 1 && e.property <= cm.cells.size(),
                 fmt::format("verify_mesh: element {} has property {} outside [1, {}]", e.id, e.property, cm.cells.size()));
   const auto t0 = std::chrono::steady_clock::now();
   MeshVerdict v;
   // The defaults of `vtmesh check --ref` (app/check_command.h): tol 1e-6 x diagonal, 1e-3.
-  v.check = hexmesh::check_mesh(cm.volume, {}, hexmesh::MeshCheckOptions{}, reference);
-  if (!v.check.valid()) v.message = failure_message(v.check, SiteNamer(cm, face_label));
+  v.check = hexmesh::check_mesh(nodes, cm.volume.elements, hexmesh::MeshCheckOptions{}, reference);
+  if (!v.check.valid()) v.message = failure_message(v.check, SiteNamer(cm, nodes, face_label));
   v.seconds = seconds_since(t0);
   return v;
 }

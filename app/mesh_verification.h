@@ -41,6 +41,11 @@ using FaceLabel = std::function<std::string(vt::AFaceId)>;
 /// O(quads) per example for the face names.
 MeshVerdict verify_mesh(const hexmesh::CellMeshes& cm, const hexmesh::ReferenceSurface& reference,
                         const FaceLabel& face_label = {});
+/// The same with `nodes` (cm.volume's nodes, same ids in the same order, other coordinates:
+/// e.g. as mesh.bdf will hold them) checked in place of cm.volume.nodes, without a copy of
+/// the elements. Pre: also nodes.size() == cm.volume.nodes.size(), else ContractError.
+MeshVerdict verify_mesh(const hexmesh::CellMeshes& cm, const std::vector<hexmesh::Node>& nodes,
+                        const hexmesh::ReferenceSurface& reference, const FaceLabel& face_label = {});
 
 /// The verdict as JSON (the "check" of an invalid run's report.json): valid, message, tol,
 /// checks {NAME: {ok, failures, summary, examples}} in check order (the keys and values of

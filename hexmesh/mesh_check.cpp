@@ -48,8 +48,9 @@ class RowIndex {
 
 class Checker {
  public:
-  Checker(const Mesh& mesh, const MeshCheckOptions& options, const ReferenceSurface* reference)
-      : mesh_(mesh), options_(options), reference_(reference) {}
+  Checker(const std::vector<Node>& nodes, const std::vector<Element>& elements, const MeshCheckOptions& options,
+          const ReferenceSurface* reference)
+      : nodes_in_(nodes), elements_(elements), options_(options), reference_(reference) {}
   MeshCheck run(const std::vector<std::string>& parse_errors);
 
  private:
@@ -71,7 +72,8 @@ class Checker {
   void faces();
   void add(CheckResult r) { out_.checks.push_back(std::move(r)); }
 
-  const Mesh& mesh_;
+  const std::vector<Node>& nodes_in_;
+  const std::vector<Element>& elements_;
   MeshCheckOptions options_;
   const ReferenceSurface* reference_;
   MeshCheck out_;
@@ -95,7 +97,7 @@ void Checker::parse(const std::vector<std::string>& errors) {
 
 void Checker::ids() {
   CheckResult grids{"duplicate_grid_ids", 0, "", {}};
-  const auto& nodes = mesh_.nodes;
+  const auto& nodes = nodes_in_;
   out_.nodes = nodes.size();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     VTM_REQUIRE(i == 0 || nodes[i - 1].id <= nodes[i].id, "check_mesh: nodes not sorted by id");
@@ -109,7 +111,7 @@ void Checker::ids() {
   }
   grids.summary = fmt::format("{} GRID id(s) defined more than once (the first card is used)", grids.failures);
   CheckResult elements{"duplicate_element_ids", 0, "", {}};
-  const auto& es = mesh_.elements;
+  const auto& es = elements_;
   for (std::size_t i = 1; i < es.size(); ++i) {
     VTM_REQUIRE(es[i - 1].id <= es[i].id, "check_mesh: elements not sorted by id");
     if (es[i - 1].id == es[i].id && (i < 2 || es[i - 2].id != es[i].id))
@@ -125,7 +127,7 @@ void Checker::references() {
   used_.assign(nodes_.id.size(), 0);
   CheckResult missing{"node_references", 0, "", {}}, repeated{"repeated_nodes", 0, "", {}};
   std::vector<std::uint32_t> undefined;
-  for (const Element& e : mesh_.elements) {
+  for (const Element& e : elements_) {
     const int n = node_count(e.type);
     std::array<std::uint32_t, 8> rows{};
     std::uint32_t absent = 0;
@@ -211,7 +213,7 @@ void Checker::validity() {
     ++f.elements;
     f.volume += volumes_[s];
   }
-  for (const Element& e : mesh_.elements)
+  for (const Element& e : elements_)
     if (!is_solid(e.type)) ++pids[e.property].elements;  // shells: counted, no volume
   for (auto& [pid, f] : pids) {
     f.pid = pid;
@@ -313,12 +315,17 @@ const CheckResult& MeshCheck::check(const std::string& name) const {
 std::size_t MeshCheck::solids() const { return elements[0] + elements[1] + elements[2] + elements[3]; }
 
 MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_errors, const MeshCheckOptions& options) {
-  return Checker(mesh, options, nullptr).run(parse_errors);
+  return Checker(mesh.nodes, mesh.elements, options, nullptr).run(parse_errors);
 }
 
 MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_errors, const MeshCheckOptions& options,
                      const ReferenceSurface& reference) {
-  return Checker(mesh, options, &reference).run(parse_errors);
+  return Checker(mesh.nodes, mesh.elements, options, &reference).run(parse_errors);
+}
+
+MeshCheck check_mesh(const std::vector<Node>& nodes, const std::vector<Element>& elements,
+                     const MeshCheckOptions& options, const ReferenceSurface& reference) {
+  return Checker(nodes, elements, options, &reference).run({});
 }
 
 }  // namespace vtm::hexmesh

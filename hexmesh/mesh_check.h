@@ -134,6 +134,10 @@ MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_err
 /// The same, with the ref_* checks against `reference`.
 MeshCheck check_mesh(const Mesh& mesh, const std::vector<std::string>& parse_errors,
                      const MeshCheckOptions& options, const ReferenceSurface& reference);
+/// The same for a mesh given as its two lists (no parse errors): lets a caller check other
+/// coordinates for the same elements without copying them (e.g. the nodes as a deck holds them).
+MeshCheck check_mesh(const std::vector<Node>& nodes, const std::vector<Element>& elements,
+                     const MeshCheckOptions& options, const ReferenceSurface& reference);
 
 
 }  // namespace vtm::hexmesh

@@ -199,11 +199,11 @@ void CardWriter::end() {
 namespace vtm::io {
 
 kernel::Vec3 as_written(kernel::Vec3 p) {
-  const std::array<detail::RealTexts, 3> t{detail::real_texts(p.x), detail::real_texts(p.y), detail::real_texts(p.z)};
-  if (t[0].small && t[1].small && t[2].small) return p;  // exact in 8 characters
+  const std::array<detail::WrittenReal, 3> w{detail::written_real(p.x), detail::written_real(p.y),
+                                              detail::written_real(p.z)};
+  if (w[0].small && w[1].small && w[2].small) return p;  // exact in 8 characters
   // A large-field card: every coordinate in its 16-character text (write_grid below).
-  return {*detail::parse_real(t[0].large.view()), *detail::parse_real(t[1].large.view()),
-          *detail::parse_real(t[2].large.view())};
+  return {w[0].large, w[1].large, w[2].large};
 }
 
 }  // namespace vtm::io

@@ -117,6 +117,10 @@ FieldText exponent_text(const Decimal& d) {
   return t;
 }
 
+bool fits(const Decimal& d, std::size_t width) {
+  return fixed_size(d, true) <= width || fixed_size(d, false) <= width || exponent_size(d) <= width;
+}
+
 std::optional<FieldText> first_fitting(const Decimal& d, std::size_t width) {
   if (fixed_size(d, true) <= width) return fixed_text(d, true);
   if (fixed_size(d, false) <= width) return fixed_text(d, false);
@@ -178,6 +182,13 @@ RealTexts real_texts(double value) {
   VTM_REQUIRE(std::isfinite(value), "real_texts: value is not finite");
   const Decimal d = shortest(value);
   return {first_fitting(d, 8), text_16(value, d)};
+}
+
+WrittenReal written_real(double value) {
+  VTM_REQUIRE(std::isfinite(value), "written_real: value is not finite");
+  const Decimal d = shortest(value);
+  if (fits(d, 16)) return {fits(d, 8), value};
+  return {false, *parse_real(text_16(value, d).view())};
 }
 
 std::string_view trim(std::string_view field) {

@@ -55,6 +55,16 @@ struct RealTexts {
 };
 RealTexts real_texts(double value);
 
+/// What a reader of a GRID field gets back, without building the texts: `small` is
+/// exact_real_text(value, 8).has_value(), `large` is parse_real(real_text_16(value)) — `value`
+/// itself when an exact form fits 16 characters (shortest round-trip digits read back as the
+/// same double), else the rounded text read back. Pre: value is finite.
+struct WrittenReal {
+  bool small;
+  double large;
+};
+WrittenReal written_real(double value);
+
 /// Blank-trimmed field text ("  12 " -> "12").
 std::string_view trim(std::string_view field);
 

@@ -217,6 +217,10 @@ TEST_CASE("io/bdf_fields: 16-character texts carry to_chars' rounding to the mos
     const auto t8 = exact_real_text(x, 8);
     REQUIRE(both.small.has_value() == t8.has_value());
     if (t8) REQUIRE(both.small->view() == t8->view());
+    const WrittenReal w = written_real(x);
+    REQUIRE(w.small == t8.has_value());
+    const double back = *parse_real(t.view());
+    REQUIRE((w.large == back && std::signbit(w.large) == std::signbit(back)));
     const Digits shortest = to_chars_digits(x, 0), got = text_digits(t.view());
     if (shortest_form(shortest) <= 16) {
       REQUIRE(got == shortest);
