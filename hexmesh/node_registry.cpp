@@ -27,16 +27,22 @@ std::int64_t NodeRegistry::index(double v) const { return static_cast<std::int64
 
 NodeRegistry::Cell NodeRegistry::cell_of(kernel::Vec3 p) const { return {index(p.x), index(p.y), index(p.z)}; }
 
-std::size_t NodeRegistry::slot_of(const Cell& c) const {
+std::uint64_t NodeRegistry::hash(const Cell& c) {
+  return mix(static_cast<std::uint64_t>(c.i) ^ mix(static_cast<std::uint64_t>(c.j) ^ mix(static_cast<std::uint64_t>(c.k))));
+}
+
+std::size_t NodeRegistry::slot_of(const Cell& c, std::uint64_t h) const {
   const std::size_t mask = slots_.size() - 1;
-  std::size_t s = mix(static_cast<std::uint64_t>(c.i) ^ mix(static_cast<std::uint64_t>(c.j) ^
-                                                              mix(static_cast<std::uint64_t>(c.k)))) & mask;
-  while (slots_[s] != 0 && !(cell_of(points_[slots_[s] - 1]) == c)) s = (s + 1) & mask;
+  const std::uint64_t tag = tag_of(h);
+  std::size_t s = (h >> 32) & mask;
+  // A slot of another cell is passed by its tag alone, mostly: only an equal tag costs the
+  // cell of the slot's first point.
+  while (slots_[s] != 0 && ((slots_[s] & kTagMask) != tag || !(cell_of(points_[head(s) - 1]) == c))) s = (s + 1) & mask;
   return s;
 }
 
 std::uint32_t NodeRegistry::find_in(const Cell& c, kernel::Vec3 p) const {
-  for (std::uint32_t id = slots_[slot_of(c)]; id != 0; id = next_[id - 1])
+  for (std::uint32_t id = head(slot_of(c, hash(c))); id != 0; id = next_[id - 1])
     if (kernel::distance(points_[id - 1], p) <= tol_) return id;
   return 0;
 }
@@ -56,12 +62,14 @@ std::uint32_t NodeRegistry::at(kernel::Vec3 p) {
   points_.push_back(p);
   next_.push_back(0);
   const auto id = static_cast<std::uint32_t>(points_.size());
-  const std::size_t s = slot_of(cell_of(p));
+  const Cell c = cell_of(p);
+  const std::uint64_t h = hash(c);
+  const std::size_t s = slot_of(c, h);
   if (slots_[s] == 0) {
-    slots_[s] = id;
+    slots_[s] = tag_of(h) | id;
     if (2 * ++cells_ > slots_.size()) grow();
   } else {
-    std::uint32_t last = slots_[s];
+    std::uint32_t last = head(s);
     while (next_[last - 1] != 0) last = next_[last - 1];
     next_[last - 1] = id;
   }
@@ -69,12 +77,19 @@ std::uint32_t NodeRegistry::at(kernel::Vec3 p) {
 }
 
 void NodeRegistry::grow() {
-  std::vector<std::uint32_t> heads;
+  std::vector<std::uint64_t> heads;
   heads.reserve(cells_);
-  for (std::uint32_t h : slots_)
-    if (h != 0) heads.push_back(h);
+  for (std::uint64_t e : slots_)
+    if (e != 0) heads.push_back(e);
   slots_.assign(2 * slots_.size(), 0);
-  for (std::uint32_t h : heads) slots_[slot_of(cell_of(points_[h - 1]))] = h;
+  // The cells are distinct and a slot's place follows from its tag alone: each goes to the
+  // first empty slot from there.
+  const std::size_t mask = slots_.size() - 1;
+  for (std::uint64_t e : heads) {
+    std::size_t s = (e >> 32) & mask;
+    while (slots_[s] != 0) s = (s + 1) & mask;
+    slots_[s] = e;
+  }
 }
 
 }  // namespace vtm::hexmesh

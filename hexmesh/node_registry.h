@@ -6,9 +6,11 @@
 /// floor(x / side) = i, ...). A lookup visits, in ascending (i, j, k) order, only the cells
 /// that meet the box p +- tol (widened by a few ulps), usually 1 to 8 of the 27 around p, and
 /// returns the first point within tol in that order, a cell's points in registration order.
-/// Cells live in an open-addressing table of node ids (linear probing, at most half full);
-/// a cell's points are chained through a next-id array, so the registry costs about
-/// 40 bytes per node (24 for the point).
+/// Cells live in an open-addressing table of node ids (linear probing from the slot the upper
+/// half of the cell's 64-bit hash picks, at most half full), each slot tagged with that upper
+/// half, so that a probe passes other cells' slots, and growing the table moves the slots,
+/// without computing their cells; a cell's points are chained through a next-id array,
+/// so the registry costs about 48 bytes per node (24 for the point).
 ///
 /// Source: none (a uniform hash grid). Deviations: none.
 #pragma once
@@ -40,15 +42,19 @@ class NodeRegistry {
   };
   std::int64_t index(double v) const;
   Cell cell_of(kernel::Vec3 p) const;
-  /// The slot that holds `c`'s first id, or the empty slot where it belongs.
-  std::size_t slot_of(const Cell& c) const;
+  static std::uint64_t hash(const Cell& c);
+  static std::uint64_t tag_of(std::uint64_t h) { return h & kTagMask; }
+  std::uint32_t head(std::size_t slot) const { return static_cast<std::uint32_t>(slots_[slot]); }
+  /// The slot that holds `c`'s first id, or the empty slot where it belongs (h = hash(c)).
+  std::size_t slot_of(const Cell& c, std::uint64_t h) const;
   std::uint32_t find_in(const Cell& c, kernel::Vec3 p) const;
   void grow();
 
   double tol_, side_;
   std::vector<kernel::Vec3> points_;
   std::vector<std::uint32_t> next_;   // next id in the same cell, 0 at the end
-  std::vector<std::uint32_t> slots_;  // first id of a cell, 0 if empty; size a power of 2
+  static constexpr std::uint64_t kTagMask = 0xFFFFFFFF00000000ULL;
+  std::vector<std::uint64_t> slots_;  // tag | first id of a cell, 0 if empty; size a power of 2
   std::size_t cells_ = 0;
 };
 
