@@ -94,10 +94,11 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
 }
 
 /// Every file of the run but timings.json, into the open run folder (`check`: see mesh_report).
+/// `progress` may be null (the files written on a thread of their own).
 void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
-               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress& progress,
+               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress* progress,
                const MeshVerdict* check = nullptr) {
-  progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
+  if (progress) progress->stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
   for (std::size_t i = 0; i < cm.cells.size(); ++i)
@@ -111,11 +112,11 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
     io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"scaled_jacobian", cm.scaled_jacobian}}, {{"cell_id", cell_id}});
   });
   io::write_bdf(run.file("mesh.bdf"), cm.volume, props);
-  progress.stage("writing interfaces.bdf");
+  if (progress) progress->stage("writing interfaces.bdf");
   std::vector<io::BdfProperty> fprops;
   const hexmesh::Mesh faces = interface_mesh(cm, fprops);
   io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
-  progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
+  if (progress) progress->stage("writing mesh.vtu, model.stl, cds.sqlite");
   vtu.get();  // rethrows what write_vtu threw
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
@@ -168,7 +169,7 @@ MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
   std::string kept = "; run with --keep-invalid DIR to keep the invalid mesh for inspection";
   if (keep) {
     keep->start();
-    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), progress, &v);
+    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), &progress, &v);
     write_json(keep->file("timings.json"), {{"check_s", v.seconds}});
     keep->commit();
     kept = fmt::format("; the invalid mesh was written to {} (report.json has the check)", cl.keep_invalid);
@@ -233,18 +234,40 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   const Pipeline& p = m.pipeline;
   const hexmesh::CellMeshes& cm = m.meshes;
   const vt::MeshAttributes& attrs = m.attributes;
-  progress.stage(fmt::format("checking {} hexes", cm.volume.elements.size()));
-  const MeshVerdict verdict = verify(p, cm);
-  if (!verdict.valid()) refuse_invalid(cl, p, cm, attrs, verdict, keep, progress);
-
+  progress.stage(fmt::format("checking and writing {} hexes", cm.volume.elements.size()));
+  // The files go into RUN.tmp on a thread of their own while the check runs (neither reads
+  // what the other writes): the verdict decides only whether RUN.tmp becomes RUN or is removed.
+  run.start();
   const auto t_write0 = std::chrono::steady_clock::now();
   const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
-  run.start();
-  write_run(run, cl, p, cm, attrs, q, progress);
+  auto files = std::async(std::launch::async, [&] {
+    write_run(run, cl, p, cm, attrs, q, nullptr);
+    return seconds_since(t_write0);
+  });
+  std::optional<MeshVerdict> verdict;
+  try {
+    verdict = verify(p, cm);
+  } catch (...) {
+    files.wait();
+    run.abandon();
+    throw;
+  }
+  double write_s = 0;
+  try {
+    write_s = files.get();  // rethrows what writing threw
+  } catch (...) {
+    run.abandon();
+    throw;
+  }
+  if (!verdict->valid()) {
+    run.abandon();  // RUN is left as it was
+    refuse_invalid(cl, p, cm, attrs, *verdict, keep, progress);
+  }
   // timings.json: the one file of the run that differs between two runs of the same input.
+  // check_s and write_s overlap (the two run side by side).
   write_json(run.file("timings.json"), {{"total_s", seconds_since(m.started)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", verdict.seconds},
-                                        {"write_s", seconds_since(t_write0)}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", verdict->seconds},
+                                        {"write_s", write_s}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";

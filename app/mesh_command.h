@@ -49,9 +49,10 @@ struct MeshedRun {
   std::chrono::steady_clock::time_point started;  // for total_s
 };
 
-/// The second half of run_mesh: the self-check, then RUN written and committed (returns 0),
-/// or, when the check fails, `keep` (if any) written with the invalid mesh and ContractError
-/// thrown with RUN never started. Tests hand it a mesh with a known defect.
+/// The second half of run_mesh: the self-check, and RUN.tmp written meanwhile on a second
+/// thread, then RUN.tmp committed as RUN (returns 0), or, when the check fails, RUN.tmp
+/// removed (RUN left as it was), `keep` (if any) written with the invalid mesh and
+/// ContractError thrown. Tests hand it a mesh with a known defect.
 /// Pre: `run` (and `keep`) opened on cl.run (cl.keep_invalid) with mesh_run_files().
 int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<io::RunFolder>& keep, const MeshedRun& m,
                        Progress& progress);

@@ -92,9 +92,13 @@ void RunFolder::check_beside() const {
   }
 }
 
-RunFolder::~RunFolder() {
+RunFolder::~RunFolder() { abandon(); }
+
+void RunFolder::abandon() noexcept {
+  if (!started_ || committed_) return;
   std::error_code ec;
-  if (started_ && !committed_) fs::remove_all(tmp_, ec);
+  fs::remove_all(tmp_, ec);
+  started_ = false;
 }
 
 void RunFolder::start() {

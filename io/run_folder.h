@@ -55,6 +55,9 @@ class RunFolder {
   /// Pre: start() was called. Throws IoError if a rename fails (RUN is then the earlier run,
   /// or RUN.old holds it and the next start() puts it back).
   bool commit();
+  /// Removes RUN.tmp (a run found unfit after it was written: nothing of it stays on disk); the
+  /// folder may be started again. No-op if not started. Never throws.
+  void abandon() noexcept;
 
  private:
   void check_beside() const;  // RUN.tmp, RUN.old: absent or ours, else UsageError
