@@ -10,10 +10,12 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/process_heap.h"
 #include "io/usage_error.h"
 #include "kernel/error.h"
 
 int main(int argc, char** argv) {
+  vtm::app::tune_process_heap();  // app/process_heap.h: fewer page faults; results unchanged
   CLI::App app{"vtmesh: hexahedral meshing that survives design changes"};
   app.require_subcommand(1);
   vtm::app::CommandLine cl;
