@@ -19,7 +19,7 @@ std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
 
 }  // namespace
 
-NodeRegistry::NodeRegistry(double tol) : tol_(tol), side_(4 * tol), slots_(1024, 0) {
+NodeRegistry::NodeRegistry(double tol) : tol_(tol), side_(4 * tol), slots_(1024, 0), occupied_(1024 / 8, 0) {
   VTM_REQUIRE(std::isfinite(tol) && tol > 0, "NodeRegistry: tolerance must be > 0");
 }
 
@@ -41,8 +41,20 @@ std::size_t NodeRegistry::slot_of(const Cell& c, std::uint64_t h) const {
   return s;
 }
 
+bool NodeRegistry::may_hold(std::uint64_t h) const {
+  const std::uint64_t bit = (h >> 32) & (64 * occupied_.size() - 1);
+  return (occupied_[bit / 64] >> (bit % 64)) & 1;
+}
+
+void NodeRegistry::mark(std::uint64_t h) {
+  const std::uint64_t bit = (h >> 32) & (64 * occupied_.size() - 1);
+  occupied_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+}
+
 std::uint32_t NodeRegistry::find_in(const Cell& c, kernel::Vec3 p) const {
-  for (std::uint32_t id = head(slot_of(c, hash(c))); id != 0; id = next_[id - 1])
+  const std::uint64_t h = hash(c);
+  if (!may_hold(h)) return 0;  // an empty cell, known without probing the table
+  for (std::uint32_t id = head(slot_of(c, h)); id != 0; id = next_[id - 1])
     if (kernel::distance(points_[id - 1], p) <= tol_) return id;
   return 0;
 }
@@ -67,6 +79,7 @@ std::uint32_t NodeRegistry::at(kernel::Vec3 p) {
   const std::size_t s = slot_of(c, h);
   if (slots_[s] == 0) {
     slots_[s] = tag_of(h) | id;
+    mark(h);
     if (2 * ++cells_ > slots_.size()) grow();
   } else {
     std::uint32_t last = head(s);
@@ -82,6 +95,7 @@ void NodeRegistry::grow() {
   for (std::uint64_t e : slots_)
     if (e != 0) heads.push_back(e);
   slots_.assign(2 * slots_.size(), 0);
+  occupied_.assign(slots_.size() / 8, 0);
   // The cells are distinct and a slot's place follows from its tag alone: each goes to the
   // first empty slot from there.
   const std::size_t mask = slots_.size() - 1;
@@ -89,6 +103,7 @@ void NodeRegistry::grow() {
     std::size_t s = (e >> 32) & mask;
     while (slots_[s] != 0) s = (s + 1) & mask;
     slots_[s] = e;
+    mark(e);  // the tag is the upper half of the hash
   }
 }
 

@@ -9,8 +9,10 @@
 /// Cells live in an open-addressing table of node ids (linear probing from the slot the upper
 /// half of the cell's 64-bit hash picks, at most half full), each slot tagged with that upper
 /// half, so that a probe passes other cells' slots, and growing the table moves the slots,
-/// without computing their cells; a cell's points are chained through a next-id array,
-/// so the registry costs about 48 bytes per node (24 for the point).
+/// without computing their cells. A bitmap of 8 bits per slot, set at the bit that the upper
+/// half of the hash picks, tells most empty cells (the most of a lookup's 1 to 8) without a
+/// probe of the table. A cell's points are chained through a next-id array, so the registry
+/// costs about 50 bytes per node (24 for the point).
 ///
 /// Source: none (a uniform hash grid). Deviations: none.
 #pragma once
@@ -47,6 +49,9 @@ class NodeRegistry {
   std::uint32_t head(std::size_t slot) const { return static_cast<std::uint32_t>(slots_[slot]); }
   /// The slot that holds `c`'s first id, or the empty slot where it belongs (h = hash(c)).
   std::size_t slot_of(const Cell& c, std::uint64_t h) const;
+  /// False only if no registered cell has hash h's bit in occupied_ (then c is empty).
+  bool may_hold(std::uint64_t h) const;
+  void mark(std::uint64_t h);
   std::uint32_t find_in(const Cell& c, kernel::Vec3 p) const;
   void grow();
 
@@ -55,6 +60,7 @@ class NodeRegistry {
   std::vector<std::uint32_t> next_;   // next id in the same cell, 0 at the end
   static constexpr std::uint64_t kTagMask = 0xFFFFFFFF00000000ULL;
   std::vector<std::uint64_t> slots_;  // tag | first id of a cell, 0 if empty; size a power of 2
+  std::vector<std::uint64_t> occupied_;  // 8 * slots_.size() bits
   std::size_t cells_ = 0;
 };
 
