@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "io/bdf_fields.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -27,8 +28,10 @@ Decimal decimal_from_scientific(const char* first, const char* last) {
     d.negative = true;
     ++p;
   }
+  int n = 0;  // local: a store through the char array would make d.n reload every digit
   for (; p != last && *p != 'e'; ++p)
-    if (*p != '.') d.digits[d.n++] = *p;
+    if (*p != '.') d.digits[static_cast<std::size_t>(n++)] = *p;
+  d.n = n;
   int e = 0;
   std::from_chars(p + 1 + (p[1] == '+' ? 1 : 0), last, e);
   d.exp10 = e;
@@ -81,18 +84,25 @@ std::size_t fixed_size(const Decimal& d, bool leading_zero) {
   return sign + (leading_zero ? 1 : 0) + 1 + static_cast<std::size_t>(-d.exp10 - 1 + d.n);
 }
 
+std::string_view digits_of(const Decimal& d, int from) {
+  if (from >= d.n) return {};
+  return {d.digits.data() + from, static_cast<std::size_t>(d.n - from)};
+}
+
 FieldText fixed_text(const Decimal& d, bool leading_zero) {
   FieldText t;
   if (d.negative) t.push_back('-');
   if (d.exp10 >= 0) {
-    for (int i = 0; i <= d.exp10; ++i) t.push_back(i < d.n ? d.digits[i] : '0');
+    const int whole = std::min(d.n, d.exp10 + 1);
+    t.append(digits_of(d, 0).substr(0, static_cast<std::size_t>(whole)));
+    for (int i = whole; i <= d.exp10; ++i) t.push_back('0');
     t.push_back('.');
-    for (int i = d.exp10 + 1; i < d.n; ++i) t.push_back(d.digits[i]);
+    t.append(digits_of(d, d.exp10 + 1));
   } else {
     if (leading_zero) t.push_back('0');
     t.push_back('.');
     for (int i = 0; i < -d.exp10 - 1; ++i) t.push_back('0');
-    for (int i = 0; i < d.n; ++i) t.push_back(d.digits[i]);
+    t.append(digits_of(d, 0));
   }
   return t;
 }
@@ -109,7 +119,7 @@ FieldText exponent_text(const Decimal& d) {
   if (d.negative) t.push_back('-');
   t.push_back(d.digits[0]);
   t.push_back('.');
-  for (int i = 1; i < d.n; ++i) t.push_back(d.digits[i]);
+  t.append(digits_of(d, 1));
   t.push_back(d.exp10 < 0 ? '-' : '+');
   char buf[4];
   const auto r = std::to_chars(buf, buf + sizeof buf, std::abs(d.exp10));

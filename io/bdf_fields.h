@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string_view>
 
@@ -31,6 +32,11 @@ class FieldText {
   std::string_view view() const { return {chars_.data(), size_}; }
   std::size_t size() const { return size_; }
   void push_back(char c) { chars_[size_++] = c; }
+  /// Pre: size() + s.size() <= 16.
+  void append(std::string_view s) {
+    std::memcpy(chars_.data() + size_, s.data(), s.size());
+    size_ = static_cast<std::uint8_t>(size_ + s.size());
+  }
 
  private:
   std::array<char, 16> chars_{};
