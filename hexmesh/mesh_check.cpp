@@ -99,6 +99,8 @@ void Checker::ids() {
   CheckResult grids{"duplicate_grid_ids", 0, "", {}};
   const auto& nodes = nodes_in_;
   out_.nodes = nodes.size();
+  nodes_.id.reserve(nodes.size());
+  nodes_.xyz.reserve(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     VTM_REQUIRE(i == 0 || nodes[i - 1].id <= nodes[i].id, "check_mesh: nodes not sorted by id");
     if (i > 0 && nodes[i - 1].id == nodes[i].id) {
@@ -127,6 +129,10 @@ void Checker::references() {
   used_.assign(nodes_.id.size(), 0);
   CheckResult missing{"node_references", 0, "", {}}, repeated{"repeated_nodes", 0, "", {}};
   std::vector<std::uint32_t> undefined;
+  solids_.type.reserve(elements_.size());
+  solids_.eid.reserve(elements_.size());
+  solids_.pid.reserve(elements_.size());
+  solids_.rows.reserve(8 * elements_.size());
   for (const Element& e : elements_) {
     const int n = node_count(e.type);
     std::array<std::uint32_t, 8> rows{};
