@@ -109,23 +109,28 @@ ClosePairs close_pairs(const std::vector<Vec3>& points, double tol) {
 }
 
 CheckResult coincident_nodes(const NodeTable& nodes, const std::vector<char>& used, double tol) {
-  std::vector<std::uint32_t> rows;
-  std::vector<Vec3> pts;
-  for (std::uint32_t i = 0; i < nodes.id.size(); ++i)
-    if (used[i]) {
-      rows.push_back(i);
-      pts.push_back(nodes.xyz[i]);
-    }
+  // The used GRIDs' points; when every GRID is used (a mesher's mesh), the table itself.
+  const bool all = std::all_of(used.begin(), used.end(), [](char u) { return u != 0; });
+  std::vector<std::uint32_t> used_rows;
+  std::vector<Vec3> used_pts;
+  if (!all)
+    for (std::uint32_t i = 0; i < nodes.id.size(); ++i)
+      if (used[i]) {
+        used_rows.push_back(i);
+        used_pts.push_back(nodes.xyz[i]);
+      }
+  const std::vector<Vec3>& pts = all ? nodes.xyz : used_pts;
+  const auto row = [&](std::uint32_t i) { return all ? i : used_rows[i]; };
   const ClosePairs cp = close_pairs(pts, tol);
   CheckResult r{"coincident_nodes", 0, "", {}};
   for (const auto& [i, j] : cp.pairs)
     fail(
         r,
         [&] {
-          return fmt::format("{} & {} (d={:.3g})", nodes.label(rows[i]), nodes.label(rows[j]),
+          return fmt::format("{} & {} (d={:.3g})", nodes.label(row(i)), nodes.label(row(j)),
                              kernel::distance(pts[i], pts[j]));
         },
-        [&] { return CheckSite{{}, {{nodes.id[rows[i]], nodes.id[rows[j]]}}, pts[i]}; });
+        [&] { return CheckSite{{}, {{nodes.id[row(i)], nodes.id[row(j)]}}, pts[i]}; });
   r.summary = fmt::format("{} pair(s) of distinct used GRIDs closer than tol={:.3g} (cracks between sub-regions){}",
                           r.failures, tol, cp.truncated ? " [lower bound: very dense cluster]" : "");
   return r;
