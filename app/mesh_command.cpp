@@ -205,6 +205,35 @@ hexmesh::CellMeshes mesh_finer(const CommandLine& cl, Pipeline& p, const Diagnos
   return std::move(finer->meshes);
 }
 
+/// The self-check's verdict, and the seconds RUN.tmp's files took to write.
+struct CheckedWrite {
+  MeshVerdict verdict;
+  double write_s = 0;
+};
+
+/// Starts `run` and writes its files (all but timings.json) on a thread of their own while the
+/// self-check runs here: neither reads what the other writes, and the verdict decides only
+/// whether RUN.tmp becomes RUN. If either throws, RUN.tmp is removed once the writing has
+/// stopped, and the exception (the check's first) goes on.
+CheckedWrite check_while_writing(io::RunFolder& run, const CommandLine& cl, const MeshedRun& m,
+                                 const hexmesh::QualitySummary& q) {
+  run.start();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto files = std::async(std::launch::async, [&] {
+    write_run(run, cl, m.pipeline, m.meshes, m.attributes, q, nullptr);
+    return seconds_since(t0);
+  });
+  try {
+    CheckedWrite w{verify(m.pipeline, m.meshes)};
+    w.write_s = files.get();  // rethrows what writing threw
+    return w;
+  } catch (...) {
+    if (files.valid()) files.wait();
+    run.abandon();
+    throw;
+  }
+}
+
 }  // namespace
 
 const std::set<std::string>& mesh_run_files() { return kRunFiles; }
@@ -235,39 +264,17 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   const hexmesh::CellMeshes& cm = m.meshes;
   const vt::MeshAttributes& attrs = m.attributes;
   progress.stage(fmt::format("checking and writing {} hexes", cm.volume.elements.size()));
-  // The files go into RUN.tmp on a thread of their own while the check runs (neither reads
-  // what the other writes): the verdict decides only whether RUN.tmp becomes RUN or is removed.
-  run.start();
-  const auto t_write0 = std::chrono::steady_clock::now();
   const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
-  auto files = std::async(std::launch::async, [&] {
-    write_run(run, cl, p, cm, attrs, q, nullptr);
-    return seconds_since(t_write0);
-  });
-  std::optional<MeshVerdict> verdict;
-  try {
-    verdict = verify(p, cm);
-  } catch (...) {
-    files.wait();
-    run.abandon();
-    throw;
-  }
-  double write_s = 0;
-  try {
-    write_s = files.get();  // rethrows what writing threw
-  } catch (...) {
-    run.abandon();
-    throw;
-  }
-  if (!verdict->valid()) {
+  const CheckedWrite w = check_while_writing(run, cl, m, q);
+  if (!w.verdict.valid()) {
     run.abandon();  // RUN is left as it was
-    refuse_invalid(cl, p, cm, attrs, *verdict, keep, progress);
+    refuse_invalid(cl, p, cm, attrs, w.verdict, keep, progress);
   }
   // timings.json: the one file of the run that differs between two runs of the same input.
   // check_s and write_s overlap (the two run side by side).
   write_json(run.file("timings.json"), {{"total_s", seconds_since(m.started)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", verdict->seconds},
-                                        {"write_s", write_s}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", w.verdict.seconds},
+                                        {"write_s", w.write_s}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
