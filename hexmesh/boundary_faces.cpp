@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 #include "hexmesh/quality.h"
 
@@ -49,8 +50,9 @@ struct Record {
 
 // Every face slot, grouped by key: a counting sort on the smallest row writes the records
 // bucket by bucket, in slot order; an insertion sort inside a bucket (a row is the smallest of
-// a handful of faces) keeps ties in slot order. `start` gets the buckets' bounds.
-std::vector<Record> grouped_records(const Solids& solids, std::size_t n_nodes, std::vector<std::uint32_t>& start) {
+// a handful of faces) keeps ties in slot order. `start` gets the buckets' bounds. The array is
+// left uninitialised (the sort writes every record): 45 MB at 475k hexes not cleared first.
+std::unique_ptr<Record[]> grouped_records(const Solids& solids, std::size_t n_nodes, std::vector<std::uint32_t>& start) {
   start.assign(n_nodes + 2, 0);
   for (std::size_t s = 0; s < solids.size(); ++s)
     for (std::size_t l = 0; l < outward_faces(solids.type[s]).size(); ++l) {
@@ -58,7 +60,7 @@ std::vector<Record> grouped_records(const Solids& solids, std::size_t n_nodes, s
       ++start[*std::min_element(f.rows.begin(), f.rows.begin() + f.size) + 1];
     }
   for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
-  std::vector<Record> records(start.back());
+  std::unique_ptr<Record[]> records(new Record[start.back()]);
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t s = 0; s < solids.size(); ++s)
     for (std::size_t l = 0; l < outward_faces(solids.type[s]).size(); ++l) {
@@ -79,10 +81,11 @@ std::vector<Record> grouped_records(const Solids& solids, std::size_t n_nodes, s
 
 FaceMatch match_faces(const Solids& solids, const NodeTable& nodes) {
   std::vector<std::uint32_t> start;
-  const std::vector<Record> records = grouped_records(solids, nodes.id.size(), start);
+  const std::unique_ptr<Record[]> records = grouped_records(solids, nodes.id.size(), start);
+  const std::size_t n_records = start.back();
   FaceMatch m;
   std::size_t bucket = 0;
-  for (std::size_t i = 0; i < records.size();) {
+  for (std::size_t i = 0; i < n_records;) {
     while (start[bucket + 1] <= i) ++bucket;  // groups never straddle buckets
     std::size_t j = i + 1;
     while (j < start[bucket + 1] && records[j].rest == records[i].rest) ++j;
