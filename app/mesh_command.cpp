@@ -94,10 +94,11 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
 }
 
 /// Every file of the run but timings.json, into the open run folder (`check`: see mesh_report).
+/// `progress` may be null (the files written on a thread of their own).
 void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
-               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress& progress,
+               const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress* progress,
                const MeshVerdict* check = nullptr) {
-  progress.stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
+  if (progress) progress->stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
   for (std::size_t i = 0; i < cm.cells.size(); ++i)
@@ -111,11 +112,11 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
     io::write_vtu(run.file("mesh.vtu"), cm.volume, {{"scaled_jacobian", cm.scaled_jacobian}}, {{"cell_id", cell_id}});
   });
   io::write_bdf(run.file("mesh.bdf"), cm.volume, props);
-  progress.stage("writing interfaces.bdf");
+  if (progress) progress->stage("writing interfaces.bdf");
   std::vector<io::BdfProperty> fprops;
   const hexmesh::Mesh faces = interface_mesh(cm, fprops);
   io::write_bdf(run.file("interfaces.bdf"), faces, fprops);
-  progress.stage("writing mesh.vtu, model.stl, cds.sqlite");
+  if (progress) progress->stage("writing mesh.vtu, model.stl, cds.sqlite");
   vtu.get();  // rethrows what write_vtu threw
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
@@ -134,14 +135,30 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
                    "(meshing residual cells is not supported yet). The region no strategy covers:" + cells + why);
 }
 
-/// The self-check (app/mesh_verification.h) against the model's own surface.
-/// The nodes are checked as mesh.bdf will hold them (io::as_written).
+/// The nodes as mesh.bdf will hold them (io::as_written), converted on two threads: a fixed
+/// split, each node converted alone, so the same result whichever finishes first.
+std::vector<hexmesh::Node> written_nodes(const std::vector<hexmesh::Node>& nodes) {
+  std::vector<hexmesh::Node> out(nodes.size());
+  const auto convert = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) out[i] = {nodes[i].id, io::as_written(nodes[i].point)};
+  };
+  const std::size_t half = nodes.size() / 2;
+  auto second = std::async(std::launch::async, convert, half, nodes.size());
+  convert(0, half);
+  second.get();
+  return out;
+}
+
+/// The self-check (app/mesh_verification.h) against the model's own surface, of the nodes as
+/// mesh.bdf will hold them. Its seconds include the conversion of the nodes.
 MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
+  const auto t0 = std::chrono::steady_clock::now();
   hexmesh::ReferenceSurface ref{p.model.points(), {}};
   for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
-  hexmesh::CellMeshes written = cm;
-  for (hexmesh::Node& n : written.volume.nodes) n.point = io::as_written(n.point);
-  return verify_mesh(written, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  MeshVerdict v = verify_mesh(cm, written_nodes(cm.volume.nodes), ref,
+                              [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  v.seconds = seconds_since(t0);
+  return v;
 }
 
 /// An invalid mesh: written into --keep-invalid DIR if given, then refused as an internal
@@ -152,7 +169,7 @@ MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
   std::string kept = "; run with --keep-invalid DIR to keep the invalid mesh for inspection";
   if (keep) {
     keep->start();
-    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), progress, &v);
+    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), &progress, &v);
     write_json(keep->file("timings.json"), {{"check_s", v.seconds}});
     keep->commit();
     kept = fmt::format("; the invalid mesh was written to {} (report.json has the check)", cl.keep_invalid);
@@ -188,6 +205,35 @@ hexmesh::CellMeshes mesh_finer(const CommandLine& cl, Pipeline& p, const Diagnos
   return std::move(finer->meshes);
 }
 
+/// The self-check's verdict, and the seconds RUN.tmp's files took to write.
+struct CheckedWrite {
+  MeshVerdict verdict;
+  double write_s = 0;
+};
+
+/// Starts `run` and writes its files (all but timings.json) on a thread of their own while the
+/// self-check runs here: neither reads what the other writes, and the verdict decides only
+/// whether RUN.tmp becomes RUN. If either throws, RUN.tmp is removed once the writing has
+/// stopped, and the exception (the check's first) goes on.
+CheckedWrite check_while_writing(io::RunFolder& run, const CommandLine& cl, const MeshedRun& m,
+                                 const hexmesh::QualitySummary& q) {
+  run.start();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto files = std::async(std::launch::async, [&] {
+    write_run(run, cl, m.pipeline, m.meshes, m.attributes, q, nullptr);
+    return seconds_since(t0);
+  });
+  try {
+    CheckedWrite w{verify(m.pipeline, m.meshes)};
+    w.write_s = files.get();  // rethrows what writing threw
+    return w;
+  } catch (...) {
+    if (files.valid()) files.wait();
+    run.abandon();
+    throw;
+  }
+}
+
 }  // namespace
 
 const std::set<std::string>& mesh_run_files() { return kRunFiles; }
@@ -217,18 +263,18 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   const Pipeline& p = m.pipeline;
   const hexmesh::CellMeshes& cm = m.meshes;
   const vt::MeshAttributes& attrs = m.attributes;
-  progress.stage(fmt::format("checking {} hexes", cm.volume.elements.size()));
-  const MeshVerdict verdict = verify(p, cm);
-  if (!verdict.valid()) refuse_invalid(cl, p, cm, attrs, verdict, keep, progress);
-
-  const auto t_write0 = std::chrono::steady_clock::now();
+  progress.stage(fmt::format("checking and writing {} hexes", cm.volume.elements.size()));
   const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
-  run.start();
-  write_run(run, cl, p, cm, attrs, q, progress);
+  const CheckedWrite w = check_while_writing(run, cl, m, q);
+  if (!w.verdict.valid()) {
+    run.abandon();  // RUN is left as it was
+    refuse_invalid(cl, p, cm, attrs, w.verdict, keep, progress);
+  }
   // timings.json: the one file of the run that differs between two runs of the same input.
+  // check_s and write_s overlap (the two run side by side).
   write_json(run.file("timings.json"), {{"total_s", seconds_since(m.started)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", verdict.seconds},
-                                        {"write_s", seconds_since(t_write0)}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", w.verdict.seconds},
+                                        {"write_s", w.write_s}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";

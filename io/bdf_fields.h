@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string_view>
 
@@ -31,6 +32,11 @@ class FieldText {
   std::string_view view() const { return {chars_.data(), size_}; }
   std::size_t size() const { return size_; }
   void push_back(char c) { chars_[size_++] = c; }
+  /// Pre: size() + s.size() <= 16.
+  void append(std::string_view s) {
+    std::memcpy(chars_.data() + size_, s.data(), s.size());
+    size_ = static_cast<std::uint8_t>(size_ + s.size());
+  }
 
  private:
   std::array<char, 16> chars_{};
@@ -54,6 +60,16 @@ struct RealTexts {
   FieldText large;                 // at most 16 characters
 };
 RealTexts real_texts(double value);
+
+/// What a reader of a GRID field gets back, without building the texts: `small` is
+/// exact_real_text(value, 8).has_value(), `large` is parse_real(real_text_16(value)) — `value`
+/// itself when an exact form fits 16 characters (shortest round-trip digits read back as the
+/// same double), else the rounded text read back. Pre: value is finite.
+struct WrittenReal {
+  bool small;
+  double large;
+};
+WrittenReal written_real(double value);
 
 /// Blank-trimmed field text ("  12 " -> "12").
 std::string_view trim(std::string_view field);
