@@ -420,11 +420,11 @@ class Mesher {
         const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
           if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
-          else mesh_paved(s.source);  // swept onto the target's own mesh (target_points)
+          else if (!morph_across(s.target, s.source, -1.0 * shift)) mesh_paved(s.source);  // swept onto the target's own mesh (target_points)
           changed = true;
         } else if (src && !tgt && shared(s, s.target)) {
           if (copy_fits(s.source, s.target, shift)) copy_across(s.source, s.target, shift), translated_.insert(s.cell);
-          else mesh_paved(s.target);
+          else if (!morph_across(s.source, s.target, shift)) mesh_paved(s.target);
           changed = true;
         }
       }
@@ -439,7 +439,7 @@ class Mesher {
     // copy_fits) is meshed on its own; the sweep blends onto it.
     for (const auto& s : a_.sweeps)
       if (!faces_.count(s.target) && !copy_fits(s.source, s.target, s.length * s.direction)) {
-        mesh_paved(s.target);
+        if (!morph_across(s.source, s.target, s.length * s.direction)) mesh_paved(s.target);
         translated_.erase(s.cell);
       }
   }
@@ -476,6 +476,54 @@ class Mesher {
       fm.quads.push_back(r);
     }
     faces_[to] = fm;
+  }
+
+  /// Face `to` meshed as the image of face `from` (meshed already) with the same quads: the
+  /// nodes on from's edges go to the nodes of their twins on to's edges (by position along
+  /// the twin, hexmesh::sweep's correspondence), the others are moved by `shift` plus the
+  /// inverse-distance blend of the boundary's displacements. For a face whose edges carry
+  /// other nodes than from's moved (see copy_fits): the sweep then blends between two meshes
+  /// of one structure instead of two pavings that need not match. False (nothing meshed)
+  /// when an edge of `to` has no twin with as many nodes.
+  bool morph_across(vt::AFaceId from, vt::AFaceId to, Vec3 shift) {
+    std::map<std::uint32_t, std::uint32_t> boundary;  // from's node -> to's node
+    std::size_t twinned = 0;
+    for (const auto& tw : tr_.translated_edges(from, to, shift, tol_)) {
+      const auto a = edge_points(tw.edge), b = edge_points(tw.image);
+      if (a.size() != b.size()) return false;
+      for (std::size_t k = 0; k < a.size(); ++k) boundary[nodes_.at(a[k])] = nodes_.at(b[tw.same_sense ? k : b.size() - 1 - k]);
+      ++twinned;
+    }
+    std::size_t edges = 0;
+    for (const vt::ALoop& l : t_.face(to).loops) edges += l.edges.size();
+    if (twinned != edges) return false;
+    std::vector<std::pair<Vec3, Vec3>> moves;  // boundary point, its displacement beyond shift
+    for (const auto& [a, b] : boundary) {
+      const Vec3 pa = nodes_.points()[a - 1];
+      moves.emplace_back(pa, nodes_.points()[b - 1] - (pa + shift));
+    }
+    FaceMesh fm;
+    std::map<std::uint32_t, std::uint32_t> image = boundary;
+    for (const auto& q : faces_.at(from).quads) {
+      std::array<std::uint32_t, 4> r{};
+      for (int c = 0; c < 4; ++c) {
+        auto [it, fresh] = image.try_emplace(q[c], 0);
+        if (fresh) {
+          const Vec3 p = nodes_.points()[q[c] - 1];
+          Vec3 blend;
+          double weight = 0;
+          for (const auto& [at, d] : moves) {
+            const double w = 1 / std::max(kernel::dot(p - at, p - at), tol_ * tol_);
+            blend = blend + w * d, weight += w;
+          }
+          it->second = nodes_.at(p + shift + (weight > 0 ? blend / weight : Vec3{}));
+        }
+        r[c] = it->second;
+      }
+      fm.quads.push_back(r);
+    }
+    faces_[to] = fm;
+    return true;
   }
 
   /// Where the sweep of s takes each source point: nullopt when its target is the source

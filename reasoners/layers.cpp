@@ -467,9 +467,8 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
   // longer has one source and one target: it is released and cut again along the imprint
   // (a prism cut through a prism always goes through), until the columns of neighbouring
   // slabs meet face to face.
-  // Bounded by the cells there are at the start (each round cuts or releases something).
-  const std::size_t rounds = t.body_count() + 2;
-  for (std::size_t round = 0; round < rounds; ++round) {
+  // Each round cuts or releases something; bounded by the cells there are.
+  for (std::size_t round = 0; round <= t.body_count() + 1; ++round) {
     const bool cut = cut_levels(design, t, out, refused, tol);
     run_pairs(design, t, out, opt, "layers");
     std::vector<SweepPlan> kept;

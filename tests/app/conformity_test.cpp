@@ -107,14 +107,16 @@ union() {
 )");
 }
 
-TEST_CASE("app/conformity: a face whose edges got other nodes than its twin's is meshed on its own", "[app][property]") {
+TEST_CASE("app/conformity: a face whose edges got other nodes than its twin's gets its own boundary nodes", "[app][property]") {
   // Seed 21000537: the plate's strips under the wall are swept along y; their edges across
   // the plate climb the cells swept along x beside them, whose layers differ (one steps at
   // the bottom pocket's depth 0.98, the other is divided evenly), so a strip's source edge
   // and its twin on the target carry other nodes. The mesher copied the target's mesh onto
   // the source (or swept the source onto an unmeshed target) as if they matched: the strip's
-  // hexes and the next strip's met on a wall without sharing nodes (exit 4). Such a face is
-  // now meshed from its own edges and the sweep blends between the two ends.
+  // hexes and the next strip's met on a wall without sharing nodes (exit 4). Such a face now
+  // gets the other end's quads with its own edges' nodes (cell_mesher's morph_across; paved
+  // on its own only when an edge has no twin), and the sweep blends between the two ends.
+  // (Paved on its own, the two ends' meshes differed once the decomposition changed.)
   require_valid("s21000537", R"(rotate([0, 90, 0])
 difference() {
   union() {
