@@ -24,6 +24,35 @@ constexpr const char* kPocketHoleCsg =
     " multmatrix([[1, 0, 0, 20.51], [0, 1, 0, 70.07], [0, 0, 1, -1], [0, 0, 0, 1]]) { cylinder($fn = 17, h = 7.26, r1 = 11.55, r2 = 11.55, center = false); }"
     " multmatrix([[1, 0, 0, 12.92], [0, 1, 0, 52.24], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [15.19, 12.56, 2.84]); } }";
 
+/// A part (CSG text) through the layers reasoner alone, with the topology's checking on.
+struct Layered {
+  kernel::Model model;
+  vt::AnalysisTopology t;
+  Decomposition d;
+};
+
+Layered layered(const char* csg) {
+  Layered r{kernel::build_model(csg, "p.csg").model, {}, {}};
+  r.t = vt::AnalysisTopology::from_design(r.model);
+  r.t.set_checking(true);
+  run_layers(r.model, r.t, r.d);
+  for (const auto& n : r.d.notes) UNSCOPED_INFO(n);
+  test::require_valid(r.t);
+  return r;
+}
+
+/// The volume of the cells' prisms (source area times length), each plan's walls checked.
+double swept_volume(const Layered& r) {
+  const vt::Translator tr(r.model, r.t);
+  double volume = 0;
+  for (const SweepPlan& s : r.d.sweeps) {
+    CHECK(walls_contain(r.t, s));
+    CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-9));
+    volume += tr.face_area(s.source) * s.length;
+  }
+  return volume;
+}
+
 }  // namespace
 
 TEST_CASE("reasoners/layers: a plate with a hole and a cone is layered along its normal only where every face allows", "[reasoners][unit]") {
@@ -95,66 +124,33 @@ TEST_CASE("reasoners/layers: a pocket's ceiling goes with the slab above the lev
   // Cut at the ceiling's height, the ceiling has no edge that is not on the cut: it is placed
   // by the wedge rule of split_body (the faces at a cut edge lie on its two sides), not left
   // to whichever side the flood fill did not reach.
-  const kernel::Model m = kernel::build_model(
+  const Layered r = layered(
       "difference() { cube(size = [60, 40, 6]); multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, -1], [0, 0, 0, 1]]) "
-      "{ cube(size = [15, 12, 3]); } }",
-      "p.csg").model;
-  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
-  t.set_checking(true);
-  Decomposition d;
-  run_layers(m, t, d);
-  for (const auto& n : d.notes) UNSCOPED_INFO(n);
-  test::require_valid(t);
-  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
-  const vt::Translator tr(m, t);
-  double volume = 0;
-  for (const SweepPlan& s : d.sweeps) {
-    CHECK(walls_contain(t, s));
-    volume += tr.face_area(s.source) * s.length;
-  }
-  CHECK(volume == Approx(60 * 40 * 6 - 15 * 12 * 2));
+      "{ cube(size = [15, 12, 3]); } }");
+  CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
+  CHECK(swept_volume(r) == Approx(60 * 40 * 6 - 15 * 12 * 2));
 }
 
 TEST_CASE("reasoners/layers: pockets from both faces become columns through the middle slab", "[reasoners][property]") {
   // The middle slab's columns imprint their rings on level pieces shared with the slabs
   // below and above, whose loops run the other way round from the slab's side (imprint_ring
   // orients by the face's own normal).
-  const kernel::Model m = kernel::build_model(
+  const Layered r = layered(
       "difference() { cube(size = [60, 40, 6]); multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, -1], [0, 0, 0, 1]]) "
       "{ cube(size = [15, 12, 3]); } multmatrix([[1, 0, 0, 5], [0, 1, 0, 5], [0, 0, 1, 4], [0, 0, 0, 1]]) "
-      "{ cube(size = [10, 20, 3]); } }",
-      "p.csg").model;
-  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
-  t.set_checking(true);
-  Decomposition d;
-  run_layers(m, t, d);
-  for (const auto& n : d.notes) UNSCOPED_INFO(n);
-  test::require_valid(t);
-  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
-  const vt::Translator tr(m, t);
-  double volume = 0;
-  for (const SweepPlan& s : d.sweeps) {
-    CHECK(walls_contain(t, s));
-    CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-9));
-    volume += tr.face_area(s.source) * s.length;
-  }
-  CHECK(volume == Approx(60 * 40 * 6 - 15 * 12 * 2 - 10 * 20 * 2));
+      "{ cube(size = [10, 20, 3]); } }");
+  CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
+  CHECK(swept_volume(r) == Approx(60 * 40 * 6 - 15 * 12 * 2 - 10 * 20 * 2));
 }
 
 TEST_CASE("reasoners/layers: an overlap ring with two points closer than the tolerance has no empty segment", "[reasoners][property]") {
   // A pocket from each face, 1 mm apart (random part 21000116 moved apart, turned to z): the
   // top slab's overlap ring came back from the booleans with a segment of no length, which
   // was classified as a cut with nothing to run along.
-  const kernel::Model m = kernel::build_model(
+  const Layered r = layered(
       "difference() { cube(size = [137.75, 185.36, 5.96]);"
       " multmatrix([[1, 0, 0, 45.29], [0, 1, 0, 6.84], [0, 0, 1, 4.02], [0, 0, 0, 1]]) { cube(size = [38.89, 32.47, 2.94]); }"
-      " multmatrix([[1, 0, 0, 85.18], [0, 1, 0, 11.15], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [8.41, 26.91, 3.05]); } }",
-      "p.csg").model;
-  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
-  t.set_checking(true);
-  Decomposition d;
-  run_layers(m, t, d);
-  for (const auto& n : d.notes) UNSCOPED_INFO(n);
-  test::require_valid(t);
-  CHECK(d.sweeps.size() == t.bodies().size());  // nothing residual
+      " multmatrix([[1, 0, 0, 85.18], [0, 1, 0, 11.15], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [8.41, 26.91, 3.05]); } }");
+  CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
+  CHECK(swept_volume(r) == Approx(137.75 * 185.36 * 5.96 - 38.89 * 32.47 * 1.94 - 8.41 * 26.91 * 2.05).epsilon(1e-6));
 }
