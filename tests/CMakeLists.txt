@@ -34,10 +34,10 @@ target_link_libraries(app_tests PRIVATE fmt::fmt)
 # Random thin-walled parts (tests/support/shape_generator.h): the generator as a program for
 # scripts/shapes, and the property test tests/app/random_parts_test.cpp. That test is hidden
 # from Catch2's default run ("[.]"), so catch_discover_tests does not register it; it is
-# registered here, one ctest, disabled unless VTMESH_RANDOM_PARTS is ON.
+# registered here, one ctest (about 80 s on two cores), disabled when VTMESH_RANDOM_PARTS is OFF.
 add_executable(vtmesh_shapes shapes_main.cpp)
 target_link_libraries(vtmesh_shapes PRIVATE vtm_test_support)
-option(VTMESH_RANDOM_PARTS "Run the random-part property test (app: random parts) in ctest" OFF)
+option(VTMESH_RANDOM_PARTS "Run the random-part property test (app: random parts) in ctest" ON)
 add_test(NAME "app:random parts mesh valid or are refused with a reason" COMMAND app_tests "[random_parts]")
 set_tests_properties("app:random parts mesh valid or are refused with a reason" PROPERTIES TIMEOUT 900)
 if(NOT VTMESH_RANDOM_PARTS)

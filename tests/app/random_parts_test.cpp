@@ -8,11 +8,11 @@
 //   internal  mesh 4 or killed by a signal
 //   other     any other exit code, or a step still running after 120 s
 // The test fails on every invalid, internal and other part and on a refusal without a
-// reason, printing the seed and the part's text (on stdout, unwrapped). Hidden from the
-// default run ("[.]"): ctest runs it only when configured with -DVTMESH_RANDOM_PARTS=ON
-// (tests/CMakeLists.txt); or run
+// reason, printing the seed and the part's text (on stdout, unwrapped). Hidden from Catch2's
+// default run ("[.]"): ctest registers it as one test of its own, run unless configured with
+// -DVTMESH_RANDOM_PARTS=OFF (tests/CMakeLists.txt); or run
 //   build/tests/app_tests "[random_parts]"
-// VTMESH_RANDOM_PARTS_K (environment) sets K, 200 by default.
+// VTMESH_RANDOM_PARTS_K (environment) sets K, 300 by default.
 #include <catch2/catch.hpp>
 
 #include <fmt/format.h>
@@ -85,7 +85,7 @@ Outcome run_part(std::uint64_t seed, const fs::path& dir) {
 
 std::uint64_t part_count() {
   const char* k = std::getenv("VTMESH_RANDOM_PARTS_K");
-  return k && std::atoll(k) > 0 ? static_cast<std::uint64_t>(std::atoll(k)) : 200;
+  return k && std::atoll(k) > 0 ? static_cast<std::uint64_t>(std::atoll(k)) : 300;
 }
 
 }  // namespace
