@@ -420,11 +420,11 @@ class Mesher {
         const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
           if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
-          else if (!morph_across(s.target, s.source, -1.0 * shift)) mesh_paved(s.source);  // swept onto the target's own mesh (target_points)
+          else mesh_apart(s.target, s.source, -1.0 * shift);  // swept onto the target's own mesh (target_points)
           changed = true;
         } else if (src && !tgt && shared(s, s.target)) {
           if (copy_fits(s.source, s.target, shift)) copy_across(s.source, s.target, shift), translated_.insert(s.cell);
-          else if (!morph_across(s.source, s.target, shift)) mesh_paved(s.target);
+          else mesh_apart(s.source, s.target, shift);
           changed = true;
         }
       }
@@ -439,7 +439,7 @@ class Mesher {
     // copy_fits) is meshed on its own; the sweep blends onto it.
     for (const auto& s : a_.sweeps)
       if (!faces_.count(s.target) && !copy_fits(s.source, s.target, s.length * s.direction)) {
-        if (!morph_across(s.source, s.target, s.length * s.direction)) mesh_paved(s.target);
+        mesh_apart(s.source, s.target, s.length * s.direction);
         translated_.erase(s.cell);
       }
   }
@@ -476,6 +476,12 @@ class Mesher {
       fm.quads.push_back(r);
     }
     faces_[to] = fm;
+  }
+
+  /// Face `to`, whose edges do not carry from's nodes moved (copy_fits is false), meshed
+  /// apart from `from`: morphed from it where every edge has a twin, else paved.
+  void mesh_apart(vt::AFaceId from, vt::AFaceId to, Vec3 shift) {
+    if (!morph_across(from, to, shift)) mesh_paved(to);
   }
 
   /// Face `to` meshed as the image of face `from` (meshed already) with the same quads: the

@@ -49,15 +49,8 @@ bool is_wall(const AnalysisTopology& t, AFaceId f, Vec3 d) { return contains_dir
 /// hole's rim across it (a rib's foot over a hole, taken along the rib's thickness) is not.
 bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
   for (const vt::ALoop& l : t.face(f).loops)
-    for (const AOrientedEdge& oe : l.edges) {
-      const auto& poly = t.edge(oe.edge).polyline;
-      double lo = 1e300, hi = -1e300;
-      for (const Vec3& p : poly) lo = std::min(lo, kernel::dot(p, d)), hi = std::max(hi, kernel::dot(p, d));
-      if (hi - lo <= tol) continue;  // at one height
-      const Vec3 foot = poly.front() - kernel::dot(poly.front(), d) * d;
-      for (const Vec3& p : poly)
-        if (kernel::norm(p - kernel::dot(p, d) * d - foot) > tol) return false;
-    }
+    for (const AOrientedEdge& oe : l.edges)
+      if (off_course(t.edge(oe.edge).polyline, d, tol) > tol) return false;
   return true;
 }
 

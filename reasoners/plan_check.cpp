@@ -7,6 +7,7 @@
 
 #include "kernel/error.h"
 #include "kernel/polyline.h"
+#include "reasoners/sheet_geometry.h"
 
 namespace vtm::reasoners {
 namespace {
@@ -99,19 +100,10 @@ class Checker {
 
   /// Every edge of wall w level or climbing straight along the direction.
   std::optional<PlanDefect> wall(vt::AFaceId w) const {
-    for (vt::AEdgeId e : edges_of(t_, w)) {
-      const auto& poly = t_.edge(e).polyline;
-      const Vec3 a = poly.front();
-      double off_level = 0, off_line = 0;
-      for (const Vec3& p : poly) {
-        const Vec3 d = p - a;
-        off_level = std::max(off_level, std::abs(kernel::dot(d, s_.direction)));
-        off_line = std::max(off_line, kernel::norm(d - kernel::dot(d, s_.direction) * s_.direction));
-      }
-      if (off_level > tol_ && off_line > tol_)
+    for (vt::AEdgeId e : edges_of(t_, w))
+      if (const double off = off_course(t_.edge(e).polyline, s_.direction, tol_); off > tol_)
         return defect(w, face_name("wall", w) + ": edge " + std::to_string(e.value()) +
-                             " is neither level nor along the sweep (it leaves the line along it by " + number(off_line) + ")");
-    }
+                             " is neither level nor along the sweep (it leaves the line along it by " + number(off) + ")");
     return std::nullopt;
   }
 

@@ -102,6 +102,17 @@ vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::Cu
   return {};
 }
 
+double off_course(const std::vector<Vec3>& poly, Vec3 d, double tol) {
+  const Vec3 a = poly.front();
+  double off_level = 0, off_line = 0;
+  for (const Vec3& p : poly) {
+    const Vec3 v = p - a;
+    off_level = std::max(off_level, std::abs(kernel::dot(v, d)));
+    off_line = std::max(off_line, kernel::norm(v - kernel::dot(v, d) * d));
+  }
+  return off_level <= tol ? 0 : off_line;
+}
+
 Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell, Vec3 near) {
   const Vec3 n = tr.face_normal(x, near);
   return t.face(x).cells[0] == cell ? n : -n;

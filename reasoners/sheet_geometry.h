@@ -43,6 +43,11 @@ std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceI
 /// an orphan (orphans run through the cell's inside); invalid if none.
 vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet);
 
+/// How far an edge's polyline strays from a course a sweep along unit d can take: 0 when all
+/// its points lie within tol of its start's height along d (a level edge); else how far they
+/// leave the line through its start along d (0 for an edge climbing straight along d).
+double off_course(const std::vector<kernel::Vec3>& poly, kernel::Vec3 d, double tol);
+
 /// Face x's normal near `near`, pointing out of `cell` (x bounds it).
 kernel::Vec3 outward_normal(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::AFaceId x, vt::ABodyId cell,
                             kernel::Vec3 near);
