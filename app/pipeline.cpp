@@ -39,7 +39,7 @@ Pipeline decompose_model(const CommandLine& cl, Progress* progress) {
   p.analysis = vt::AnalysisTopology::from_design(p.model);
   if (!cl.reasoners.empty()) {
     p.options.sequence = split_list(cl.reasoners);
-    p.options.fallback.clear();  // the user's sequence, alone
+    p.options.fallbacks.clear();  // the user's sequence, alone
   }
   stage("decomposing");
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);

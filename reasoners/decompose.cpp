@@ -90,7 +90,7 @@ void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& 
 
 }  // namespace
 
-std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers"}; }
+std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers", "columns"}; }
 
 namespace {
 
@@ -104,6 +104,7 @@ Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t,
     if (r == "sweepable") run_sweepable(design, t, out);
     if (r == "prism") run_prism(design, t, out);
     if (r == "layers") run_layers(design, t, out);
+    if (r == "columns") run_layers(design, t, out, LayersOptions{true});
   }
   // Later operators may have split faces of a claimed cell (not the cell itself): read its
   // source, target and walls again from the cell's alive faces.
@@ -135,7 +136,9 @@ Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t,
 
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options) {
   const auto known = available_reasoners();
-  for (const auto* seq : {&options.sequence, &options.fallback})
+  std::vector<const std::vector<std::string>*> sequences{&options.sequence};
+  for (const auto& f : options.fallbacks) sequences.push_back(&f);
+  for (const auto* seq : sequences)
     for (const std::string& r : *seq)
       if (std::find(known.begin(), known.end(), r) == known.end()) {
         std::string list;
@@ -144,13 +147,17 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
       }
   const vt::AnalysisTopology start = t;
   Decomposition out = run_sequence(design, t, options.sequence, options);
-  if (out.residual.empty() || options.fallback.empty() || options.fallback == options.sequence) return out;
-  // Cells left residual: the fallback sequence from the start, kept if it leaves fewer.
-  vt::AnalysisTopology again = start;
-  Decomposition other = run_sequence(design, again, options.fallback, options);
-  if (other.residual.size() >= out.residual.size()) return out;
-  t = std::move(again);
-  return other;
+  // Cells left residual: each fallback from the start, kept if it leaves fewer.
+  for (const auto& fallback : options.fallbacks) {
+    if (out.residual.empty()) break;
+    if (fallback.empty() || fallback == options.sequence) continue;
+    vt::AnalysisTopology again = start;
+    Decomposition other = run_sequence(design, again, fallback, options);
+    if (other.residual.size() >= out.residual.size()) continue;
+    t = std::move(again);
+    out = std::move(other);
+  }
+  return out;
 }
 
 }  // namespace vtm::reasoners

@@ -14,20 +14,24 @@
 
 namespace vtm::reasoners {
 
-/// The reasoners known to this build, in their default order: "thin-sheet", "sweepable",
-/// "prism", "layers".
+/// The reasoners known to this build: "thin-sheet", "sweepable", "prism", "layers" and
+/// "columns" (the layers reasoner with the projection imprint and the column cut of its slabs,
+/// layers.h).
 std::vector<std::string> available_reasoners();
 
 struct DecomposeOptions {
-  std::vector<std::string> sequence = available_reasoners();
-  /// Run from the start when `sequence` leaves residual cells, and kept when it leaves fewer
-  /// (a part that is 2.5D as a whole decomposes best in layers first; most thin-walled parts
-  /// best in sheets first). Empty: none (a sequence the user chose is run alone).
-  std::vector<std::string> fallback = {"layers", "thin-sheet", "sweepable", "prism"};
+  std::vector<std::string> sequence = {"thin-sheet", "sweepable", "prism", "layers"};
+  /// Run from the start, one after the other, while the best decomposition so far leaves
+  /// residual cells; one is kept when it leaves fewer (a part that is 2.5D as a whole
+  /// decomposes best in columns first, most thin-walled parts best in sheets first, and the
+  /// layers' own prism pairs are the last resort). Empty: none (a sequence the user chose is
+  /// run alone).
+  std::vector<std::vector<std::string>> fallbacks = {{"columns", "thin-sheet", "sweepable", "prism"},
+                                                     {"layers", "thin-sheet", "sweepable", "prism"}};
   ThinSheetOptions thin_sheet;
 };
 
-/// Runs the sequence on t (and the fallback, see DecomposeOptions), then gives every sweep's
+/// Runs the sequence on t (and the fallbacks, see DecomposeOptions), then gives every sweep's
 /// source and target matching vertices (a vertex of one, moved along the sweep, splits an
 /// edge of the other), and drops the plans a sweep cannot mesh (reasoners/plan_check.h) and
 /// the plans whose cells overlap (reasoners/cell_sides.h), with a note each. Throws InputError naming an unknown reasoner and listing the known.

@@ -9,8 +9,11 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "kernel/planar_geometry.h"
+#include "reasoners/columns.h"
+#include "reasoners/projection_imprint.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 #include "reasoners/thin_sheet.h"
@@ -56,12 +59,20 @@ bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
 
 }  // namespace
 
-std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell) {
-  const auto faces = faces_of_cell(t, cell);
+std::optional<double> level_area(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell, Vec3 d) {
   const double tol = model_tolerance(tr.design());
+  double area = 0;
+  for (AFaceId x : faces_of_cell(t, cell)) {
+    if (is_level(t, x, d)) area += tr.face_area(x);
+    else if (!is_wall(t, x, d) || !edges_follow(t, x, d, tol)) return std::nullopt;
+  }
+  return area;
+}
+
+std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell) {
   std::optional<Vec3> best;
   double best_area = 0;
-  for (AFaceId f : faces) {
+  for (AFaceId f : faces_of_cell(t, cell)) {
     const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
     if (!p) continue;
     // d and -d give the same layers: the largest component positive.
@@ -71,13 +82,8 @@ std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Transla
                                                                                          : d.z;
     if (big < 0) d = -d;
     if (best && std::abs(std::abs(kernel::dot(*best, d)) - 1) < 1e-9) continue;
-    double area = 0;
-    bool layered = true;
-    for (AFaceId x : faces) {
-      if (is_level(t, x, d)) area += tr.face_area(x);
-      else if (!is_wall(t, x, d) || !edges_follow(t, x, d, tol)) layered = false;
-    }
-    if (layered && area > best_area * (1 + 1e-9)) best = d, best_area = area;
+    const auto area = level_area(t, tr, cell, d);
+    if (area && *area > best_area * (1 + 1e-9)) best = d, best_area = *area;
   }
   return best;
 }
@@ -446,9 +452,56 @@ bool cut_levels(const kernel::Model& design, AnalysisTopology& t, Decomposition&
   return any;
 }
 
+/// Step 2b on every stack: the unclaimed slabs (layered cells without an interior level),
+/// grouped by their direction, get the projection imprint (projection_imprint.h).
+void imprint_stacks(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, double tol) {
+  std::vector<ABodyId> claimed;
+  for (const SweepPlan& s : out.sweeps) claimed.push_back(s.cell);
+  std::vector<std::pair<Vec3, std::vector<ABodyId>>> stacks;
+  const vt::Translator tr(design, t);
+  std::vector<std::pair<ABodyId, Vec3>> slabs;
+  for (ABodyId cell : t.bodies()) {
+    if (std::find(claimed.begin(), claimed.end(), cell) != claimed.end()) continue;
+    if (const auto d = layer_direction(t, tr, cell)) slabs.emplace_back(cell, *d);
+  }
+  // A slab layered along several directions (a rib: across it, along it, up) joins the
+  // stack of the direction most slabs have: its foot is a level of that stack, which
+  // imprints it, and only a column along that direction keeps the imprint on its ends.
+  std::map<std::tuple<double, double, double>, int> votes;
+  for (const auto& [cell, d] : slabs) ++votes[{d.x, d.y, d.z}];
+  std::optional<Vec3> primary;
+  int most = 0;
+  for (const auto& [cell, d] : slabs)
+    if (votes[{d.x, d.y, d.z}] > most) most = votes[{d.x, d.y, d.z}], primary = d;
+  for (auto [cell, d] : slabs) {
+    if (primary && level_area(t, tr, cell, *primary)) d = *primary;
+    if (!interior_levels(t, cell, d, tol).empty()) continue;
+    auto same = [&](const auto& s) { return std::abs(kernel::dot(s.first, d) - 1) < 1e-9; };
+    if (auto it = std::find_if(stacks.begin(), stacks.end(), same); it != stacks.end()) it->second.push_back(cell);
+    else stacks.push_back({d, {cell}});
+  }
+  for (const auto& [d, cells] : stacks) {
+    try {
+      imprint_projections(t, design, cells, claimed, d, tol);
+    } catch (const Refusal& e) {
+      out.notes.push_back(std::string("layers: projection imprint: ") + e.what());
+      continue;
+    }
+    // Step 3a: each slab into its columns; a slab that refuses is left to the prism pairs.
+    for (ABodyId cell : cells) {
+      if (!t.body(cell).alive) continue;
+      try {
+        cut_columns(t, design, cell, d, tol, "columns", out.sweeps);
+      } catch (const Refusal& e) {
+        out.notes.push_back("layers: columns of cell " + std::to_string(cell.value()) + ": " + e.what() + "; left to the prism pairs");
+      }
+    }
+  }
+}
+
 }  // namespace
 
-void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition& out) {
+void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, const LayersOptions& options) {
   const double tol = model_tolerance(design);
   std::set<ABodyId> refused;
   ThinSheetOptions opt;
@@ -463,6 +516,7 @@ void run_layers(const kernel::Model& design, AnalysisTopology& t, Decomposition&
   // Each round cuts or releases something; bounded by the cells there are.
   for (std::size_t round = 0; round <= t.body_count() + 1; ++round) {
     const bool cut = cut_levels(design, t, out, refused, tol);
+    if (options.columns) imprint_stacks(design, t, out, tol);
     run_pairs(design, t, out, opt, "layers");
     std::vector<SweepPlan> kept;
     bool released = false;

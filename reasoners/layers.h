@@ -37,12 +37,22 @@
 
 namespace vtm::reasoners {
 
+/// The area of `cell`'s level faces along unit d when the cell is layered along d (every
+/// other face a wall containing d whose edges run along d or at one height); nullopt if not.
+std::optional<double> level_area(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell, kernel::Vec3 d);
+
 /// Step 1: the direction `cell` is layered along, if any (deterministic: d and -d are one
 /// direction, given with its largest component positive).
 std::optional<kernel::Vec3> layer_direction(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell);
 
+struct LayersOptions {
+  /// Steps 2b and 3a (projection_imprint.h, columns.h) before the prism pairs: the "columns"
+  /// reasoner. Off: the slabs go to the prism pairs directly (the "layers" reasoner).
+  bool columns = false;
+};
+
 /// Pre: t built from `design` (possibly decomposed by other reasoners already; claimed cells
 /// are those with a plan in out.sweeps). Post: t valid; new plans appended to out.sweeps.
-void run_layers(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out);
+void run_layers(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out, const LayersOptions& options = {});
 
 }  // namespace vtm::reasoners

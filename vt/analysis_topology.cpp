@@ -477,8 +477,11 @@ AnalysisTopology::ImprintResult AnalysisTopology::imprint_loop(AFaceId f, const 
   } else {
     // A ring round a cylinder separates its loops by their height along the axis: the inside
     // subset holds those on the ring's left (seen from the surface's outer side).
+    // The face's outer side: the surface's normal, turned round on a face of reversed sense
+    // (a hole's wall faces its axis).
     const Vec3 tangent = ring[1] - ring[0];
-    const Vec3 left = kernel::cross(kernel::surface_normal(old.surface, ring[0]), tangent);
+    const Vec3 outward = (old.sense == Sense::Reversed ? -1.0 : 1.0) * kernel::surface_normal(old.surface, ring[0]);
+    const Vec3 left = kernel::cross(outward, tangent);
     const double side = kernel::dot(left, cylinder->axis) > 0 ? 1 : -1;
     out.loops.clear();
     for (const ALoop& l : old.loops) {

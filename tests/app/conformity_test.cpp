@@ -205,7 +205,7 @@ TEST_CASE("app/conformity: overlapping cells are refused with their region, not 
   // reasoner's cuts left a strip held by two cells at once (a face shared by them with both on
   // one side). Meshed, its faces were in four hexes (face_multiplicity, exit 4); now the
   // overlapping cells are residual and the part is refused (exit 1) naming them. The sheets'
-  // sequence alone (no fallback) shows it; by default the layers-first decomposition that
+  // sequence alone (no fallback) shows it; by default the columns-first decomposition that
   // follows meshes the part, checked valid.
   test::TempDir dir;
   const fs::path scad = dir.path() / "s11000974.scad", run = dir.path() / "run";
@@ -227,7 +227,7 @@ union() {
   INFO(fallback.output);
   REQUIRE(fallback.exit_code == 0);
   const auto report = nlohmann::json::parse(test::read_bytes(run / "report.json"));
-  CHECK(report["reasoners"] == nlohmann::json({"layers", "thin-sheet", "sweepable", "prism"}));
+  CHECK(report["reasoners"] == nlohmann::json({"columns", "thin-sheet", "sweepable", "prism"}));
   const auto check = test::run_command(q(test::vtmesh_binary()) + " check " + q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
   INFO(check.output);
   CHECK(check.exit_code == 0);

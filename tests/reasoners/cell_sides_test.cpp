@@ -98,7 +98,7 @@ TEST_CASE("reasoners/cell_sides: decompose leaves cells residual when a boundary
   const kernel::Model m = kernel::build_model(csg, "s13000172.csg").model;
   vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
   DecomposeOptions o;
-  o.fallback = {};
+  o.fallbacks = {};
   const Decomposition d = decompose(m, t, o);
   const auto note = std::find_if(d.notes.begin(), d.notes.end(), [](const std::string& n) {
     return n.find("reaches over cell") != std::string::npos;

@@ -58,7 +58,7 @@ TEST_CASE("reasoners/decompose: unknown reasoners are named", "[reasoners][unit]
   o.sequence = {"thin-sheet", "medial-axis"};
   CHECK_THROWS_WITH(decompose(m, t, o), Catch::Contains("medial-axis") && Catch::Contains("thin-sheet, sweepable"));
   o.sequence = {"thin-sheet"};
-  o.fallback = {"layers", "slicer"};
+  o.fallbacks = {{"layers", "slicer"}};
   CHECK_THROWS_WITH(decompose(m, t, o), Catch::Contains("slicer"));
 }
 
@@ -71,17 +71,17 @@ TEST_CASE("reasoners/decompose: what the sheets leave residual is decomposed aga
       " multmatrix([[1, 0, 0, 122.4], [0, 1, 0, 5.09], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [23.48, 13.01, 8.89]); } }",
       "pocket.csg").model;
   DecomposeOptions alone;
-  alone.fallback.clear();
+  alone.fallbacks.clear();
   vt::AnalysisTopology t1 = vt::AnalysisTopology::from_design(m);
   const Decomposition first = decompose(m, t1, alone);
   CHECK_FALSE(first.residual.empty());
-  CHECK(first.sequence == available_reasoners());
+  CHECK(first.sequence == DecomposeOptions{}.sequence);
   vt::AnalysisTopology t2 = vt::AnalysisTopology::from_design(m);
   t2.set_checking(true);
   const Decomposition d = decompose(m, t2);
   test::require_valid(t2);
   CHECK(d.residual.empty());
-  CHECK(d.sequence == DecomposeOptions{}.fallback);
+  CHECK(d.sequence == DecomposeOptions{}.fallbacks.front());
   check_plans(m, t2, d);
 }
 

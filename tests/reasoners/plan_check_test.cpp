@@ -86,7 +86,7 @@ TEST_CASE("reasoners/plan_check: decompose leaves a cell whose wall climbs off t
       " cube(size = [6.03, 60.5, 17.36], center = false); } } }";
   DecomposeOptions o;
   o.sequence = {"layers", "thin-sheet", "sweepable", "prism"};
-  o.fallback = {};
+  o.fallbacks = {};
   const Decomposed x = decomposed(csg, o);
   const auto note = std::find_if(x.d.notes.begin(), x.d.notes.end(), [](const std::string& n) {
     return n.find("not a sweep: wall face") != std::string::npos && n.find("is neither level nor along the sweep") != std::string::npos;
