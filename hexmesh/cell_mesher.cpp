@@ -351,9 +351,14 @@ class Mesher {
       return;
     }
     // A finer interior sometimes succeeds where the first try leaves a folded quad.
-    auto q = unstructured_quad(loops, outward, a_.size);
+    // The paver's general fallback (the recombination) comes last, after the ring and the
+    // fan, so that the faces these mesh keep their meshes.
+    UnstructuredQuadOptions split_only, recombine_only;
+    split_only.method = PaveMethod::split_only;
+    recombine_only.method = PaveMethod::recombine_only;
+    auto q = unstructured_quad(loops, outward, a_.size, split_only);
     for (double factor : {0.7, 0.5})
-      if (!q.has_value()) q = unstructured_quad(loops, outward, factor * a_.size);
+      if (!q.has_value()) q = unstructured_quad(loops, outward, factor * a_.size, split_only);
     // A ring (one hole, as many nodes as the outer loop) the paver cannot fill: rows between
     // the rings (a narrow annulus of facets, whose thin triangles split into folded quads).
     if (!q.has_value())
@@ -367,6 +372,7 @@ class Mesher {
         faces_[f] = register_mesh(*fan);
         return;
       }
+    if (!q.has_value()) q = unstructured_quad(loops, outward, a_.size, recombine_only);
     if (!q.has_value())
       throw Unpaved{{"unpaved", "face " + std::to_string(f.value()) + ": " + q.error().message, {std::to_string(f.value())}}};
     faces_[f] = register_mesh(q.value());

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "hexmesh/quad_recombination.h"
 #include "hexmesh/quad_smoothing.h"
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
@@ -64,9 +65,8 @@ Expected<std::vector<Loop2>> to_plane(const std::vector<std::vector<Vec3>>& loop
   Vec3 lo = loops[0].empty() ? Vec3{} : loops[0][0], hi = lo;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const std::size_t n = loops[l].size();
-    if (n < 4 || (l > 0 && n == 4) || (l == 0 && n == 4 && loops.size() > 1))
-      return quad_error("bad_loop", "loop " + std::to_string(l) + " has " + std::to_string(n) +
-                                        " nodes; a loop needs >= 6, or 4 as the only loop");
+    if (n < 4)
+      return quad_error("bad_loop", "loop " + std::to_string(l) + " has " + std::to_string(n) + " nodes; a loop needs >= 4");
     if (n % 2 != 0) return quad_error("odd_loop", "loop " + std::to_string(l) + " has an odd node count " +
                                                       std::to_string(n));
     for (const Vec3& p : loops[l]) {
@@ -146,11 +146,7 @@ void split_lone_corners(kernel::Triangulation2& coarse, const std::vector<Loop2>
   coarse.triangles = std::move(out);
 }
 
-struct PlanarQuads {
-  std::vector<Point2> points;
-  std::vector<Quad> quads;
-  std::size_t n_boundary = 0;
-};
+using PlanarQuads = PlanarQuadMesh;
 
 double quad_quality(const PlanarQuads& m, const Quad& q) {
   return planar_quad_quality({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]});
@@ -277,6 +273,20 @@ double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Lo
   return longest > 0 ? shortest / longest : 0.0;
 }
 
+/// Why a smoothed mesh is refused ("inverted", "collapsed_edge"), if it is.
+std::optional<Diagnostic> refusal(const PlanarQuads& m, const std::vector<Loop2>& fine) {
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    const Quad& q = m.quads[f];
+    if (!(quad_quality(m, q) > kMinCornerSine))
+      return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
+    const double ratio = made_edge_ratio(m, q, fine);
+    if (!(ratio >= kMinEdgeRatio))
+      return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
+                                              " times its longest after smoothing");
+  }
+  return std::nullopt;
+}
+
 /// Steps 1-3 for one parity choice, with or without the split of lone flat corners.
 Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std::vector<int>& parity,
                                        const std::vector<bool>& region_left, bool split_corners, double target_size,
@@ -292,16 +302,31 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
   if (split_corners) split_lone_corners(coarse_mesh, fine, parity, region_left);
   PlanarQuads m = TriangleSplitter(coarse_mesh, fine, parity).run();
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
-  for (std::size_t f = 0; f < m.quads.size(); ++f) {
-    const Quad& q = m.quads[f];
-    if (!(quad_quality(m, q) > kMinCornerSine))
-      return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
-    const double ratio = made_edge_ratio(m, q, fine);
-    if (!(ratio >= kMinEdgeRatio))
-      return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
-                                              " times its longest after smoothing");
-  }
+  if (auto bad = refusal(m, fine)) return *bad;
   return m;
+}
+
+/// The general fallback: a triangulation with every boundary node, recombined into quads
+/// (hexmesh/quad_recombination.h), then untangled and smoothed; at the target size, then at
+/// finer ones (more interior nodes give the smoother room where a quad stays folded).
+Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double target_size,
+                                      const UnstructuredQuadOptions& options) {
+  std::size_t n_boundary = 0;
+  for (const Loop2& l : fine) n_boundary += l.size();
+  std::optional<Diagnostic> last;
+  for (const double factor : {1.0, 0.5, 0.25}) {
+    auto tri = kernel::triangulate_region(fine, factor * target_size, {.smoothing_iterations = options.triangle_smoothing});
+    if (!tri) return quad_error(tri.error().code, tri.error().message);
+    auto rec = recombine_triangles(tri.value(), n_boundary);
+    if (!rec) return quad_error(rec.error().code, rec.error().message);
+    PlanarQuads m = std::move(rec).value();
+    QuadSmoothingOptions smoothing = options.smoothing;
+    smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first
+    m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, smoothing);
+    last = refusal(m, fine);
+    if (!last) return m;
+  }
+  return *last;
 }
 
 }  // namespace
@@ -339,15 +364,25 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
   // where a quad's corner would be flat, and can hurt elsewhere: it is the second resort).
   Expected<PlanarQuads> planar = quad_error("inverted", "not tried");
   std::optional<Diagnostic> first;
-  for (const bool split : {false, true})
-    for (int flip = 0; flip < 2 && !planar; ++flip) {
-      std::vector<int> par = parity;
-      if (flip)
-        for (int& p : par) p = 1 - p;
-      planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
-      if (!planar && !split) first = planar.error();  // the reason given: as without the split
-    }
-  if (!planar) return *first;
+  // The triangle splitting needs a coarse boundary of >= 3 nodes per loop.
+  const bool splittable = std::all_of(loops.begin(), loops.end(), [](const auto& l) { return l.size() >= 6; });
+  if (options.method != PaveMethod::recombine_only && splittable)
+    for (const bool split : {false, true})
+      for (int flip = 0; flip < 2 && !planar; ++flip) {
+        std::vector<int> par = parity;
+        if (flip)
+          for (int& p : par) p = 1 - p;
+        planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
+        if (!planar && !split) first = planar.error();  // the reason given: as without the split
+      }
+  if (!planar && options.method == PaveMethod::split_only) return first ? *first : planar.error();
+  if (!planar) {
+    planar = mesh_recombined(fine.value(), target_size, options);
+    const std::string prefix = "unstructured_quad: ";
+    if (!planar && first && planar.error().message.starts_with(prefix))
+      return Diagnostic{planar.error().code, first->message + "; recombined: " + planar.error().message.substr(prefix.size()), {}};
+  }
+  if (!planar) return planar.error();
   const PlanarQuads& m = planar.value();
   for (std::size_t v = m.n_boundary; v < m.points.size(); ++v) mesh.points.push_back(frame.to_3d(m.points[v]));
   mesh.quads = m.quads;

@@ -23,17 +23,20 @@
 ///   3. interior nodes are untangled and smoothed (hexmesh/quad_smoothing.h: smart Laplacian,
 ///      then a max-min compass search where quads stay below the quality floor).
 ///   If a parity choice yields an invalid coarse boundary, a non-positive quad or a collapsed
-///   edge, the opposite parity is tried; then both again with the lone flat corners split
-///   (the error reported is that of the second try).
+///   edge, the opposite parity is tried; then both again with the lone flat corners split.
+/// General fallback, where all four tries fail (or a loop has only 4 nodes): the region is
+/// triangulated with ALL boundary nodes at ~target_size, the triangles are merged into quads by
+/// a matching of the dual graph, the unmatched ones joined in pairs along dual paths
+/// (hexmesh/quad_recombination.h), and step 3 untangles and smooths (twice the iterations); if
+/// a quad stays folded or an edge collapsed, again at 1/2 and 1/4 of target_size.
 ///
 /// Output numbering: points[0, n_boundary) are the input nodes, loop by loop in input order,
 /// bit for bit; then coarse interior nodes, edge midpoints, centroids. Quads are counter-
 /// clockwise seen from plane.normal.
 ///
-/// Limitations: narrow regions whose coarse boundary (every other node) self-intersects in
-/// both parities fail with "coarse_boundary"; boundary spacing much finer than target_size
-/// gives small quads near the boundary and a size jump inside (no grading control); loops with
-/// 4 nodes only work as the single loop of the face (one quad).
+/// Limitations: boundary spacing much finer than target_size gives small quads near the
+/// boundary and a size jump inside (no grading control); the fallback's quads are worse than
+/// the splitting's (a cardinality matching, and quads of half size along the joining paths).
 #pragma once
 
 #include <vector>
@@ -46,7 +49,15 @@
 
 namespace vtm::hexmesh {
 
+/// Which of the two methods above unstructured_quad uses.
+enum class PaveMethod {
+  split_then_recombine,  // the triangle splitting, then the recombination where it fails
+  split_only,            // for callers with other fallbacks to try before the recombination
+  recombine_only,
+};
+
 struct UnstructuredQuadOptions {
+  PaveMethod method = PaveMethod::split_then_recombine;
   double coarse_factor = 2.0;       // coarse triangle size / target_size
   int triangle_smoothing = 5;       // kernel::TriangulateOptions::smoothing_iterations
   QuadSmoothingOptions smoothing;   // step 3
@@ -59,12 +70,14 @@ struct UnstructuredQuadOptions {
 ///       scaled Jacobian with respect to plane.normal and, unless it is the single quad of a
 ///       four-node loop, a shortest edge >= 1/20 of its longest (input boundary edges, which
 ///       the geometry imposes, left out of the shortest); deterministic.
-/// Errors (Diagnostic codes): "bad_loop" (no loops, or a loop with < 4 nodes, or a hole with
-///       4 nodes), "odd_loop", "not_planar", the kernel::triangulate_region codes for an
-///       invalid region ("self_intersection", "bad_nesting", "duplicate_point"),
-///       "coarse_boundary", "inverted", "collapsed_edge" (a quad's shortest edge that is no input
-///       boundary edge below 1/20 of its longest: a scaled Jacobian cannot see it, but the edge
-///       is two nearly coincident nodes).
+/// Errors (Diagnostic codes): "bad_loop" (no loops, or a loop with < 4 nodes), "odd_loop",
+///       "not_planar", the kernel::triangulate_region codes for an invalid region
+///       ("self_intersection", "bad_nesting", "duplicate_point"), "odd_region" (a part of a
+///       pinched region with an odd number of boundary edges: no all-quad mesh exists);
+///       and where the fallback fails too (or with split_only, the splitting's reason alone):
+///       "coarse_boundary", "inverted", "collapsed_edge" (a quad's shortest edge that is no
+///       input boundary edge below 1/20 of its longest: a scaled Jacobian cannot see it, but
+///       the edge is two nearly coincident nodes); the message gives both methods' reasons.
 /// Complexity: O(n log n) for the triangulation plus O(iterations * n) smoothing.
 /// Source: the split of triangles into three quads is the classic all-quad conversion
 ///         (e.g. Owen 1998, "A survey of unstructured mesh generation technology");
