@@ -350,11 +350,13 @@ PlanarQuadMesh drop_unused(PlanarQuadMesh m) {
 
 }  // namespace
 
-Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed) {
+Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed,
+                                             const RecombineOptions& options) {
   VTM_REQUIRE(n_fixed <= triangulation.points.size(), "recombine_triangles: n_fixed > points");
   for (const auto& t : triangulation.triangles)
     for (std::uint32_t v : t) VTM_REQUIRE(v < triangulation.points.size(), "recombine_triangles: bad point index");
-  const kernel::Triangulation2 tri = split_fixed_triangles(triangulation, n_fixed);
+  const kernel::Triangulation2 tri =
+      options.split_fixed_triangles ? split_fixed_triangles(triangulation, n_fixed) : triangulation;
   const auto pairs = dual_pairs(tri, n_fixed);
   const auto mate = match(tri.triangles.size(), pairs);
   std::map<Edge, Quad> merged;
@@ -371,8 +373,10 @@ Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& trian
   PathJoiner joiner(tri.points, std::move(elements));
   if (!joiner.run())
     return Diagnostic{"odd_region",
-                      "recombine_triangles: a connected part of the region has an odd number of triangles (an odd "
-                      "number of boundary edges): it has no all-quad mesh",
+                      options.split_fixed_triangles
+                          ? "recombine_triangles: a connected part of the region has an odd number of triangles (an "
+                            "odd number of boundary edges): it has no all-quad mesh"
+                          : "recombine_triangles: an unmatched triangle finds no partner",
                       {}};
   PlanarQuadMesh m;
   for (const Polygon& e : joiner.elements()) m.quads.push_back({e[0], e[1], e[2], e[3]});

@@ -4,6 +4,8 @@
 /// splitting on every other boundary node cannot work (narrow bands, combs, C-shapes).
 ///
 /// Method:
+///   0. (optional) each interior edge of a triangle with three fixed nodes gets a free node at
+///      its midpoint (the triangles with such edges split in 2 to 4);
 ///   1. pairs of triangles sharing an interior edge are merged into quads by a matching of the
 ///      dual graph: greedily by the merged quad's scaled Jacobian (best first) over the convex
 ///      pairs, then grown to a maximum matching (Edmonds' augmenting paths, Boost.Graph) first
@@ -22,6 +24,7 @@
 ///          0-----m-----1                        0-----m-----1
 ///
 ///      No boundary edge is ever crossed, so the boundary stays as it is.
+///   3. a free node in only two quads (both its edges shared) is removed, the quads merged.
 /// The quads are not smoothed here: the flat corners at the new nodes need the untangling of
 /// hexmesh/quad_smoothing.h.
 ///
@@ -48,6 +51,14 @@ struct PlanarQuadMesh {
   std::size_t n_boundary = 0;
 };
 
+struct RecombineOptions {
+  // Step 0: split the interior edges of triangles with three fixed nodes. Without it, such a
+  // triangle whose every merge is non-convex at a fixed corner stays unmatched (and may find
+  // no partner: "odd_region"); with it, free nodes go into the thinnest parts, where the
+  // smoother has least room. unstructured_quad tries both.
+  bool split_fixed_triangles = true;
+};
+
 /// Pre: triangulation.triangles counter-clockwise and conforming (an edge in one triangle is a
 ///      boundary edge, else in exactly two with opposite directions), indices < points.size();
 ///      n_fixed <= points.size().
@@ -55,7 +66,8 @@ struct PlanarQuadMesh {
 ///       triangulation.points unchanged (n_boundary = n_fixed), then the new nodes on crossed
 ///       edges and the centres g; every edge in one triangle is an edge of one quad;
 ///       deterministic.
-/// Errors: "odd_region" (a connected part of the region, triangles linked through interior
+/// Errors: "odd_region" (an unmatched triangle finds no partner: without step 0, possibly
+///       because its merges are all non-convex at fixed corners; with it, a connected part of the region, triangles linked through interior
 ///       edges, has an odd number of triangles, hence an odd number of boundary edges: it has
 ///       no all-quad mesh with these boundary nodes).
 /// Complexity: O(T^2) worst case for the matching (T triangles), O(T) per path of step 2.
@@ -66,6 +78,7 @@ struct PlanarQuadMesh {
 ///         order instead of a minimum-cost one, and the unmatched triangles joined by node
 ///         insertion along dual paths instead of a preceding boundary refinement (the
 ///         boundary nodes here are imposed).
-Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed);
+Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed,
+                                             const RecombineOptions& options = {});
 
 }  // namespace vtm::hexmesh

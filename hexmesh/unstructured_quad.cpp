@@ -317,14 +317,21 @@ Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double tar
   for (const double factor : {1.0, 0.5, 0.25}) {
     auto tri = kernel::triangulate_region(fine, factor * target_size, {.smoothing_iterations = options.triangle_smoothing});
     if (!tri) return quad_error(tri.error().code, tri.error().message);
-    auto rec = recombine_triangles(tri.value(), n_boundary);
-    if (!rec) return quad_error(rec.error().code, rec.error().message);
-    PlanarQuads m = std::move(rec).value();
-    QuadSmoothingOptions smoothing = options.smoothing;
-    smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first
-    m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, smoothing);
-    last = refusal(m, fine);
-    if (!last) return m;
+    for (const bool split : {false, true}) {
+      auto rec = recombine_triangles(tri.value(), n_boundary, {.split_fixed_triangles = split});
+      if (!rec) {
+        // With the split, an odd part has no all-quad mesh at any size.
+        if (split) return quad_error(rec.error().code, rec.error().message);
+        last = quad_error(rec.error().code, rec.error().message);
+        continue;
+      }
+      PlanarQuads m = std::move(rec).value();
+      QuadSmoothingOptions smoothing = options.smoothing;
+      smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first
+      m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, smoothing);
+      last = refusal(m, fine);
+      if (!last) return m;
+    }
   }
   return *last;
 }
