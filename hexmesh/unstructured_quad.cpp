@@ -352,7 +352,7 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
   QuadMesh mesh;
   for (const auto& loop : loops) mesh.points.insert(mesh.points.end(), loop.begin(), loop.end());
   mesh.n_boundary = mesh.points.size();
-  if (loops[0].size() == 4) {  // the only loop: one quad
+  if (loops.size() == 1 && loops[0].size() == 4) {  // the only loop: one quad
     const Loop2& r = fine.value()[0];
     const Quad q = kernel::signed_area(r) > 0 ? Quad{0, 1, 2, 3} : Quad{0, 3, 2, 1};
     if (!(planar_quad_quality({r[q[0]], r[q[1]], r[q[2]], r[q[3]]}) > kMinCornerSine))

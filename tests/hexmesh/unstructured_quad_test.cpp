@@ -18,6 +18,7 @@
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
 #include "tests/hexmesh/mesh_checks.h"
+#include "tests/hexmesh/unpaved_faces.h"
 
 using namespace vtm::hexmesh;
 using vtm::kernel::Plane;
@@ -100,6 +101,31 @@ void check_mesh(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal, 
             << ", worst edge ratio " << ratio << "\n";
   CHECK(s.min >= min_quality);
   CHECK(ratio >= min_edge_ratio);
+}
+
+/// The Post that matters for a sweep, quality apart: the input nodes bit for bit, a conforming
+/// mesh tiling the region, every quad positive at all four corners. Returns the worst scaled
+/// Jacobian.
+double check_valid(const QuadMesh& m, const std::vector<Loop>& loops, Vec3 normal) {
+  std::vector<std::size_t> sizes;
+  std::size_t k = 0;
+  bool exact = true;
+  for (const Loop& loop : loops) {
+    sizes.push_back(loop.size());
+    for (const Vec3& p : loop) exact = exact && k < m.points.size() && m.points[k++] == p;
+  }
+  CHECK(exact);
+  const auto violations = vtm::test::quad_conformity(m, sizes);
+  std::string text;
+  for (const auto& v : violations) text += v + "; ";
+  INFO(text);
+  CHECK(violations.empty());
+  double area = 0;
+  for (const auto& q : m.quads) area += vtm::test::quad_area(m, q, normal);
+  CHECK(area == Approx(region_area(loops, normal)).epsilon(1e-9));
+  const double worst = summarize(vtm::test::quad_jacobians(m, normal)).min;
+  CHECK(worst > 0);
+  return worst;
 }
 
 }  // namespace
@@ -220,7 +246,7 @@ TEST_CASE("hexmesh/unstructured_quad: diagnostics", "[hexmesh][unit]") {
   CHECK(unstructured_quad({odd}, xy, 0.7).error().code == "odd_loop");
   CHECK(unstructured_quad({outer, circle_loop(5, 3, 1, 23)}, xy, 0.7).error().code == "odd_loop");
   CHECK(unstructured_quad({outer, circle_loop(15, 3, 1, 24)}, xy, 0.7).error().code == "bad_nesting");
-  CHECK(unstructured_quad({outer, circle_loop(5, 3, 1, 4)}, xy, 0.7).error().code == "bad_loop");
+  CHECK(unstructured_quad({outer, {{4, 2, 0}, {6, 2, 0}, {5, 4, 0}}}, xy, 0.7).error().code == "bad_loop");
   CHECK(unstructured_quad({}, xy, 0.7).error().code == "bad_loop");
   Loop bent = outer;
   bent[5].z = 0.1;
@@ -272,4 +298,141 @@ TEST_CASE("hexmesh/unstructured_quad: a short edge of the input boundary is no c
       CHECK(l >= 0.05 * hi);
     }
   }
+}
+
+TEST_CASE("hexmesh/unstructured_quad: faces of random parts the splitting cannot mesh", "[hexmesh][unit]") {
+  // Narrow bands, a ring whose hole nearly touches its rim, a bore notched into a side: every
+  // other boundary node crosses itself, or the split quads stay folded, in both parities
+  // (split_only fails, as it did in `vtmesh mesh`); the recombination meshes them.
+  for (const vtm::test::PavedFace& face : vtm::test::unpaved_random_faces()) {
+    INFO(face.name);
+    UnstructuredQuadOptions split_only;
+    split_only.method = PaveMethod::split_only;
+    CHECK_FALSE(unstructured_quad(face.loops, face.plane, face.size, split_only).has_value());
+    const auto start = std::chrono::steady_clock::now();
+    const auto m = unstructured_quad(face.loops, face.plane, face.size);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    INFO(m.error().message);
+    REQUIRE(m.has_value());
+    const double worst = check_valid(m.value(), face.loops, face.plane.normal);
+    std::cout << "unstructured_quad " << face.name << ": " << m.value().quads.size() << " quads, worst scaled Jacobian "
+              << worst << " (" << ms << " ms)\n";
+    CHECK(unstructured_quad(face.loops, face.plane, face.size).value() == m.value());
+  }
+}
+
+TEST_CASE("hexmesh/unstructured_quad: four-node holes and a four-node outer loop with a hole", "[hexmesh][unit]") {
+  // Their coarse boundary would have two nodes: only the recombination can mesh them.
+  const Loop outer = vtm::test::rectangle_loop(0, 0, 10, 6, 12, 8);
+  const Loop square_hole{{4, 2, 0}, {4, 4, 0}, {6, 4, 0}, {6, 2, 0}};
+  const auto m = unstructured_quad({outer, square_hole}, Plane{{0, 0, 0}, {0, 0, 1}}, 0.7);
+  INFO(m.error().message);
+  REQUIRE(m.has_value());
+  check_valid(m.value(), {outer, square_hole}, {0, 0, 1});
+  const Loop big{{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
+  const Loop hole = vtm::test::circle_loop(0, 0, 3, 12);
+  const auto one = unstructured_quad({big, hole}, Plane{{0, 0, 0}, {0, 0, 1}}, 3);
+  INFO(one.error().message);
+  REQUIRE(one.has_value());
+  check_valid(one.value(), {big, hole}, {0, 0, 1});
+}
+
+namespace {
+
+/// A closed polygon through `corners` with about `spacing` (times a random factor 0.6..1.6
+/// per side) between nodes; one more node on the longest side if the count is odd.
+Loop random_outline(const std::vector<Vec3>& corners, double spacing, std::mt19937_64& rng) {
+  auto uniform = [&](double a, double b) { return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<int> per_side;
+  std::size_t longest = 0;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const double l = distance(corners[k], corners[(k + 1) % corners.size()]);
+    per_side.push_back(std::max(1, static_cast<int>(std::lround(l / (spacing * uniform(0.6, 1.6))))));
+    if (l > distance(corners[longest], corners[(longest + 1) % corners.size()])) longest = k;
+  }
+  int total = 0;
+  for (int n : per_side) total += n;
+  if (total % 2 != 0) ++per_side[longest];
+  return polyline_loop(corners, per_side);
+}
+
+/// Thin, C-shaped, comb-like and nearly pinched regions (kind = seed % 4), seeded.
+std::vector<Loop> narrow_region(std::uint64_t seed, double& target) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&](double a, double b) { return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double pi = std::numbers::pi;
+  std::vector<Vec3> c;
+  switch (seed % 4) {
+    case 0: {  // a thin strip, bent once
+      const double w = uniform(5, 20), h = w * uniform(0.01, 0.15), bend = uniform(-0.5, 0.5) * w;
+      c = {{0, 0, 0}, {w, 0, 0}, {w + bend, w, 0}, {w + bend - h, w, 0}, {w - h, h, 0}, {0, h, 0}};
+      target = uniform(0.3, 1.5) * h * uniform(1, 8);
+      break;
+    }
+    case 1: {  // a C: a thin annular sector of 180..340 degrees, arcs as polylines
+      const double r = uniform(2, 8), t = r * uniform(0.03, 0.3), sweep = uniform(pi, 1.9 * pi);
+      const int n = static_cast<int>(uniform(6, 24));
+      for (int i = 0; i <= n; ++i) c.push_back({(r + t) * std::cos(sweep * i / n), (r + t) * std::sin(sweep * i / n), 0});
+      for (int i = n; i >= 0; --i) c.push_back({r * std::cos(sweep * i / n), r * std::sin(sweep * i / n), 0});
+      target = uniform(0.5, 3) * t;
+      break;
+    }
+    case 2: {  // a comb: a base with 2..6 narrow teeth
+      const int teeth = static_cast<int>(uniform(2, 7));
+      const double tooth = uniform(0.2, 1), gap = uniform(0.1, 1), base = uniform(0.2, 1), height = uniform(2, 6);
+      const double w = teeth * tooth + (teeth - 1) * gap;
+      c = {{0, 0, 0}, {w, 0, 0}};
+      for (int k = teeth - 1; k >= 0; --k) {
+        const double x0 = k * (tooth + gap), x1 = x0 + tooth;
+        c.push_back({x1, base + height, 0});
+        c.push_back({x0, base + height, 0});
+        if (k > 0) c.insert(c.end(), {{x0, base, 0}, {x0 - gap, base, 0}});
+      }
+      target = uniform(0.5, 2) * std::min({tooth, gap, base});
+      break;
+    }
+    default: {  // a disk with a hole that nearly touches its rim
+      const double r = uniform(4, 10), hole = r * uniform(0.3, 0.7), gap = r * uniform(0.005, 0.08);
+      const int n = 2 * static_cast<int>(uniform(6, 20)), m = 2 * static_cast<int>(uniform(4, 20));
+      target = uniform(0.1, 0.5) * r;
+      const double cx = r - hole - gap;
+      Loop inner;
+      for (int i = 0; i < m; ++i) inner.push_back({cx + hole * std::cos(2 * pi * i / m), -hole * std::sin(2 * pi * i / m), 0});
+      for (int i = 0; i < n; ++i) c.push_back({r * std::cos(2 * pi * i / n), r * std::sin(2 * pi * i / n), 0});
+      return {c, inner};
+    }
+  }
+  return {random_outline(c, target, rng)};
+}
+
+}  // namespace
+
+TEST_CASE("hexmesh/unstructured_quad: random narrow regions", "[hexmesh][property]") {
+  // Thin strips, C-shapes, combs and rings pinched nearly shut, each with random node
+  // spacings per side: positive quads and the exact boundary on every one.
+  double worst = 1;
+  int recombined = 0;
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+    INFO("seed " << seed);
+    double target = 1;
+    const std::vector<Loop> loops = narrow_region(seed, target);
+    const Plane xy{{0, 0, 0}, {0, 0, 1}};
+    UnstructuredQuadOptions split_only;
+    split_only.method = PaveMethod::split_only;
+    recombined += !unstructured_quad(loops, xy, target, split_only).has_value();
+    const auto m = unstructured_quad(loops, xy, target);
+    if (!m && std::getenv("PAVER_FAILDUMP")) {
+      FILE* fp = std::fopen((std::string(std::getenv("PAVER_FAILDUMP")) + "/seed" + std::to_string(seed) + ".txt").c_str(), "w");
+      std::fprintf(fp, "size %.17g\nplane 0 0 0 0 0 1\n", target);
+      for (auto& l : loops) { std::fprintf(fp, "loop %zu\n", l.size()); for (auto& p : l) std::fprintf(fp, "%.17g %.17g %.17g\n", p.x, p.y, p.z); }
+      std::fclose(fp);
+    }
+    INFO(m.error().message);
+    CHECK(m.has_value());
+    if (!m) continue;
+    worst = std::min(worst, check_valid(m.value(), loops, {0, 0, 1}));
+  }
+  std::cout << "unstructured_quad random narrow regions: " << recombined << " of 80 recombined, worst scaled Jacobian "
+            << worst << "\n";
+  CHECK(recombined > 0);  // the generator reaches the fallback
 }
