@@ -7,8 +7,10 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/max_cardinality_matching.hpp>
@@ -26,30 +28,39 @@ using Edge = std::pair<std::uint32_t, std::uint32_t>;
 constexpr std::uint32_t kNone = 0xffffffffu;
 // A merged pair whose scaled Jacobian is above this is convex: matched first.
 constexpr double kConvex = 1e-6;
+// Without the split of every fixed-node triangle, the chords near a triangle left without a
+// partner are split and the matching redone, at most this many times.
+constexpr int kLazyRounds = 20;
 
 Edge undirected(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
-/// Step 0: a triangle with three fixed nodes merges into a quad with fixed nodes only, which
-/// no smoothing can open where it is not convex (narrow regions are full of them). Each
-/// interior edge of such a triangle gets a free node at its midpoint, and every triangle with
-/// split edges is split in two, three or four (the shorter diagonal where two edges split);
-/// two area-weighted centroid passes then move the new nodes.
-kernel::Triangulation2 split_fixed_triangles(kernel::Triangulation2 tri, std::size_t n_fixed) {
+/// Interior edges with two fixed nodes ("chords") of the triangles that pass `pick`.
+template <class Pick>
+std::set<Edge> chords_of(const kernel::Triangulation2& tri, std::size_t n_fixed, Pick pick) {
   std::map<Edge, int> uses;
   for (const auto& t : tri.triangles)
     for (int i = 0; i < 3; ++i) ++uses[undirected(t[i], t[(i + 1) % 3])];
+  std::set<Edge> chords;
+  for (const auto& t : tri.triangles)
+    if (pick(t))
+      for (int i = 0; i < 3; ++i) {
+        const Edge e = undirected(t[i], t[(i + 1) % 3]);
+        if (e.second < n_fixed && uses[e] == 2) chords.insert(e);
+      }
+  return chords;
+}
+
+/// Step 0: every chord in `chords` gets a free node at its midpoint (ids in the set's order),
+/// and every triangle with split edges is split in two, three or four (the shorter diagonal
+/// where two edges split); two area-weighted centroid passes then move the free nodes.
+kernel::Triangulation2 split_chords(kernel::Triangulation2 tri, const std::set<Edge>& chords, std::size_t n_fixed) {
+  if (chords.empty()) return tri;
   std::map<Edge, std::uint32_t> mid;
-  for (const auto& t : tri.triangles) {
-    if (t[0] >= n_fixed || t[1] >= n_fixed || t[2] >= n_fixed) continue;
-    for (int i = 0; i < 3; ++i) {
-      const Edge e = undirected(t[i], t[(i + 1) % 3]);
-      if (uses[e] != 2 || mid.count(e)) continue;
-      mid[e] = static_cast<std::uint32_t>(tri.points.size());
-      const Point2 &a = tri.points[e.first], &b = tri.points[e.second];
-      tri.points.push_back({0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])});
-    }
+  for (const Edge& e : chords) {
+    mid[e] = static_cast<std::uint32_t>(tri.points.size());
+    const Point2 &a = tri.points[e.first], &b = tri.points[e.second];
+    tri.points.push_back({0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])});
   }
-  if (mid.empty()) return tri;
   const auto length = [&](std::uint32_t a, std::uint32_t b) {
     return std::hypot(tri.points[a][0] - tri.points[b][0], tri.points[a][1] - tri.points[b][1]);
   };
@@ -149,7 +160,7 @@ void augment(std::vector<std::uint32_t>& mate, const std::vector<Pair>& pairs, U
 }
 
 /// Step 1: triangle -> partner (kNone: unmatched).
-std::vector<std::uint32_t> match(std::size_t n_triangles, const std::vector<Pair>& pairs) {
+std::vector<std::uint32_t> match(std::size_t n_triangles, const std::vector<Pair>& pairs, bool repairable) {
   std::vector<std::uint32_t> mate(n_triangles, kNone);
   std::vector<std::size_t> order(pairs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -159,7 +170,7 @@ std::vector<std::uint32_t> match(std::size_t n_triangles, const std::vector<Pair
     if (p.quality > kConvex && mate[p.t] == kNone && mate[p.u] == kNone) mate[p.t] = p.u, mate[p.u] = p.t;
   }
   augment(mate, pairs, [](const Pair& p) { return p.quality > kConvex; });
-  augment(mate, pairs, [](const Pair& p) { return p.quality > kConvex || p.repairable; });
+  if (repairable) augment(mate, pairs, [](const Pair& p) { return p.quality > kConvex || p.repairable; });
   return mate;
 }
 
@@ -169,13 +180,14 @@ class PathJoiner {
   PathJoiner(std::vector<Point2> points, std::vector<Polygon> elements)
       : points_(std::move(points)), elements_(std::move(elements)) {}
 
-  /// Joins unmatched triangles in pairs until none is left; false if one has no partner.
-  bool run() {
+  /// Joins unmatched triangles in pairs until none is left; else the first triangle that has
+  /// no partner (a triangle of the triangulation: unmatched ones are never changed).
+  std::optional<Polygon> run() {
     for (;;) {
       const auto first = std::find_if(elements_.begin(), elements_.end(), [](const Polygon& e) { return e.size() == 3; });
-      if (first == elements_.end()) return true;
+      if (first == elements_.end()) return std::nullopt;
       const auto path = path_from(static_cast<std::size_t>(first - elements_.begin()));
-      if (path.empty()) return false;
+      if (path.empty()) return *first;
       join(path);
     }
   }
@@ -242,13 +254,15 @@ class PathJoiner {
     return c;
   }
 
-  /// The node on a crossed edge: its midpoint, moved a third of the way towards the centroid
-  /// of an end triangle next to it, so that the triangle's quad is convex from the start.
-  std::uint32_t edge_node(const Edge& e, const Polygon* end_triangle) {
+  /// The node on a crossed edge: its midpoint, or, on the edge of an end triangle, moved a
+  /// quarter of the way towards the centroid of the quad beyond it (`into`): the triangle's
+  /// quad is then convex at the node from the start, and the node stays inside the quad
+  /// split around it. All quads are positive before any smoothing if the merged pairs are.
+  std::uint32_t edge_node(const Edge& e, const Polygon* into) {
     Point2 m{0.5 * (points_[e.first][0] + points_[e.second][0]), 0.5 * (points_[e.first][1] + points_[e.second][1])};
-    if (end_triangle) {
-      const Point2 g = centroid(*end_triangle);
-      m = {m[0] + (g[0] - m[0]) / 3, m[1] + (g[1] - m[1]) / 3};
+    if (into) {
+      const Point2 g = centroid(*into);
+      m = {m[0] + (g[0] - m[0]) / 4, m[1] + (g[1] - m[1]) / 4};
     }
     points_.push_back(m);
     return static_cast<std::uint32_t>(points_.size() - 1);
@@ -286,8 +300,8 @@ class PathJoiner {
     const std::size_t k = path.size() - 1;
     std::vector<std::uint32_t> fresh(path.size(), kNone);  // fresh[i]: node on path[i].crossed
     for (std::size_t i = 1; i <= k; ++i) {
-      const Polygon* end = i == 1 ? &elements_[path[0].element] : i == k ? &elements_[path[k].element] : nullptr;
-      fresh[i] = edge_node(path[i].crossed, end);
+      const Polygon* into = i == 1 ? &elements_[path[1].element] : i == k ? &elements_[path[k - 1].element] : nullptr;
+      fresh[i] = edge_node(path[i].crossed, into);
       insert(elements_[path[i - 1].element], path[i].crossed, fresh[i]);
       insert(elements_[path[i].element], path[i].crossed, fresh[i]);
     }
@@ -348,17 +362,11 @@ PlanarQuadMesh drop_unused(PlanarQuadMesh m) {
   return m;
 }
 
-}  // namespace
-
-Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed,
-                                             const RecombineOptions& options) {
-  VTM_REQUIRE(n_fixed <= triangulation.points.size(), "recombine_triangles: n_fixed > points");
-  for (const auto& t : triangulation.triangles)
-    for (std::uint32_t v : t) VTM_REQUIRE(v < triangulation.points.size(), "recombine_triangles: bad point index");
-  const kernel::Triangulation2 tri =
-      options.split_fixed_triangles ? split_fixed_triangles(triangulation, n_fixed) : triangulation;
+/// Steps 1 and 2 on a triangulation: the quads, or the triangle left without a partner.
+std::variant<PlanarQuadMesh, Polygon> match_and_join(const kernel::Triangulation2& tri, std::size_t n_fixed,
+                                                     bool repairable) {
   const auto pairs = dual_pairs(tri, n_fixed);
-  const auto mate = match(tri.triangles.size(), pairs);
+  const auto mate = match(tri.triangles.size(), pairs, repairable);
   std::map<Edge, Quad> merged;
   for (const Pair& p : pairs) merged.emplace(Edge{p.t, p.u}, p.quad);
   std::vector<Polygon> elements;
@@ -371,19 +379,52 @@ Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& trian
     }
   }
   PathJoiner joiner(tri.points, std::move(elements));
-  if (!joiner.run())
-    return Diagnostic{"odd_region",
-                      options.split_fixed_triangles
-                          ? "recombine_triangles: a connected part of the region has an odd number of triangles (an "
-                            "odd number of boundary edges): it has no all-quad mesh"
-                          : "recombine_triangles: an unmatched triangle finds no partner",
-                      {}};
+  if (auto stuck = joiner.run()) return *stuck;
   PlanarQuadMesh m;
   for (const Polygon& e : joiner.elements()) m.quads.push_back({e[0], e[1], e[2], e[3]});
   m.points = std::move(joiner).points();
   m.n_boundary = n_fixed;
-  merge_valence_two(m);
-  return drop_unused(std::move(m));
+  return m;
+}
+
+}  // namespace
+
+Expected<PlanarQuadMesh> recombine_triangles(const kernel::Triangulation2& triangulation, std::size_t n_fixed,
+                                             const RecombineOptions& options) {
+  VTM_REQUIRE(n_fixed <= triangulation.points.size(), "recombine_triangles: n_fixed > points");
+  for (const auto& t : triangulation.triangles)
+    for (std::uint32_t v : t) VTM_REQUIRE(v < triangulation.points.size(), "recombine_triangles: bad point index");
+  const auto all_fixed = [&](const auto& t) { return t[0] < n_fixed && t[1] < n_fixed && t[2] < n_fixed; };
+  const std::set<Edge> every = chords_of(triangulation, n_fixed, all_fixed);
+  std::set<Edge> chords = options.split_fixed_triangles ? every : std::set<Edge>{};
+  bool repairable = false;
+  for (int round = 0;; ++round) {
+    const kernel::Triangulation2 tri = split_chords(triangulation, chords, n_fixed);
+    auto result = match_and_join(tri, n_fixed, repairable);
+    if (auto* m = std::get_if<PlanarQuadMesh>(&result)) {
+      merge_valence_two(*m);
+      return drop_unused(std::move(*m));
+    }
+    // A triangle without a partner: split the chords of the triangles at its nodes (of all
+    // fixed-node triangles once that adds none, or after kLazyRounds).
+    const Polygon& stuck = std::get<Polygon>(result);
+    const auto near = [&](const auto& t) {
+      return std::any_of(t.begin(), t.end(), [&](std::uint32_t v) { return std::find(stuck.begin(), stuck.end(), v) != stuck.end(); });
+    };
+    const std::size_t before = chords.size();
+    if (round < kLazyRounds)
+      for (const Edge& e : chords_of(tri, n_fixed, near)) chords.insert(e);
+    if (chords.size() == before) chords.insert(every.begin(), every.end());
+    if (chords.size() == before && !repairable) {
+      repairable = true;  // last resort: pairs that are not convex yet, for the smoother to open
+      continue;
+    }
+    if (chords.size() == before)
+      return Diagnostic{"odd_region",
+                        "recombine_triangles: a connected part of the region has an odd number of triangles (an odd "
+                        "number of boundary edges): it has no all-quad mesh",
+                        {}};
+  }
 }
 
 }  // namespace vtm::hexmesh

@@ -13,8 +13,6 @@ namespace {
 using kernel::Point2;
 using Quad = std::array<std::uint32_t, 4>;
 
-// Compass search stops at this step, relative to the node's mean edge length.
-constexpr double kSearchResolution = 1e-2;
 // A node that moves less than this (same unit) does not reactivate its neighbours.
 constexpr double kMoveResolution = 1e-3;
 
@@ -62,7 +60,7 @@ class Smoother {
         const double h = edge_length(v), move = length(p_[v][0] - old[0], p_[v][1] - old[1]);
         if (!(h > 0) || move <= kMoveResolution * h) continue;
         any = true;
-        const bool search_again = move > kSearchResolution * h;
+        const bool search_again = move > options_.search_resolution * h;
         for (std::uint32_t w : neighbours_[v]) {
           next[w] = 1;
           if (search_again) dirty[w] = 1;
@@ -133,7 +131,7 @@ class Smoother {
     const double h = edge_length(v);
     const StarQuality start = local(v);
     double step = 0.25 * h, best = score(start);
-    for (int round = 0; round < 40 && step > kSearchResolution * h; ++round) {
+    for (int round = 0; round < 40 && step > options_.search_resolution * h; ++round) {
       const Point2 centre = p_[v];
       Point2 best_point = centre;
       for (const auto& d : kDirs) {
@@ -184,6 +182,7 @@ std::vector<Point2> smooth_planar_quads(std::vector<Point2> points, const std::v
                                         const QuadSmoothingOptions& options) {
   VTM_REQUIRE(n_fixed <= points.size(), "smooth_planar_quads: n_fixed exceeds the point count");
   VTM_REQUIRE(options.edge_ratio_floor > 0, "smooth_planar_quads: edge_ratio_floor must be > 0");
+  VTM_REQUIRE(options.search_resolution > 0, "smooth_planar_quads: search_resolution must be > 0");
   return Smoother(std::move(points), quads, n_fixed, options).run();
 }
 

@@ -13,10 +13,10 @@
 ///   2. for a node whose score min(q, r * quality_floor / edge_ratio_floor) (q alone while
 ///      <= 0) is still below quality_floor, maximises that score by a compass (pattern)
 ///      search over moves kept by the rule of 1: 8 directions, the step halves when none
-///      improves.
+///      improves, down to search_resolution times the node's mean edge length.
 /// A pass visits only nodes next to a node that moved by more than 1e-3 of its mean edge length
 /// in the previous pass (all nodes in the first); a node is searched again only after its star
-/// moved by more than the search resolution (1e-2). Passes stop after `iterations`, or when no
+/// moved by more than the search resolution. Passes stop after `iterations`, or when no
 /// node moved by more than 1e-3.
 ///
 /// Source: Canann, Tristano & Staten 1998 "An approach to combined Laplacian and
@@ -38,9 +38,13 @@ struct QuadSmoothingOptions {
   int iterations = 30;
   double quality_floor = 0.6;
   double edge_ratio_floor = 0.1;  // > 0
+  // The compass search stops at this step, relative to the node's mean edge length (> 0);
+  // finer for slivers whose width is a small fraction of their edges.
+  double search_resolution = 1e-2;
 };
 
-/// Pre: every quad index < points.size(); n_fixed <= points.size(); edge_ratio_floor > 0.
+/// Pre: every quad index < points.size(); n_fixed <= points.size(); edge_ratio_floor > 0;
+///      search_resolution > 0.
 /// Post: points[0, n_fixed) unchanged; the mesh's worst scaled Jacobian ends >= min(its start
 ///       value, quality_floor) and its worst edge ratio >= min(its start value,
 ///       edge_ratio_floor) (every accepted move keeps these bounds on the node's quads);

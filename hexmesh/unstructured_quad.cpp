@@ -35,6 +35,9 @@ constexpr double kMinEdgeRatio = 0.05;
 // zero Jacobian at that corner.
 constexpr double kMinCornerSine = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
+// The recombination's compass-search resolution (hexmesh/quad_smoothing.h): its quads cross
+// gaps of 1/100 of their edges (a hole nearly touching the rim), whose nodes need finer steps.
+constexpr double kSliverResolution = 1e-4;
 // A region angle above this (150 degrees) at a coarse vertex is too flat for one quad corner.
 constexpr double kFlatCorner = 2.618;
 
@@ -260,8 +263,10 @@ bool input_edge(std::uint32_t i, std::uint32_t j, const std::vector<Loop2>& fine
 /// A quad's shortest edge over its longest, edges of the input boundary left out of the
 /// shortest: a short boundary edge (a small step of the part, 0.05 next to 5) is the
 /// geometry's and is in the walls' meshes already; a short edge the mesher made is two nearly
-/// coincident nodes. 1 if all four edges are input edges.
-double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Loop2>& fine) {
+/// coincident nodes. 1 if all four edges are input edges. With a finite `gap` (the
+/// recombination), the shortest edge is measured against min(longest, gap) instead: across
+/// a sliver the geometry imposes short edges too.
+double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Loop2>& fine, double gap) {
   double shortest = std::numeric_limits<double>::infinity(), longest = 0;
   for (int i = 0; i < 4; ++i) {
     const std::uint32_t a = q[i], b = q[(i + 1) % 4];
@@ -270,19 +275,42 @@ double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Lo
     if (!(a < m.n_boundary && b < m.n_boundary && input_edge(a, b, fine))) shortest = std::min(shortest, l);
   }
   if (!std::isfinite(shortest)) return 1;
-  return longest > 0 ? shortest / longest : 0.0;
+  const double scale = std::min(longest, gap);
+  return scale > 0 ? shortest / scale : 0.0;
 }
 
-/// Why a smoothed mesh is refused ("inverted", "collapsed_edge"), if it is.
-std::optional<Diagnostic> refusal(const PlanarQuads& m, const std::vector<Loop2>& fine) {
+/// The region's narrowest gap: the smallest distance from a boundary node to a boundary edge
+/// not at it (infinite if that is 0, where loops touch). O(n^2) in the boundary nodes.
+double narrowest_gap(const std::vector<Loop2>& fine) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < fine.size(); ++l)
+    for (std::size_t k = 0; k < fine[l].size(); ++k)
+      for (std::size_t e = 0; e < fine.size(); ++e)
+        for (std::size_t i = 0; i < fine[e].size(); ++i) {
+          const std::size_t j = (i + 1) % fine[e].size();
+          if (e == l && (i == k || j == k)) continue;
+          const Point2 &p = fine[l][k], &a = fine[e][i], &b = fine[e][j];
+          const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+          const double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+          gap = std::min(gap, std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+        }
+  return gap > 0 ? gap : std::numeric_limits<double>::infinity();
+}
+
+/// Why a smoothed mesh is refused ("inverted", "collapsed_edge"), if it is; `gap` as for
+/// made_edge_ratio.
+std::optional<Diagnostic> refusal(const PlanarQuads& m, const std::vector<Loop2>& fine,
+                                  double gap = std::numeric_limits<double>::infinity()) {
   for (std::size_t f = 0; f < m.quads.size(); ++f) {
     const Quad& q = m.quads[f];
     if (!(quad_quality(m, q) > kMinCornerSine))
       return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
-    const double ratio = made_edge_ratio(m, q, fine);
+    const double ratio = made_edge_ratio(m, q, fine, gap);
     if (!(ratio >= kMinEdgeRatio))
       return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
-                                              " times its longest after smoothing");
+                                              (std::isfinite(gap) ? " times its longest (or the narrowest gap)"
+                                                                  : " times its longest") +
+                                              " after smoothing");
   }
   return std::nullopt;
 }
@@ -314,6 +342,7 @@ Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double tar
   std::size_t n_boundary = 0;
   for (const Loop2& l : fine) n_boundary += l.size();
   std::optional<Diagnostic> last;
+  const double gap = narrowest_gap(fine);
   for (const double factor : {1.0, 0.5, 0.25}) {
     auto tri = kernel::triangulate_region(fine, factor * target_size, {.smoothing_iterations = options.triangle_smoothing});
     if (!tri) return quad_error(tri.error().code, tri.error().message);
@@ -328,8 +357,9 @@ Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double tar
       PlanarQuads m = std::move(rec).value();
       QuadSmoothingOptions smoothing = options.smoothing;
       smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first
+      smoothing.search_resolution = std::min(smoothing.search_resolution, kSliverResolution);
       m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, smoothing);
-      last = refusal(m, fine);
+      last = refusal(m, fine, gap);
       if (!last) return m;
     }
   }
