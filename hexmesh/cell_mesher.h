@@ -4,8 +4,9 @@
 /// twin across the sweep), then every wall and interface face (mapped quads by transfinite
 /// interpolation; a hole's side as rows between its rings), then the source faces (TFI for a
 /// four-sided patch with equal opposite sides whose TFI has positive quads, else unstructured
-/// quads keeping their boundary nodes, rows for a ring, quads around one node for a small
-/// loop; a face at the other end of a sweep from a meshed one is a copy of it only where the
+/// quads keeping their boundary nodes (the triangle splitting at 1, 0.7 and 0.5 times the
+/// size), rows for a ring, quads around one node for a small loop, and last the paver's
+/// recombination of a triangulation with every boundary node; a face at the other end of a sweep from a meshed one is a copy of it only where the
 /// copy meets every node of its edges, else meshed on its own and the sweep blends between
 /// the two), then hexes by hexmesh::sweep (one-to-one, by translation) from each
 /// source to its target, layer by layer over the cell's bands; the layer nodes meet the wall
@@ -36,9 +37,10 @@ struct CellMeshes {
 /// Pre: every sweep has a band of at least one layer; the divisions fit the topology (the
 ///      recipe's constraints hold), else ContractError (a bug upstream or here).
 /// Post: every hex positive (hexmesh::sweep checks each); deterministic.
-/// Errors: "unpaved" when the unstructured quad mesher fails on a source face with the
-///      boundary nodes it was given (e.g. a hole's ring of 4 nodes at a coarse size, or a
-///      loop too coarse for the region between the holes); entities[0] is the analysis face id.
+/// Errors: "unpaved" when every quad mesher fails on a source face with the boundary nodes
+///      it was given (the recombination fails only where a quad stays folded or an edge
+///      collapsed at every size it tries, or on a region with no all-quad mesh); entities[0]
+///      is the analysis face id.
 ///      Every other failure (a folded sweep, a wall that is not four-sided along the sweep)
 ///      throws ContractError.
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a);

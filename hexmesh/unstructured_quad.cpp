@@ -412,7 +412,9 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
         planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
         if (!planar && !split) first = planar.error();  // the reason given: as without the split
       }
-  if (!planar && options.method == PaveMethod::split_only) return first ? *first : planar.error();
+  if (!planar && options.method == PaveMethod::split_only)
+    return first ? *first
+                 : quad_error("bad_loop", "a loop with 4 nodes has no coarse boundary: only the recombination meshes it");
   if (!planar) {
     planar = mesh_recombined(fine.value(), target_size, options);
     const std::string prefix = "unstructured_quad: ";

@@ -25,10 +25,15 @@
 ///   If a parity choice yields an invalid coarse boundary, a non-positive quad or a collapsed
 ///   edge, the opposite parity is tried; then both again with the lone flat corners split.
 /// General fallback, where all four tries fail (or a loop has only 4 nodes): the region is
-/// triangulated with ALL boundary nodes at ~target_size, the triangles are merged into quads by
-/// a matching of the dual graph, the unmatched ones joined in pairs along dual paths
-/// (hexmesh/quad_recombination.h), and step 3 untangles and smooths (twice the iterations); if
-/// a quad stays folded or an edge collapsed, again at 1/2 and 1/4 of target_size.
+/// triangulated with ALL boundary nodes at ~target_size (kernel::triangulate_region), the
+/// triangles are merged into quads by a matching of the dual graph and the unmatched ones
+/// joined in pairs along dual paths (hexmesh/quad_recombination.h: first with chords split
+/// only where a triangle finds no partner, then with every fixed-node triangle split), and
+/// step 3 smooths (twice the iterations, a compass search down to 1e-4 of the edge length:
+/// slivers); if a quad stays folded or an edge collapsed, again at 1/2 and 1/4 of target_size.
+/// Across the region's narrowest gap (the smallest distance from a boundary node to a boundary
+/// edge not at it) the geometry imposes short edges: for the fallback, a made edge is collapsed
+/// only if it is below 1/20 of both its quad's longest edge and that gap.
 ///
 /// Output numbering: points[0, n_boundary) are the input nodes, loop by loop in input order,
 /// bit for bit; then coarse interior nodes, edge midpoints, centroids. Quads are counter-
@@ -67,9 +72,10 @@ struct UnstructuredQuadOptions {
 /// Pre: target_size > 0; plane.normal != 0.
 /// Post: an all-quad conforming mesh of the region (loops[0] outer, the others holes, any
 ///       orientation) whose boundary nodes are the input nodes; every quad has a positive
-///       scaled Jacobian with respect to plane.normal and, unless it is the single quad of a
-///       four-node loop, a shortest edge >= 1/20 of its longest (input boundary edges, which
-///       the geometry imposes, left out of the shortest); deterministic.
+///       scaled Jacobian with respect to plane.normal (above 1e-6 at every corner) and, unless
+///       it is the single quad of a four-node loop, a shortest edge >= 1/20 of its longest
+///       (input boundary edges, which the geometry imposes, left out of the shortest; for the
+///       fallback, of min(longest, narrowest gap)); deterministic.
 /// Errors (Diagnostic codes): "bad_loop" (no loops, or a loop with < 4 nodes), "odd_loop",
 ///       "not_planar", the kernel::triangulate_region codes for an invalid region
 ///       ("self_intersection", "bad_nesting", "duplicate_point"), "odd_region" (a part of a

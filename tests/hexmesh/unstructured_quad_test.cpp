@@ -329,6 +329,9 @@ TEST_CASE("hexmesh/unstructured_quad: four-node holes and a four-node outer loop
   INFO(m.error().message);
   REQUIRE(m.has_value());
   check_valid(m.value(), {outer, square_hole}, {0, 0, 1});
+  UnstructuredQuadOptions split_only;
+  split_only.method = PaveMethod::split_only;
+  CHECK(unstructured_quad({outer, square_hole}, Plane{{0, 0, 0}, {0, 0, 1}}, 0.7, split_only).error().code == "bad_loop");
   const Loop big{{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
   const Loop hole = vtm::test::circle_loop(0, 0, 3, 12);
   const auto one = unstructured_quad({big, hole}, Plane{{0, 0, 0}, {0, 0, 1}}, 3);
@@ -395,7 +398,7 @@ std::vector<Loop> narrow_region(std::uint64_t seed, double& target) {
       const double r = uniform(4, 10), hole = r * uniform(0.3, 0.7), gap = r * uniform(0.005, 0.08);
       const int n = 2 * static_cast<int>(uniform(6, 20)), m = 2 * static_cast<int>(uniform(4, 20));
       target = uniform(0.1, 0.5) * r;
-      const double cx = r - hole - gap;
+      const double cx = r * std::cos(pi / n) - hole - gap;  // the gap to the outer polygon's edge
       Loop inner;
       for (int i = 0; i < m; ++i) inner.push_back({cx + hole * std::cos(2 * pi * i / m), -hole * std::sin(2 * pi * i / m), 0});
       for (int i = 0; i < n; ++i) c.push_back({r * std::cos(2 * pi * i / n), r * std::sin(2 * pi * i / n), 0});
@@ -412,7 +415,7 @@ TEST_CASE("hexmesh/unstructured_quad: random narrow regions", "[hexmesh][propert
   // spacings per side: positive quads and the exact boundary on every one.
   double worst = 1;
   int recombined = 0;
-  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     INFO("seed " << seed);
     double target = 1;
     const std::vector<Loop> loops = narrow_region(seed, target);
@@ -421,18 +424,11 @@ TEST_CASE("hexmesh/unstructured_quad: random narrow regions", "[hexmesh][propert
     split_only.method = PaveMethod::split_only;
     recombined += !unstructured_quad(loops, xy, target, split_only).has_value();
     const auto m = unstructured_quad(loops, xy, target);
-    if (!m && std::getenv("PAVER_FAILDUMP")) {
-      FILE* fp = std::fopen((std::string(std::getenv("PAVER_FAILDUMP")) + "/seed" + std::to_string(seed) + ".txt").c_str(), "w");
-      std::fprintf(fp, "size %.17g\nplane 0 0 0 0 0 1\n", target);
-      for (auto& l : loops) { std::fprintf(fp, "loop %zu\n", l.size()); for (auto& p : l) std::fprintf(fp, "%.17g %.17g %.17g\n", p.x, p.y, p.z); }
-      std::fclose(fp);
-    }
     INFO(m.error().message);
-    CHECK(m.has_value());
-    if (!m) continue;
+    REQUIRE(m.has_value());
     worst = std::min(worst, check_valid(m.value(), loops, {0, 0, 1}));
   }
-  std::cout << "unstructured_quad random narrow regions: " << recombined << " of 80 recombined, worst scaled Jacobian "
+  std::cout << "unstructured_quad random narrow regions: " << recombined << " of 200 recombined, worst scaled Jacobian "
             << worst << "\n";
   CHECK(recombined > 0);  // the generator reaches the fallback
 }
