@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Bad option values through the real binary: --size out of its domain (exit 2), -D values of
-// the wrong kind (exit 1) or outside their range (a warning), sizes too coarse for a face or
-// so fine the mesh would not fit (exit 1, a message naming the face or the size it needs),
-// and never a file written on the way.
+// the wrong kind (exit 1) or outside their range (a warning), sizes so fine the mesh would not
+// fit (exit 1, a message naming the size it needs), and never a file written on the way; a
+// coarse size is no bad input (the rib meshes at --size 1e300).
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -55,27 +55,20 @@ TEST_CASE("app/bad_input: a -D value must fit its parameter, out of range warns"
   CHECK_THAT(r.output, Catch::Contains("web_t=9 is outside the Customizer range [2:0.5:8]"));
 }
 
-TEST_CASE("app/bad_input: a size too coarse for a face names the face and a size that meshes", "[app][unit]") {
+TEST_CASE("app/bad_input: a coarse --size is no bad input: the rib's web is recombined", "[app][unit]") {
+  // The web, where the holes are, had no quad mesh from the paver's triangle splitting at
+  // these sizes (refused as too coarse, with a size that meshes); the paver's recombination
+  // (hexmesh/quad_recombination.h) meshes it at the size given.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run";
   for (const char* size : {"100", "200", "1e300"}) {
     INFO("--size " << size);
+    const fs::path run = dir.path() / (std::string("run") + size);
     const auto r = vtmesh("mesh " + q(model("rib")) + " --size " + size + " -o " + q(run));
     INFO(r.output);
-    CHECK(r.exit_code == 1);
-    // The web, where the holes are: its design name, and the size the whole model meshes at.
-    CHECK_THAT(r.output, Catch::Contains("too coarse for face difference0/base/cube2:ymax") &&
-                             Catch::Contains("meshes with --size"));
-    CHECK_THAT(r.output, !Catch::Contains("internal error"));
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("hexes") && !Catch::Contains("too coarse") && !Catch::Contains("internal error"));
+    CHECK(vtmesh("check " + q(run / "mesh.bdf") + " --ref " + q(run / "model.stl")).exit_code == 0);
   }
-  CHECK(fs::is_empty(dir.path()));
-  // The size it names meshes.
-  const auto r = vtmesh("mesh " + q(model("rib")) + " --size 100 -o " + q(run));
-  const auto at = r.output.find("meshes with --size ");
-  REQUIRE(at != std::string::npos);
-  const std::string suggested = r.output.substr(at + 19, r.output.find(' ', at + 19) - at - 19);
-  INFO("suggested --size " << suggested);
-  CHECK(vtmesh("mesh " + q(model("rib")) + " --size " + suggested + " -o " + q(run)).exit_code == 0);
 }
 
 TEST_CASE("app/bad_input: a size that would give more than 1e8 hexes is refused up front", "[app][unit]") {
