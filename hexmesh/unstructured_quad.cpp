@@ -348,12 +348,7 @@ Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double tar
     if (!tri) return quad_error(tri.error().code, tri.error().message);
     for (const bool split : {false, true}) {
       auto rec = recombine_triangles(tri.value(), n_boundary, {.split_fixed_triangles = split});
-      if (!rec) {
-        // With the split, an odd part has no all-quad mesh at any size.
-        if (split) return quad_error(rec.error().code, rec.error().message);
-        last = quad_error(rec.error().code, rec.error().message);
-        continue;
-      }
+      if (!rec) return quad_error(rec.error().code, rec.error().message);  // an odd part: at no size
       PlanarQuads m = std::move(rec).value();
       QuadSmoothingOptions smoothing = options.smoothing;
       smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first

@@ -36,7 +36,8 @@
 /// only if it is below 1/20 of both its quad's longest edge and that gap.
 ///
 /// Output numbering: points[0, n_boundary) are the input nodes, loop by loop in input order,
-/// bit for bit; then coarse interior nodes, edge midpoints, centroids. Quads are counter-
+/// bit for bit; then coarse interior nodes, edge midpoints, centroids (the fallback: the
+/// triangulation's interior nodes, then the nodes the recombination adds). Quads are counter-
 /// clockwise seen from plane.normal.
 ///
 /// Limitations: boundary spacing much finer than target_size gives small quads near the
