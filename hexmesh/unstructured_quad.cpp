@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "hexmesh/quad_recombination.h"
 #include "hexmesh/quad_smoothing.h"
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
@@ -34,6 +35,9 @@ constexpr double kMinEdgeRatio = 0.05;
 // zero Jacobian at that corner.
 constexpr double kMinCornerSine = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
+// The recombination's compass-search resolution (hexmesh/quad_smoothing.h): its quads cross
+// gaps of 1/100 of their edges (a hole nearly touching the rim), whose nodes need finer steps.
+constexpr double kSliverResolution = 1e-4;
 // A region angle above this (150 degrees) at a coarse vertex is too flat for one quad corner.
 constexpr double kFlatCorner = 2.618;
 
@@ -64,9 +68,8 @@ Expected<std::vector<Loop2>> to_plane(const std::vector<std::vector<Vec3>>& loop
   Vec3 lo = loops[0].empty() ? Vec3{} : loops[0][0], hi = lo;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const std::size_t n = loops[l].size();
-    if (n < 4 || (l > 0 && n == 4) || (l == 0 && n == 4 && loops.size() > 1))
-      return quad_error("bad_loop", "loop " + std::to_string(l) + " has " + std::to_string(n) +
-                                        " nodes; a loop needs >= 6, or 4 as the only loop");
+    if (n < 4)
+      return quad_error("bad_loop", "loop " + std::to_string(l) + " has " + std::to_string(n) + " nodes; a loop needs >= 4");
     if (n % 2 != 0) return quad_error("odd_loop", "loop " + std::to_string(l) + " has an odd node count " +
                                                       std::to_string(n));
     for (const Vec3& p : loops[l]) {
@@ -146,11 +149,7 @@ void split_lone_corners(kernel::Triangulation2& coarse, const std::vector<Loop2>
   coarse.triangles = std::move(out);
 }
 
-struct PlanarQuads {
-  std::vector<Point2> points;
-  std::vector<Quad> quads;
-  std::size_t n_boundary = 0;
-};
+using PlanarQuads = PlanarQuadMesh;
 
 double quad_quality(const PlanarQuads& m, const Quad& q) {
   return planar_quad_quality({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]});
@@ -264,8 +263,10 @@ bool input_edge(std::uint32_t i, std::uint32_t j, const std::vector<Loop2>& fine
 /// A quad's shortest edge over its longest, edges of the input boundary left out of the
 /// shortest: a short boundary edge (a small step of the part, 0.05 next to 5) is the
 /// geometry's and is in the walls' meshes already; a short edge the mesher made is two nearly
-/// coincident nodes. 1 if all four edges are input edges.
-double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Loop2>& fine) {
+/// coincident nodes. 1 if all four edges are input edges. With a finite `gap` (the
+/// recombination), the shortest edge is measured against min(longest, gap) instead: across
+/// a sliver the geometry imposes short edges too.
+double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Loop2>& fine, double gap) {
   double shortest = std::numeric_limits<double>::infinity(), longest = 0;
   for (int i = 0; i < 4; ++i) {
     const std::uint32_t a = q[i], b = q[(i + 1) % 4];
@@ -274,7 +275,44 @@ double made_edge_ratio(const PlanarQuads& m, const Quad& q, const std::vector<Lo
     if (!(a < m.n_boundary && b < m.n_boundary && input_edge(a, b, fine))) shortest = std::min(shortest, l);
   }
   if (!std::isfinite(shortest)) return 1;
-  return longest > 0 ? shortest / longest : 0.0;
+  const double scale = std::min(longest, gap);
+  return scale > 0 ? shortest / scale : 0.0;
+}
+
+/// The region's narrowest gap: the smallest distance from a boundary node to a boundary edge
+/// not at it (infinite if that is 0, where loops touch). O(n^2) in the boundary nodes.
+double narrowest_gap(const std::vector<Loop2>& fine) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < fine.size(); ++l)
+    for (std::size_t k = 0; k < fine[l].size(); ++k)
+      for (std::size_t e = 0; e < fine.size(); ++e)
+        for (std::size_t i = 0; i < fine[e].size(); ++i) {
+          const std::size_t j = (i + 1) % fine[e].size();
+          if (e == l && (i == k || j == k)) continue;
+          const Point2 &p = fine[l][k], &a = fine[e][i], &b = fine[e][j];
+          const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+          const double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+          gap = std::min(gap, std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+        }
+  return gap > 0 ? gap : std::numeric_limits<double>::infinity();
+}
+
+/// Why a smoothed mesh is refused ("inverted", "collapsed_edge"), if it is; `gap` as for
+/// made_edge_ratio.
+std::optional<Diagnostic> refusal(const PlanarQuads& m, const std::vector<Loop2>& fine,
+                                  double gap = std::numeric_limits<double>::infinity()) {
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    const Quad& q = m.quads[f];
+    if (!(quad_quality(m, q) > kMinCornerSine))
+      return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
+    const double ratio = made_edge_ratio(m, q, fine, gap);
+    if (!(ratio >= kMinEdgeRatio))
+      return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
+                                              (std::isfinite(gap) ? " times its longest (or the narrowest gap)"
+                                                                  : " times its longest") +
+                                              " after smoothing");
+  }
+  return std::nullopt;
 }
 
 /// Steps 1-3 for one parity choice, with or without the split of lone flat corners.
@@ -292,16 +330,35 @@ Expected<PlanarQuads> mesh_with_parity(const std::vector<Loop2>& fine, const std
   if (split_corners) split_lone_corners(coarse_mesh, fine, parity, region_left);
   PlanarQuads m = TriangleSplitter(coarse_mesh, fine, parity).run();
   m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, options.smoothing);
-  for (std::size_t f = 0; f < m.quads.size(); ++f) {
-    const Quad& q = m.quads[f];
-    if (!(quad_quality(m, q) > kMinCornerSine))
-      return quad_error("inverted", "quad " + std::to_string(f) + " stays non-positive after smoothing");
-    const double ratio = made_edge_ratio(m, q, fine);
-    if (!(ratio >= kMinEdgeRatio))
-      return quad_error("collapsed_edge", "quad " + std::to_string(f) + " has an edge " + std::to_string(ratio) +
-                                              " times its longest after smoothing");
-  }
+  if (auto bad = refusal(m, fine)) return *bad;
   return m;
+}
+
+/// The general fallback: a triangulation with every boundary node, recombined into quads
+/// (hexmesh/quad_recombination.h), then untangled and smoothed; at the target size, then at
+/// finer ones (more interior nodes give the smoother room where a quad stays folded).
+Expected<PlanarQuads> mesh_recombined(const std::vector<Loop2>& fine, double target_size,
+                                      const UnstructuredQuadOptions& options) {
+  std::size_t n_boundary = 0;
+  for (const Loop2& l : fine) n_boundary += l.size();
+  std::optional<Diagnostic> last;
+  const double gap = narrowest_gap(fine);
+  for (const double factor : {1.0, 0.5, 0.25}) {
+    auto tri = kernel::triangulate_region(fine, factor * target_size, {.smoothing_iterations = options.triangle_smoothing});
+    if (!tri) return quad_error(tri.error().code, tri.error().message);
+    for (const bool split : {false, true}) {
+      auto rec = recombine_triangles(tri.value(), n_boundary, {.split_fixed_triangles = split});
+      if (!rec) return quad_error(rec.error().code, rec.error().message);  // an odd part: at no size
+      PlanarQuads m = std::move(rec).value();
+      QuadSmoothingOptions smoothing = options.smoothing;
+      smoothing.iterations = 2 * smoothing.iterations;  // the flat corners of step 2 need untangling first
+      smoothing.search_resolution = std::min(smoothing.search_resolution, kSliverResolution);
+      m.points = smooth_planar_quads(std::move(m.points), m.quads, m.n_boundary, smoothing);
+      last = refusal(m, fine, gap);
+      if (!last) return m;
+    }
+  }
+  return *last;
 }
 
 }  // namespace
@@ -320,7 +377,7 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
   QuadMesh mesh;
   for (const auto& loop : loops) mesh.points.insert(mesh.points.end(), loop.begin(), loop.end());
   mesh.n_boundary = mesh.points.size();
-  if (loops[0].size() == 4) {  // the only loop: one quad
+  if (loops.size() == 1 && loops[0].size() == 4) {  // the only loop: one quad
     const Loop2& r = fine.value()[0];
     const Quad q = kernel::signed_area(r) > 0 ? Quad{0, 1, 2, 3} : Quad{0, 3, 2, 1};
     if (!(planar_quad_quality({r[q[0]], r[q[1]], r[q[2]], r[q[3]]}) > kMinCornerSine))
@@ -339,15 +396,27 @@ Expected<QuadMesh> unstructured_quad(const std::vector<std::vector<Vec3>>& loops
   // where a quad's corner would be flat, and can hurt elsewhere: it is the second resort).
   Expected<PlanarQuads> planar = quad_error("inverted", "not tried");
   std::optional<Diagnostic> first;
-  for (const bool split : {false, true})
-    for (int flip = 0; flip < 2 && !planar; ++flip) {
-      std::vector<int> par = parity;
-      if (flip)
-        for (int& p : par) p = 1 - p;
-      planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
-      if (!planar && !split) first = planar.error();  // the reason given: as without the split
-    }
-  if (!planar) return *first;
+  // The triangle splitting needs a coarse boundary of >= 3 nodes per loop.
+  const bool splittable = std::all_of(loops.begin(), loops.end(), [](const auto& l) { return l.size() >= 6; });
+  if (options.method != PaveMethod::recombine_only && splittable)
+    for (const bool split : {false, true})
+      for (int flip = 0; flip < 2 && !planar; ++flip) {
+        std::vector<int> par = parity;
+        if (flip)
+          for (int& p : par) p = 1 - p;
+        planar = mesh_with_parity(fine.value(), par, region_left, split, target_size, options);
+        if (!planar && !split) first = planar.error();  // the reason given: as without the split
+      }
+  if (!planar && options.method == PaveMethod::split_only)
+    return first ? *first
+                 : quad_error("bad_loop", "a loop with 4 nodes has no coarse boundary: only the recombination meshes it");
+  if (!planar) {
+    planar = mesh_recombined(fine.value(), target_size, options);
+    const std::string prefix = "unstructured_quad: ";
+    if (!planar && first && planar.error().message.starts_with(prefix))
+      return Diagnostic{planar.error().code, first->message + "; recombined: " + planar.error().message.substr(prefix.size()), {}};
+  }
+  if (!planar) return planar.error();
   const PlanarQuads& m = planar.value();
   for (std::size_t v = m.n_boundary; v < m.points.size(); ++v) mesh.points.push_back(frame.to_3d(m.points[v]));
   mesh.quads = m.quads;
