@@ -64,8 +64,10 @@ class Mesher {
     // target is the wall of a stepped floor cell), until nothing changes.
     // (The twins are found once: the topology does not change while meshing.)
     std::vector<vt::Translator::EdgeTwin> twins;
-    for (const auto& s : a_.sweeps)
+    for (const auto& s : a_.sweeps) {
       for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) twins.push_back(tw);
+      for (const auto& tw : level_twins(s)) twins.push_back(tw);
+    }
     const auto chains = split_images();
     for (bool changed = true; changed;) {
       changed = false;
@@ -86,6 +88,34 @@ class Mesher {
     }
   }
 
+  /// The edges of s's walls that lie across the sweep strictly between its source and its
+  /// target (a wall split along the sweep: the floor of a prism over a pocket and two
+  /// columns), each with its twin on the source. A sweep by translation puts its layer
+  /// nodes at the source's nodes moved; such an edge must carry the same nodes, or the TFI
+  /// of its walls (and the faces of the cells beyond) misses the layer nodes: a crack.
+  std::vector<vt::Translator::EdgeTwin> level_twins(const vt::SweepAttributes& s) const {
+    std::vector<vt::Translator::EdgeTwin> out;
+    for (vt::AFaceId w : s.walls)
+      for (const auto& [h, across] : wall_levels(s, w))
+        for (const auto& tw : tr_.translated_edges(s.source, w, h * s.direction, tol_))
+          if (std::find(across.begin(), across.end(), tw.image) != across.end()) out.push_back(tw);
+    return out;
+  }
+
+  /// The edges of wall w across s strictly between its source and its target, by height.
+  std::vector<std::pair<double, std::vector<vt::AEdgeId>>> wall_levels(const vt::SweepAttributes& s, vt::AFaceId w) const {
+    std::vector<std::pair<double, std::vector<vt::AEdgeId>>> out;
+    for (const vt::ALoop& l : t_.face(w).loops)
+      for (const auto& oe : l.edges) {
+        const vt::AEdge& e = t_.edge(oe.edge);
+        const double a = height(s, t_.vertex(e.start).point), b = height(s, t_.vertex(e.end).point);
+        if (std::abs(a - b) > tol_ || a <= tol_ || a >= s.length - tol_) continue;
+        const auto it = std::find_if(out.begin(), out.end(), [&](const auto& level) { return std::abs(level.first - a) <= tol_; });
+        if (it == out.end()) out.push_back({a, {oe.edge}});
+        else it->second.push_back(oe.edge);
+      }
+    return out;
+  }
 
   /// An edge of a sweep's source (or target) whose image across the sweep is a chain of
   /// several edges of the target (or source): the neighbours imprinted the other end more
@@ -106,29 +136,40 @@ class Mesher {
         for (const auto& oe : l.edges) es.push_back(oe.edge);
       return es;
     };
-    for (const auto& s : a_.sweeps)
-      for (const auto& [from, to, sign] : {std::tuple{s.source, s.target, 1.0}, std::tuple{s.target, s.source, -1.0}}) {
-        const Vec3 shift = (sign * s.length) * s.direction;
-        const auto others = level_edges(to);
-        for (vt::AEdgeId e : level_edges(from)) {
-          const auto& poly = t_.edge(e).polyline;
-          std::vector<std::pair<double, vt::AEdgeId>> on;  // arc position of the piece's start
-          for (vt::AEdgeId o : others) {
-            const Vec3 a = t_.vertex(t_.edge(o).start).point - shift, b = t_.vertex(t_.edge(o).end).point - shift;
-            const Vec3 m = tr_.edge_midpoint(o) - shift;
-            if (kernel::distance(a, b) <= tol_ || kernel::dist_to_polyline(a, poly) > tol_ ||
-                kernel::dist_to_polyline(b, poly) > tol_ || kernel::dist_to_polyline(m, poly) > tol_) continue;
-            on.push_back({std::min(arc_at(poly, a), arc_at(poly, b)), o});
-          }
-          if (on.size() < 2) continue;
-          std::sort(on.begin(), on.end());
-          double covered = 0;
-          SplitImage si{e, {}, shift};
-          for (const auto& [pos, o] : on) covered += tr_.edge_length(o), si.chain.push_back(o);
-          if (std::abs(covered - tr_.edge_length(e)) <= 1e3 * tol_) out.push_back(std::move(si));
+    for (const auto& s : a_.sweeps) {
+      const auto source = level_edges(s.source), target = level_edges(s.target);
+      add_split_images(source, target, s.length * s.direction, out);
+      add_split_images(target, source, -s.length * s.direction, out);
+      // The same between the source and the wall edges across the sweep (see level_twins).
+      for (vt::AFaceId w : s.walls)
+        for (const auto& [h, across] : wall_levels(s, w)) {
+          add_split_images(source, across, h * s.direction, out);
+          add_split_images(across, source, -h * s.direction, out);
         }
-      }
+    }
     return out;
+  }
+
+  /// Every edge of `from` that `to`'s edges, moved by -shift, cover in two or more pieces.
+  void add_split_images(const std::vector<vt::AEdgeId>& from, const std::vector<vt::AEdgeId>& to, Vec3 shift,
+                        std::vector<SplitImage>& out) const {
+    for (vt::AEdgeId e : from) {
+      const auto& poly = t_.edge(e).polyline;
+      std::vector<std::pair<double, vt::AEdgeId>> on;  // arc position of the piece's start
+      for (vt::AEdgeId o : to) {
+        const Vec3 a = t_.vertex(t_.edge(o).start).point - shift, b = t_.vertex(t_.edge(o).end).point - shift;
+        const Vec3 m = tr_.edge_midpoint(o) - shift;
+        if (kernel::distance(a, b) <= tol_ || kernel::dist_to_polyline(a, poly) > tol_ ||
+            kernel::dist_to_polyline(b, poly) > tol_ || kernel::dist_to_polyline(m, poly) > tol_) continue;
+        on.push_back({std::min(arc_at(poly, a), arc_at(poly, b)), o});
+      }
+      if (on.size() < 2) continue;
+      std::sort(on.begin(), on.end());
+      double covered = 0;
+      SplitImage si{e, {}, shift};
+      for (const auto& [pos, o] : on) covered += tr_.edge_length(o), si.chain.push_back(o);
+      if (std::abs(covered - tr_.edge_length(e)) <= 1e3 * tol_) out.push_back(std::move(si));
+    }
   }
 
   /// Plans c.edge's nodes from its chain's (once every piece's nodes are known: planned, or
