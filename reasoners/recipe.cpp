@@ -309,6 +309,29 @@ class Builder {
       p_.equalities.push_back({{edge_var(tw.edge)}, {edge_var(tw.image)},
                                "cell " + std::to_string(s.cell.value()) + " source edge " + std::to_string(tw.edge.value()) +
                                    " = target edge " + std::to_string(tw.image.value())});
+    add_level_twins(s);
+  }
+
+  /// The same for an edge of a wall across the sweep strictly between its source and its
+  /// target (a wall split along the sweep where two neighbours meet it): the layer there is
+  /// the source's mesh moved, so the edge's nodes are its twin's on the source moved. (Only
+  /// the sums of a wall's bottom and top are tied otherwise: two pieces 2+3 below and 3+2
+  /// above would leave the wall's mesh off the layer's nodes, a crack.)
+  void add_level_twins(const SweepPlan& s) {
+    for (vt::AFaceId w : s.walls) {
+      std::vector<double> levels;
+      for (const vt::ALoop& l : t_.face(w).loops)
+        for (const vt::AOrientedEdge& oe : l.edges) {
+          const double a = height(s, tr_.point(t_.edge(oe.edge).start)), b = height(s, tr_.point(t_.edge(oe.edge).end));
+          if (std::abs(a - b) > tol_ || a <= tol_ || a >= s.length - tol_) continue;
+          if (std::none_of(levels.begin(), levels.end(), [&](double h) { return std::abs(h - a) <= tol_; })) levels.push_back(a);
+        }
+      for (double h : levels)
+        for (const auto& tw : tr_.translated_edges(s.source, w, h * s.direction, tol_))
+          p_.equalities.push_back({{edge_var(tw.edge)}, {edge_var(tw.image)},
+                                   "cell " + std::to_string(s.cell.value()) + " source edge " + std::to_string(tw.edge.value()) +
+                                       " = edge " + std::to_string(tw.image.value()) + " across wall face " + std::to_string(w.value())});
+    }
   }
 
   /// Whether the face is a slit: one loop of two straight edges between the same vertices.
