@@ -289,3 +289,66 @@ TEST_CASE("app/conformity: the three parts of issue 8 mesh all-hex and pass chec
     CHECK(all == j["elements"]["CHEXA"].get<int>());
   }
 }
+
+TEST_CASE("app/conformity: an edge of a wall across a sweep carries the source's nodes moved", "[app][property]") {
+  // The sweep by translation puts each layer's nodes at the source's moved; a wall split
+  // along the sweep (where two cells beyond it meet) has an edge across it at such a layer,
+  // and the wall's TFI and the faces beyond meet the layer only if that edge carries the
+  // same nodes. Before, it was divided evenly: a crack (coincident_boundary_faces).
+  // Seed 61001092: the prism over the bottom pocket, its floor split at the pocket's sides
+  // into the targets of the two columns below; the source's edge there is a chain of two.
+  require_valid("s61001092", R"(difference() {
+  union() {
+    cube([34.53, 62.54, 5.64]);
+    translate([0.00, 0.00, -16.74]) cube([25.97, 6.03, 63.31]);
+    translate([0.00, 56.09, 0.00]) cube([34.53, 6.45, 76.06]);
+    translate([4.95, 6.03, 5.64]) rotate([90, 0, 90]) linear_extrude(height = 7.59) polygon([[-2.82, -2.82], [24.66, -2.82], [24.66, 0.00], [0.00, 34.98], [-2.82, 34.98]]);
+  }
+  translate([23.91, 32.20, 3.13]) cube([6.00, 19.13, 3.51]);
+  translate([18.02, 16.18, -1.00]) cube([8.26, 16.02, 3.36]);
+}
+)");
+  // Seed 61000230: the same, the edge across and its twin on the source one edge each.
+  require_valid("s61000230", R"(difference() {
+  union() {
+    cube([48.30, 181.84, 4.74]);
+    translate([31.10, 43.91, 4.74]) cube([5.80, 57.45, 21.58]);
+  }
+  translate([3.34, 111.22, -1.00]) cube([8.98, 8.29, 6.74]);
+  translate([36.90, 17.34, 2.81]) cube([7.26, 40.33, 2.93]);
+  translate([29.34, 121.64, -1.00]) cube([15.97, 34.89, 6.74]);
+}
+)");
+  // Seed 61000788: the same on a part with a wall, three ribs and a top pocket.
+  require_valid("s61000788", R"(difference() {
+  union() {
+    cube([109.40, 116.69, 7.21]);
+    translate([105.87, 33.13, 7.21]) cube([3.53, 83.56, 72.39]);
+    translate([0.00, 0.00, 0.00]) cube([4.06, 116.69, 68.10]);
+    translate([0.00, 62.01, 7.21]) cube([53.75, 5.14, 14.92]);
+    translate([40.61, 0.00, -6.31]) cube([4.10, 116.69, 6.31]);
+    translate([0.00, 16.27, 7.21]) cube([109.40, 6.64, 16.34]);
+  }
+  translate([78.14, 29.04, 4.13]) cube([27.73, 33.92, 4.08]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: the recipe ties an edge across a sweep to its twin on the source", "[app][property]") {
+  // Seed 61000200: the plate cell beside the through pocket is swept along the plate, through
+  // the rib on it; its source's edge under the rib and the rib's feet across the sweep are
+  // split at the same point, but the recipe only tied the sums of a wall's bottom and top
+  // (2+3 divisions on the source, 3+2 across): the rib's walls missed the layer's nodes.
+  require_valid("s61000200", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    cube([89.81, 70.85, 6.45]);
+    translate([0.00, 41.41, 6.45]) cube([89.81, 4.30, 71.45]);
+    translate([18.91, 0.00, 6.44]) cube([2.54, 70.85, 6.35]);
+    translate([0.00, 4.60, 6.45]) cube([89.81, 4.29, 23.70]);
+    translate([84.26, 41.41, 6.45]) rotate([90, 0, 90]) linear_extrude(height = 3.14) polygon([[2.15, 21.36], [0.00, 21.36], [-20.02, 0.00], [-20.02, -2.15], [2.15, -2.15]]);
+  }
+  translate([25.35, 14.34, -1.00]) cube([21.76, 18.06, 8.45]);
+}
+)");
+}
