@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 /// Meshing a decomposed model (paper §3.5): edges first (by arc length; an edge climbing a
 /// sweep at the cell's layer heights, an edge on a source or target with the nodes of its
-/// twin across the sweep), then every wall and interface face (mapped quads by transfinite
+/// twin across the sweep, an edge of a wall across the sweep between them with the source's
+/// nodes moved there), then every wall and interface face (mapped quads by transfinite
 /// interpolation; a hole's side as rows between its rings), then the source faces (TFI for a
 /// four-sided patch with equal opposite sides whose TFI has positive quads, else unstructured
 /// quads keeping their boundary nodes (the triangle splitting at 1, 0.7 and 0.5 times the

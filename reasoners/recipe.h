@@ -11,7 +11,9 @@
 ///    bands it spans, shared by every cell it walls, so neighbouring cells agree. Two cells
 ///    swept along one axis that share a wall take each other's levels within it, and their
 ///    bands there get equal layers, so that their layer nodes meet on the wall.
-///  - Sweep. Each source edge and its image on the target have equal divisions.
+///  - Sweep. Each source edge and its image on the target have equal divisions; so do a
+///    source edge and its image on a wall edge across the sweep between source and target
+///    (a wall split along the sweep), where the layer is the source's mesh moved.
 ///  - Mapped walls. On every wall, the edges at its lowest height and those at its highest
 ///    have equal sums (the bottom and top sides of a mapped face; for a sweep this ties the
 ///    source's loops to the target's).
