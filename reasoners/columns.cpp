@@ -26,11 +26,6 @@ using vt::AnalysisTopology;
 using vt::AOrientedEdge;
 using vt::AVertexId;
 
-bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
-  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
-  return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;
-}
-
 double height(const AnalysisTopology& t, AFaceId f, Vec3 d) {
   return kernel::dot(t.vertex(t.edge(t.face(f).loops[0].edges[0].edge).start).point, d);
 }
@@ -72,18 +67,6 @@ AFaceId twin_of(const vt::Translator& tr, AFaceId f, const std::vector<AFaceId>&
   }
   if (!found.valid()) throw Refusal("bottom face " + std::to_string(f.value()) + " has no top face with its outline");
   return found;
-}
-
-/// The vertex of face f at p, or one made by splitting f's boundary edge through p.
-std::optional<AVertexId> vertex_on(AnalysisTopology& t, AFaceId f, Vec3 p, double tol) {
-  for (const vt::ALoop& l : t.face(f).loops)
-    for (const AOrientedEdge& oe : l.edges)
-      for (AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end})
-        if (kernel::distance(t.vertex(v).point, p) <= tol) return v;
-  for (const vt::ALoop& l : t.face(f).loops)
-    for (const AOrientedEdge& oe : l.edges)
-      if (dist_to_polyline(p, t.edge(oe.edge).polyline) <= tol) return t.split_edge(oe.edge, p).vertex;
-  return std::nullopt;
 }
 
 bool on_loops(const AnalysisTopology& t, AFaceId f, AVertexId v) {
@@ -169,7 +152,7 @@ SweepPlan cut_one(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   auto vertical = [&](AVertexId v) -> std::vector<AOrientedEdge> {
     if (auto it = up.find(v); it != up.end()) return it->second;
     const Vec3 p = t.vertex(v).point, q = p + h * d;
-    const auto top = vertex_on(t, g, q, tol);
+    const auto top = vertex_on_face(t, g, q, tol);
     if (!top) throw Refusal("no vertex of top face " + std::to_string(g.value()) + " above vertex " + std::to_string(v.value()));
     std::vector<AOrientedEdge> path = edge_path(t, v, *top, {p, q}, tol);
     if (path.empty()) {

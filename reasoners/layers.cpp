@@ -38,12 +38,6 @@ std::vector<AFaceId> faces_of_cell(const AnalysisTopology& t, ABodyId cell) {
   return out;
 }
 
-/// A plane normal to d: a level face.
-bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
-  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
-  return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;
-}
-
 /// A surface that contains d: a wall.
 bool is_wall(const AnalysisTopology& t, AFaceId f, Vec3 d) { return contains_direction(t.face(f).surface, d); }
 

@@ -34,11 +34,6 @@ Point2 sub(Point2 p, Point2 q) { return {p[0] - q[0], p[1] - q[1]}; }
 Point2 lerp(Point2 p, Point2 q, double s) { return {p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])}; }
 double dist2(Point2 p, Point2 q) { return std::hypot(p[0] - q[0], p[1] - q[1]); }
 
-bool is_level(const AnalysisTopology& t, AFaceId f, Vec3 d) {
-  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
-  return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;
-}
-
 /// The alive level faces of the stack that no claimed cell bounds, ascending.
 std::vector<AFaceId> level_faces(const AnalysisTopology& t, const std::vector<ABodyId>& stack,
                                  const std::set<ABodyId>& claimed, Vec3 d) {
@@ -213,18 +208,6 @@ std::vector<Path> chain(const std::vector<Piece>& pieces, double tol) {
   return out;
 }
 
-/// The vertex of face f at p, or one made by splitting the boundary edge of f through p.
-std::optional<AVertexId> boundary_vertex(AnalysisTopology& t, AFaceId f, Vec3 p, double tol) {
-  for (const vt::ALoop& l : t.face(f).loops)
-    for (const vt::AOrientedEdge& oe : l.edges)
-      for (AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end})
-        if (kernel::distance(t.vertex(v).point, p) <= tol) return v;
-  for (const vt::ALoop& l : t.face(f).loops)
-    for (const vt::AOrientedEdge& oe : l.edges)
-      if (dist_to_polyline(p, t.edge(oe.edge).polyline) <= tol) return t.split_edge(oe.edge, p).vertex;
-  return std::nullopt;
-}
-
 /// The loop of f whose vertices include v (its index), if any.
 std::optional<std::size_t> loop_of(const AnalysisTopology& t, AFaceId f, AVertexId v) {
   const auto& loops = t.face(f).loops;
@@ -259,8 +242,8 @@ bool imprint_path(AnalysisTopology& t, const vt::Translator& tr, AFaceId f, cons
   // Both ends on the boundary: they must be distinct boundary points on f.
   if (kernel::distance(pts.front(), pts.back()) <= tol) return false;
   const AnalysisTopology before = t;
-  const auto a = boundary_vertex(t, f, pts.front(), tol);
-  const auto b = a ? boundary_vertex(t, f, pts.back(), tol) : std::nullopt;
+  const auto a = vertex_on_face(t, f, pts.front(), tol);
+  const auto b = a ? vertex_on_face(t, f, pts.back(), tol) : std::nullopt;
   if (!a || !b || *a == *b || (!allow_bridge && loop_of(t, f, *a) != loop_of(t, f, *b))) {
     t = before;
     return false;

@@ -140,6 +140,22 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
   return t.split_face(f, a, b, std::move(path));
 }
 
+bool is_level(const vt::AnalysisTopology& t, vt::AFaceId f, Vec3 d) {
+  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
+  return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;
+}
+
+std::optional<vt::AVertexId> vertex_on_face(vt::AnalysisTopology& t, vt::AFaceId f, Vec3 p, double tol) {
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const vt::AOrientedEdge& oe : l.edges)
+      for (vt::AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end})
+        if (kernel::distance(t.vertex(v).point, p) <= tol) return v;
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const vt::AOrientedEdge& oe : l.edges)
+      if (dist_to_polyline(p, t.edge(oe.edge).polyline) <= tol) return t.split_edge(oe.edge, p).vertex;
+  return std::nullopt;
+}
+
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, Vec3 p, double tol) {
   for (vt::AVertexId v : t.vertices())
     if (kernel::distance(t.vertex(v).point, p) <= tol) return v;

@@ -72,6 +72,13 @@ using kernel::dist_to_polyline;  // kernel/polyline.h
 /// Pre: p is a vertex or lies on an alive edge (else ContractError).
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, kernel::Vec3 p, double tol);
 
+/// Whether face f is a plane normal to unit d (a "level" face of a cell layered along d).
+bool is_level(const vt::AnalysisTopology& t, vt::AFaceId f, kernel::Vec3 d);
+
+/// The vertex of face f's loops at p, or one made by splitting f's boundary edge through p
+/// (split_edge); nullopt when p lies on none of f's loops (within tol).
+std::optional<vt::AVertexId> vertex_on_face(vt::AnalysisTopology& t, vt::AFaceId f, kernel::Vec3 p, double tol);
+
 /// The alive face of `cell` on `plane_of`'s surface (the same plane, or the same curved
 /// surface) whose loops pass through both vertices.
 std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABodyId cell, const kernel::Surface& plane_of,
