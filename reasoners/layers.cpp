@@ -446,7 +446,7 @@ bool cut_levels(const kernel::Model& design, AnalysisTopology& t, Decomposition&
   return any;
 }
 
-/// Step 2b on every stack: the unclaimed slabs (layered cells without an interior level),
+/// Step 2d on every stack: the unclaimed slabs (layered cells without an interior level),
 /// grouped by their direction, get the projection imprint (projection_imprint.h).
 void imprint_stacks(const kernel::Model& design, AnalysisTopology& t, Decomposition& out, double tol) {
   std::vector<ABodyId> claimed;
@@ -475,12 +475,7 @@ void imprint_stacks(const kernel::Model& design, AnalysisTopology& t, Decomposit
     else stacks.push_back({d, {cell}});
   }
   for (const auto& [d, cells] : stacks) {
-    try {
-      imprint_projections(t, design, cells, claimed, d, tol);
-    } catch (const Refusal& e) {
-      out.notes.push_back(std::string("layers: projection imprint: ") + e.what());
-      continue;
-    }
+    imprint_projections(t, design, cells, claimed, d, tol);
     // Step 3a: each slab into its columns; a slab that refuses is left to the prism pairs.
     for (ABodyId cell : cells) {
       if (!t.body(cell).alive) continue;

@@ -21,6 +21,10 @@
 ///         level face meets a wall rising beyond it (a pocket's floor and its wall); each
 ///         connected piece splits the cell holding it (split_body), outer loops
 ///         counter-clockwise about d, holes clockwise.
+/// Step 2d (the "columns" reasoner only, LayersOptions::columns): every level face of a
+///         stack of slabs gets the projections of the other levels' edges
+///         (projection_imprint.h), so that each bottom face has a top face of its outline.
+/// Step 3a (the same): each such slab is cut into one column per bottom face (columns.h).
 /// Step 3: the slabs. What is left is a set of cells whose walls each span the cell: the
 ///         prism reasoner's Steps 1-4 cut each into one-to-one sweeps between a bottom face
 ///         and a top face (a column under a pocket, the strip beside it).
@@ -46,7 +50,7 @@ std::optional<double> level_area(const vt::AnalysisTopology& t, const vt::Transl
 std::optional<kernel::Vec3> layer_direction(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell);
 
 struct LayersOptions {
-  /// Steps 2b and 3a (projection_imprint.h, columns.h) before the prism pairs: the "columns"
+  /// Steps 2d and 3a (projection_imprint.h, columns.h) before the prism pairs: the "columns"
   /// reasoner. Off: the slabs go to the prism pairs directly (the "layers" reasoner).
   bool columns = false;
 };

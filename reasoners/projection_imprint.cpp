@@ -21,8 +21,8 @@ using vt::AFaceId;
 using vt::AnalysisTopology;
 using vt::AVertexId;
 
-/// A projected segment of a level edge; `ends` tells which of its ends is an edge's end
-/// (a vertex of the stack), where a ring imprinted whole gets its vertex.
+/// A projected segment of a level edge; a_vertex / b_vertex: that end is an edge's end (a
+/// vertex of the stack), where an imprinted path gets a vertex and a ring its breaks.
 struct Segment2 {
   Point2 a, b;
   bool a_vertex = false, b_vertex = false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-/// Step 2b of the layers reasoner (layers.h): the projection imprint of a stack of slabs.
+/// Step 2d of the layers reasoner (layers.h): the projection imprint of a stack of slabs.
 ///
 /// After the level cuts every cell of a 2.5D stack is a slab: its bottom faces lie at one
 /// level, its top faces at the next, and its walls run from one to the other. A slab is a
@@ -33,9 +33,12 @@ namespace vtm::reasoners {
 /// Pre: every cell of `stack` is alive and layered along unit d (layers.h, Step 1) without a
 /// level strictly inside its height range; `claimed` lists cells whose faces must not change.
 /// Post: t valid; no projected segment of a level edge of the stack runs through the inside
-/// of a level face of the stack (within tol) except where a Refusal stopped it. Returns the
-/// number of imprints made. Throws Refusal where an imprint is not possible (a ring touching
-/// the face's boundary at a single point, two loops joined by a bridge left over).
+/// of a level face of the stack (within tol), except along a path that cannot be imprinted
+/// (a ring touching the face's boundary at one point, a chain that crosses itself or ends
+/// inside the face, a split the operators refuse): that one is skipped, and the slabs it
+/// crosses keep a bottom face without a twin, which the column cut refuses (columns.h).
+/// Every vertex of the stack projected onto a level face's boundary is a vertex there.
+/// Returns the number of imprints and vertex splits made.
 int imprint_projections(vt::AnalysisTopology& t, const kernel::Model& design, const std::vector<vt::ABodyId>& stack,
                         const std::vector<vt::ABodyId>& claimed, kernel::Vec3 d, double tol);
 
