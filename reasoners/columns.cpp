@@ -80,32 +80,23 @@ bool on_loops(const AnalysisTopology& t, AFaceId f, AVertexId v) {
 /// within tol of `along` and whose length is its length; empty if there is none.
 std::vector<AOrientedEdge> run_on(const AnalysisTopology& t, AFaceId g, AVertexId a, AVertexId b,
                                   const std::vector<Vec3>& along, double tol) {
-  double length = 0;
-  for (std::size_t i = 0; i + 1 < along.size(); ++i) length += kernel::distance(along[i], along[i + 1]);
-  auto flip = [](AOrientedEdge oe) {
-    oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
-    return oe;
-  };
-  auto start = [&](const AOrientedEdge& oe) { return oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).start : t.edge(oe.edge).end; };
+  const double length = kernel::polyline_length(along);
   for (const vt::ALoop& l : t.face(g).loops) {
     const std::size_t n = l.edges.size();
     for (std::size_t i = 0; i < n; ++i) {
-      if (start(l.edges[i]) != a) continue;
+      if (start_vertex(t, l.edges[i]) != a) continue;
       for (int dir : {1, -1}) {
         std::vector<AOrientedEdge> run;
         double len = 0;
         bool fits = true;
         for (std::size_t k = 0; k < n && fits; ++k) {
-          const AOrientedEdge oe = dir > 0 ? l.edges[(i + k) % n] : flip(l.edges[(i + n - 1 - k) % n]);
+          const AOrientedEdge oe = dir > 0 ? l.edges[(i + k) % n] : reversed(l.edges[(i + n - 1 - k) % n]);
           for (const Vec3& q : t.edge(oe.edge).polyline) fits = fits && dist_to_polyline(q, along) <= tol;
-          const auto& poly = t.edge(oe.edge).polyline;
-          for (std::size_t j = 0; j + 1 < poly.size(); ++j) len += kernel::distance(poly[j], poly[j + 1]);
+          len += kernel::polyline_length(t.edge(oe.edge).polyline);
           run.push_back(oe);
-          if ((oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).end : t.edge(oe.edge).start) == b) break;
+          if (end_vertex(t, oe) == b) break;
         }
-        const AOrientedEdge& last = run.back();
-        if (fits && (last.sense == kernel::Sense::Forward ? t.edge(last.edge).end : t.edge(last.edge).start) == b &&
-            std::abs(len - length) <= 10 * tol)
+        if (fits && end_vertex(t, run.back()) == b && std::abs(len - length) <= 10 * tol)
           return run;
       }
     }
@@ -144,10 +135,10 @@ kernel::Surface strip_surface(const std::vector<Vec3>& poly, Vec3 d, double tol)
   return kernel::Cylinder{fr.to3(c), d, radius};
 }
 
-/// Cuts the column over bottom f (twin g) off `cell`; returns the column's plan and appends
+/// Cuts the column over bottom f (twin g) off `cell`; returns the column's cell and appends
 /// what is left of the cell (one piece or several) to `rests`.
-SweepPlan cut_one(AnalysisTopology& t, const kernel::Model& design, ABodyId cell, AFaceId f, AFaceId g, Vec3 d,
-                  double h, double tol, const std::string& reasoner, std::vector<ABodyId>& rests) {
+ABodyId cut_one(AnalysisTopology& t, ABodyId cell, AFaceId f, AFaceId g, Vec3 d, double h, double tol,
+                std::vector<ABodyId>& rests) {
   std::map<AVertexId, std::vector<AOrientedEdge>> up;  // bottom vertex -> edges up to its top vertex
   auto vertical = [&](AVertexId v) -> std::vector<AOrientedEdge> {
     if (auto it = up.find(v); it != up.end()) return it->second;
@@ -179,25 +170,22 @@ SweepPlan cut_one(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
         }
   std::vector<vt::CutPiece> pieces;
   for (const AOrientedEdge& oe : feet) {
-    const vt::AEdge& e = t.edge(oe.edge);
-    const AVertexId a = oe.sense == kernel::Sense::Forward ? e.start : e.end;
-    const AVertexId b = oe.sense == kernel::Sense::Forward ? e.end : e.start;
-    std::vector<Vec3> foot = e.polyline;
+    const AVertexId a = start_vertex(t, oe), b = end_vertex(t, oe);
+    std::vector<Vec3> foot = t.edge(oe.edge).polyline;
     if (oe.sense == kernel::Sense::Reversed) std::reverse(foot.begin(), foot.end());
     const kernel::Surface surface = strip_surface(foot, d, tol);
     const auto up_a = vertical(a), up_b = vertical(b);
     std::vector<Vec3> head;
     for (auto it = foot.rbegin(); it != foot.rend(); ++it) head.push_back(*it + h * d);
-    auto end_of = [&](const AOrientedEdge& x) { return x.sense == kernel::Sense::Forward ? t.edge(x.edge).end : t.edge(x.edge).start; };
-    const AVertexId ta = end_of(up_a.back()), tb = end_of(up_b.back());
+    const AVertexId ta = end_vertex(t, up_a.back()), tb = end_vertex(t, up_b.back());
     const auto top = run_on(t, g, tb, ta, head, tol);
     if (top.empty()) throw Refusal("no edge path on top face " + std::to_string(g.value()) + " above edge " + std::to_string(oe.edge.value()));
     vt::ALoop loop;
     loop.edges.push_back(oe);
     loop.edges.insert(loop.edges.end(), up_b.begin(), up_b.end());
     loop.edges.insert(loop.edges.end(), top.begin(), top.end());
-    for (auto it = up_a.rbegin(); it != up_a.rend(); ++it)
-      loop.edges.push_back({it->edge, it->sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward});
+    const auto down_a = reversed(up_a);
+    loop.edges.insert(loop.edges.end(), down_a.begin(), down_a.end());
     pieces.push_back({{loop}, surface});
   }
   // The strips leave the column and one or more rests (a column across the slab has one on
@@ -248,21 +236,22 @@ SweepPlan cut_one(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   if (!column.valid()) throw Refusal("no cell holds bottom face " + std::to_string(f.value()) + " after the cut");
   for (ABodyId b : made)
     if (t.body(b).alive && b != column && std::find(rests.begin(), rests.end(), b) == rests.end()) rests.push_back(b);
+  return column;
+}
+
+/// The column's plan: swept along d from f to g, every other face a wall. Refused unless its
+/// only level faces are the source and the target and its walls map along d.
+SweepPlan column_plan(const AnalysisTopology& t, ABodyId column, AFaceId f, AFaceId g, Vec3 d, double h,
+                      const std::string& reasoner) {
   SweepPlan plan{column, f, g, {}, d, h, reasoner};
   for (const vt::AOrientedFace& of : t.body(column).faces)
     if (of.face != f && of.face != g) plan.walls.push_back(of.face);
   std::sort(plan.walls.begin(), plan.walls.end());
-  (void)design;
-  return plan;
-}
-
-/// A plan for a column: its only level faces are the source and the target, and its walls
-/// map along d.
-void check_column(const AnalysisTopology& t, const SweepPlan& plan, Vec3 d) {
   for (AFaceId w : plan.walls)
     if (is_level(t, w, d))
       throw Refusal("column " + std::to_string(plan.cell.value()) + " has a third level face " + std::to_string(w.value()));
   if (!walls_contain(t, plan)) throw Refusal("a wall of column " + std::to_string(plan.cell.value()) + " does not map along the sweep");
+  return plan;
 }
 
 }  // namespace
@@ -287,19 +276,9 @@ void cut_columns(AnalysisTopology& t, const kernel::Model& design, ABodyId slab,
       const AFaceId f = by_area.front().second;
       const AFaceId g = twin_of(tr, f, lv.tops, d, tol);
       const double h = lv.z1 - lv.z0;
-      if (lv.bottoms.size() == 1) {
-        SweepPlan plan{cell, f, g, {}, d, h, reasoner};
-        for (const vt::AOrientedFace& of : t.body(cell).faces)
-          if (of.face != f && of.face != g) plan.walls.push_back(of.face);
-        std::sort(plan.walls.begin(), plan.walls.end());
-        check_column(t, plan, d);
-        made.push_back(plan);
-        continue;
-      }
       std::vector<ABodyId> rests;
-      const SweepPlan plan = cut_one(t, design, cell, f, g, d, h, tol, reasoner, rests);
-      check_column(t, plan, d);
-      made.push_back(plan);
+      const ABodyId column = lv.bottoms.size() == 1 ? cell : cut_one(t, cell, f, g, d, h, tol, rests);
+      made.push_back(column_plan(t, column, f, g, d, h, reasoner));
       // Last in, first out, lowest id on top: the order does not depend on the stack's size.
       std::sort(rests.rbegin(), rests.rend());
       work.insert(work.end(), rests.begin(), rests.end());

@@ -140,6 +140,25 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
   return t.split_face(f, a, b, std::move(path));
 }
 
+vt::AVertexId start_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe) {
+  return oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).start : t.edge(oe.edge).end;
+}
+
+vt::AVertexId end_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe) {
+  return oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).end : t.edge(oe.edge).start;
+}
+
+vt::AOrientedEdge reversed(vt::AOrientedEdge oe) {
+  oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
+  return oe;
+}
+
+std::vector<vt::AOrientedEdge> reversed(std::vector<vt::AOrientedEdge> path) {
+  std::reverse(path.begin(), path.end());
+  for (vt::AOrientedEdge& oe : path) oe = reversed(oe);
+  return path;
+}
+
 bool is_level(const vt::AnalysisTopology& t, vt::AFaceId f, Vec3 d) {
   const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
   return p && std::abs(std::abs(kernel::dot(p->normal, d)) - 1) < 1e-9;

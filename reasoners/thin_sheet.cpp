@@ -402,12 +402,6 @@ std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at
   return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
 }
 
-std::vector<AOrientedEdge> reversed(std::vector<AOrientedEdge> path) {
-  std::reverse(path.begin(), path.end());
-  for (AOrientedEdge& oe : path) oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
-  return path;
-}
-
 /// Whether every vertex of the face lies inside the overlap or on its boundary.
 bool face_within(const vt::Translator& tr, AFaceId f, const Frame& fr, const kernel::Polygon2& overlap, double tol) {
   for (const auto& ring : tr.face_rings(f))
