@@ -526,50 +526,50 @@ static Sense piece_sense(const AnalysisTopology& t, const CutPiece& piece) {
 }
 
 std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const {
-  std::map<AEdgeId, int> cut;  // edge -> how many times the pieces' loops use it
-  for (const CutPiece& piece : pieces)
-    for (const ALoop& loop : piece.loops)
-      for (const AOrientedEdge& oe : loop.edges) ++cut[oe.edge];
+  // After the split each side is a closed shell: every edge used once each way. So two faces
+  // meeting at an uncut edge lie on one side, and at an edge a piece runs along once, each
+  // face lies on the side that sees the piece's loop run the other way. Nodes 0..n-1 are the
+  // body's faces, n + k is piece k: its side is the one its loops (as given) bound outwards.
   const ABody& old = body(b);
-  std::map<AEdgeId, std::vector<std::size_t>> users;  // edge -> indices into old.faces
-  for (std::size_t i = 0; i < old.faces.size(); ++i)
+  const std::size_t n = old.faces.size();
+  struct Use {
+    std::size_t node;
+    Sense sense;  // as the shell runs along the edge
+  };
+  std::map<AEdgeId, std::vector<Use>> faces_at, pieces_at;
+  for (std::size_t i = 0; i < n; ++i)
     for (const ALoop& l : face(old.faces[i].face).loops)
-      for (const AOrientedEdge& oe : l.edges) users[oe.edge].push_back(i);
-  // Two faces meeting at an edge that is not cut are on one side: components. The first
-  // face's component is side 0, every other component side 1 — except a component whose
-  // every edge is cut (a pocket's ceiling in the plane of a level cut), which no uncut edge
-  // ties to either side. It lies across each of its cut edges from the face there: the cell
-  // is a wedge between two faces at an edge a piece starts from, and the piece runs into it.
-  kernel::UnionFind same(old.faces.size());
-  std::vector<std::pair<std::size_t, std::size_t>> opposite;
-  std::vector<bool> tied(old.faces.size(), false);  // has an uncut edge
-  for (const auto& [e, u] : users) {
-    const auto c = cut.find(e);
-    if (c == cut.end()) {
-      for (std::size_t j : u) same.unite(static_cast<std::uint32_t>(u[0]), static_cast<std::uint32_t>(j)), tied[j] = true;
-    } else if (c->second == 1 && u.size() == 2 && u[0] != u[1]) {
-      opposite.emplace_back(u[0], u[1]);
+      for (const AOrientedEdge& oe : l.edges)
+        faces_at[oe.edge].push_back({i, old.faces[i].sense == Sense::Forward ? oe.sense : flip(oe.sense)});
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    for (const ALoop& loop : pieces[k].loops)
+      for (const AOrientedEdge& oe : loop.edges) pieces_at[oe.edge].push_back({n + k, oe.sense});
+  kernel::ParityUnionFind sides(n + pieces.size());
+  bool consistent = true;
+  auto link = [&](const Use& x, const Use& y, int parity) {
+    consistent = sides.unite(static_cast<std::uint32_t>(x.node), static_cast<std::uint32_t>(y.node), parity) && consistent;
+  };
+  for (const auto& [e, fs] : faces_at) {
+    const auto p = pieces_at.find(e);
+    if (p == pieces_at.end()) {
+      for (const Use& u : fs) link(fs[0], u, 0);
+    } else if (p->second.size() == 1 && fs.size() == 2 && fs[0].node != fs[1].node) {
+      for (const Use& u : fs) link(p->second[0], u, u.sense == p->second[0].sense ? 1 : 0);
     }
+    // An edge two pieces run along, or a seam of one face: no constraint.
   }
-  auto comp = [&](std::size_t i) { return static_cast<std::size_t>(same.find(static_cast<std::uint32_t>(i))); };
-  std::set<std::size_t> anchored;  // components with an uncut edge
-  for (std::size_t i = 0; i < tied.size(); ++i)
-    if (tied[i] || comp(i) == comp(0)) anchored.insert(comp(i));
-  std::vector<int> side(old.faces.size(), -1);
-  for (std::size_t i = 0; i < side.size(); ++i)
-    if (anchored.count(comp(i))) side[i] = comp(i) == comp(0) ? 0 : 1;
-  for (bool placed = true; placed;) {  // floating components, from their placed neighbours
-    placed = false;
-    for (const auto& [i, j] : opposite)
-      for (const auto& [x, y] : {std::pair(i, j), std::pair(j, i)})
-        if (side[x] >= 0 && side[y] < 0) {
-          for (std::size_t k = 0; k < side.size(); ++k)
-            if (comp(k) == comp(y)) side[k] = 1 - side[x];
-          placed = true;
-        }
+  for (const auto& [e, ps] : pieces_at)  // two pieces meeting at an edge inside the body
+    if (ps.size() == 2 && !faces_at.count(e) && ps[0].node != ps[1].node) link(ps[0], ps[1], ps[0].sense == ps[1].sense ? 1 : 0);
+  if (!consistent) return std::vector<int>(n, 0);  // no two closed shells: nothing separated
+  // Face 0 is on side 0; a group tied to it by no constraint goes to side 1 as a whole.
+  std::vector<int> side(n, 0);
+  std::map<std::uint32_t, int> flip_of;  // representative -> the side of parity 0
+  for (std::size_t i = 0; i < n; ++i) {
+    int parity = 0;
+    const std::uint32_t root = sides.find(static_cast<std::uint32_t>(i), parity);
+    const auto [it, fresh] = flip_of.try_emplace(root, i == 0 ? parity : 1 ^ parity);
+    side[i] = it->second ^ parity;
   }
-  for (int& s : side)
-    if (s < 0) s = 1;
   return side;
 }
 

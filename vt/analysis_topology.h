@@ -246,9 +246,12 @@ class AnalysisTopology {
   }
 
  private:
-  /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges: 0 for the faces
-  /// reached from b's first face without crossing a cut edge, 1 for the others; a group of
-  /// faces whose every edge is cut goes opposite the face across one of its cut edges.
+  /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges, such that both
+  /// sides with the pieces are closed, consistently oriented shells: faces at an uncut edge
+  /// on one side, faces at an edge a piece runs along once on the sides its loop's sense gives
+  /// (a 2-colouring, kernel::ParityUnionFind). b's first face is on side 0; a group of faces
+  /// tied to it by no edge goes to side 1. All 0 when the constraints contradict each other
+  /// (the pieces do not cut b in two, e.g. one cut through a ring-shaped body).
   std::vector<int> sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const;
   void after_operation(const char* op) const;
   AVertexId add_vertex(AVertex v);

@@ -131,6 +131,19 @@ TEST_CASE("reasoners/layers: a pocket's ceiling goes with the slab above the lev
   CHECK(swept_volume(r) == Approx(60 * 40 * 6 - 15 * 12 * 2));
 }
 
+TEST_CASE("reasoners/layers: a level through a deeper pocket leaves its ceiling and upper walls above", "[reasoners][property]") {
+  // Two pockets from below, 2.44 and 2.8 deep (random part 71000483 without its rib and
+  // hole). The cut at 2.44 runs round the deeper pocket's walls: its ceiling and the walls'
+  // upper parts are tied to the slab above by no uncut edge, only by the closed shells the
+  // split must leave (split_body's sides); put below, they left both shells open.
+  const Layered r = layered(
+      "difference() { cube(size = [128.35, 175.89, 6.24]);"
+      " multmatrix([[1, 0, 0, 51.96], [0, 1, 0, 31.82], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [7.54, 34.97, 3.44]); }"
+      " multmatrix([[1, 0, 0, 19.55], [0, 1, 0, 99.64], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [30.65, 30.08, 3.8]); } }");
+  CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
+  CHECK(swept_volume(r) == Approx(128.35 * 175.89 * 6.24 - 7.54 * 34.97 * 2.44 - 30.65 * 30.08 * 2.8).epsilon(1e-6));
+}
+
 TEST_CASE("reasoners/layers: pockets from both faces become columns through the middle slab", "[reasoners][property]") {
   // The middle slab's columns imprint their rings on level pieces shared with the slabs
   // below and above, whose loops run the other way round from the slab's side (imprint_ring
