@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "reasoners/interval_facets.h"
 #include "reasoners/sheet_geometry.h"
 #include "vt/translator.h"
 
@@ -36,6 +37,7 @@ class Builder {
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
+    fix_facets();
     if (unmappable_) return Diagnostic{"unmappable", *unmappable_, {}};
     Recipe r;
     r.size = size_;
@@ -58,10 +60,9 @@ class Builder {
     const double len = tr_.edge_length(e);
     IntervalVariable v{"edge " + std::to_string(e.value()), len, std::max(len / size_, 1e-3), {}, 1, 1 << 20};
     // A curved edge is the polygon OpenSCAD made of it: divided at its corners, the mesh's
-    // boundary is the model's boundary exactly (no chord cutting across facets). An odd
-    // number of facets is divided twice as finely (each facet in two): a hole of 23 facets
-    // alone in its loop would otherwise leave that loop odd, and a paved loop must be even.
-    if (const int segments = polygon_corners(e); segments > 1) v.fixed = segments % 2 == 0 ? segments : 2 * segments;
+    // boundary is the model's boundary exactly (no chord cutting across facets). Fixed to k x
+    // its facets once the problem is built (fix_facets).
+    if (const int segments = polygon_corners(e); segments > 1) facets_[static_cast<int>(p_.vars.size())] = segments;
     p_.vars.push_back(v);
     return edge_var_[e] = static_cast<int>(p_.vars.size() - 1);
   }
@@ -406,7 +407,7 @@ class Builder {
       for (const vt::ALoop& l : t_.face(f).loops) {
         EvenSum even{{}, "face " + std::to_string(f.value()) + " paved loop"};
         for (const vt::AOrientedEdge& oe : l.edges) even.vars.push_back(edge_var(oe.edge));
-        if (t_.face(f).loops.size() > 1 || !four_sides(f)) at_least_six(even.vars);
+        if (t_.face(f).loops.size() > 1 || !four_sides(f)) six_.insert(p_.even_sums.size());
         p_.even_sums.push_back(std::move(even));
       }
       if (!map_four_sided_) continue;
@@ -421,11 +422,23 @@ class Builder {
     }
   }
 
+  /// Faceted edges get k x their facets, one k for the edges tied by equalities, 2 where a
+  /// paved loop of faceted edges only would be odd or short of 6 (interval_facets.h); then
+  /// the loops that need 6 nodes get their bounds (at_least_six).
+  void fix_facets() {
+    std::vector<int> facets(p_.vars.size(), 1);
+    for (const auto& [var, n] : facets_) facets[static_cast<std::size_t>(var)] = n;
+    std::vector<bool> six(p_.even_sums.size(), false);
+    for (std::size_t s : six_) six[s] = true;
+    fix_faceted(p_, facets, six);
+    for (std::size_t s : six_) at_least_six(p_.even_sums[s].vars);
+  }
+
   /// A loop of a paved face with holes needs >= 6 nodes (hexmesh/unstructured_quad.h: a ring
   /// of 4 is one quad, a face of its own): a small hole of four straight edges would get one
   /// division a side. So does the loop of a face that does not turn at four corners: four
   /// nodes on it are no convex quad (seed 21001007: a triangle 0.6 wide, 2 + 1 + 1). Where the goals (rounded) make fewer than 6, its free edges get lower
-  /// bounds that make 6; a loop of fixed (polygonal) edges only has each facet divided in two.
+  /// bounds that make 6 (a loop of fixed polygonal edges only: fix_facets).
   void at_least_six(const std::vector<int>& loop) {
     int least = 0, free = 0, goal = 0;
     for (int v : loop) {
@@ -436,8 +449,7 @@ class Builder {
     if (least >= 6 || goal >= 6) return;  // the goals make 6 already: no bound to move them
     for (int v : loop) {
       IntervalVariable& x = p_.vars[v];
-      if (free == 0) x.fixed = 2 * *x.fixed;
-      else if (!x.fixed) x.min = std::max(x.min, x.min + (6 - least + free - 1) / free);
+      if (!x.fixed) x.min = std::max(x.min, x.min + (6 - least + free - 1) / free);
     }
   }
 
@@ -475,6 +487,8 @@ class Builder {
   double diag_ = 0, size_ = 0, tol_ = 0;
   IntervalProblem p_;
   std::map<vt::AEdgeId, int> edge_var_;
+  std::map<int, int> facets_;  // variable -> facets of its curved edge (> 1)
+  std::set<std::size_t> six_;  // even sums of loops that need >= 6 nodes
   std::map<std::pair<vt::ABodyId, std::pair<double, double>>, int> band_var_;
   std::map<vt::AFaceId, int> across_var_;
   std::map<vt::ABodyId, std::vector<double>> levels_;

@@ -21,14 +21,16 @@
 ///    cell is meshed with unstructured quads: every loop gets an even sum (§3.4); with the
 ///    boundary-preserving mesher of hexmesh/unstructured_quad.h each loop must be even, and
 ///    each loop of a face with holes >= 6 (lower bounds on its free edges; a loop of fixed
-///    polygonal edges only gets its facets halved). A source that is a four-sided patch is mapped instead (opposite sides equal; meshed by
+///    polygonal edges only gets its facets halved, see Goals). A source that is a four-sided patch is mapped instead (opposite sides equal; meshed by
 ///    TFI) unless that makes the problem infeasible, in which case it is solved again without.
 ///  - Goals. Soft goal length / size for every edge and band; a thin sheet's band (its layers
 ///    through the thickness) has the hard lower bound max(min_layers, round(d / size)); a
 ///    curved edge (the polygon OpenSCAD faceted it into) is divided exactly at its corners
 ///    (kernel/polyline.h polyline_corners), so that the mesh's boundary is the
-///    model's boundary; an odd number of facets is divided twice as finely (each facet in
-///    two), so that a paved loop holding only such an edge (a hole of 23 facets) can be even.
+///    model's boundary: k x its facets, one k in {1, 2} for all the curves tied together by
+///    equalities, 2 only where a paved loop of such curves alone would be odd (a hole of 23
+///    facets) or short of 6 nodes (reasoners/interval_facets.h), so that a ring whole on one
+///    side of a wall and cut into arcs on the other gets equal sums.
 #pragma once
 
 #include <string>
