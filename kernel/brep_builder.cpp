@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "kernel/error.h"
+#include "kernel/polyline.h"
 #include "kernel/union_find.h"
 
 namespace vtm::kernel {
@@ -175,13 +176,13 @@ class Builder {
         }
         cycles_.push_back({tri_face_[t], std::move(cycle)});
       }
-    // A closed curve with no natural vertex gets one at its smallest point; the cycle on
-    // the other side of the curve has the same points, so it picks the same one.
+    // A closed curve with no natural vertex gets one at its smallest corner (its smallest
+    // point if it has none); the cycle on the other side of the curve has the same points and
+    // corners, so it picks the same one. At a corner, not inside a facet, so that the arcs a
+    // split makes of the ring have as many facets together as the ring (the meshing recipe
+    // divides a curve at its corners; a seam inside a facet adds one on this ring alone).
     for (const auto& [face, cycle] : cycles_)
-      if (std::none_of(cycle.begin(), cycle.end(), [&](std::uint32_t v) { return is_vertex_[v]; }))
-        is_vertex_[*std::min_element(cycle.begin(), cycle.end(), [&](std::uint32_t a, std::uint32_t b) {
-          return soup_.points[a] < soup_.points[b];
-        })] = true;
+      if (std::none_of(cycle.begin(), cycle.end(), [&](std::uint32_t v) { return is_vertex_[v]; })) is_vertex_[seam(cycle)] = true;
     // Cut every cycle at its vertices into segments.
     for (auto& [face, cycle] : cycles_) {
       const auto first = std::find_if(cycle.begin(), cycle.end(), [&](std::uint32_t v) { return is_vertex_[v]; });
@@ -199,6 +200,17 @@ class Builder {
       }
       cycle_segments_.push_back(std::move(loop_segments));
     }
+  }
+
+  /// The smallest corner of a closed cycle of points, or its smallest point.
+  std::uint32_t seam(const std::vector<std::uint32_t>& cycle) const {
+    std::vector<Vec3> pts;
+    for (std::uint32_t v : cycle) pts.push_back(soup_.points[v]);
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t i : polygon_corners(pts)) candidates.push_back(cycle[i]);
+    if (candidates.empty()) candidates = cycle;
+    return *std::min_element(candidates.begin(), candidates.end(),
+                             [&](std::uint32_t a, std::uint32_t b) { return soup_.points[a] < soup_.points[b]; });
   }
 
   std::uint32_t twin(std::uint32_t s) const {

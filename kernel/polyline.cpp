@@ -27,6 +27,24 @@ std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {
   return out;
 }
 
+std::vector<std::size_t> polygon_corners(const std::vector<Vec3>& poly) {
+  const std::size_t n = poly.size();
+  std::vector<std::size_t> out;
+  if (n < 3) return out;
+  double perimeter = 0;
+  for (std::size_t i = 0; i < n; ++i) perimeter += distance(poly[i], poly[(i + 1) % n]);
+  const double tiny = 1e-9 * perimeter;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t a = (i + n - 1) % n, b = (i + 1) % n;
+    for (std::size_t k = 0; k < n && distance(poly[a], poly[i]) <= tiny; ++k) a = (a + n - 1) % n;
+    for (std::size_t k = 0; k < n && distance(poly[b], poly[i]) <= tiny; ++k) b = (b + 1) % n;
+    if (distance(poly[a], poly[i]) <= tiny || distance(poly[b], poly[i]) <= tiny) continue;
+    const Vec3 u = normalized(poly[i] - poly[a]), v = normalized(poly[b] - poly[i]);
+    if (norm(cross(u, v)) > 1e-3 || dot(u, v) < 0) out.push_back(i);
+  }
+  return out;
+}
+
 double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   double best = 1e300;
   for (std::size_t i = 0; i + 1 < poly.size(); ++i) {

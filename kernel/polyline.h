@@ -21,6 +21,12 @@ double polyline_length(const std::vector<Vec3>& poly);
 /// O(n) (a run of points within that length of one another is walked past).
 std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly);
 
+/// The points where a closed polygon (its first point not repeated at the end) turns by more
+/// than 1e-3 rad, by the test of polyline_corners, each point with the nearest points around
+/// it (cyclically) that are not within 1e-9 of the perimeter of it; ascending. The same set
+/// for the polygon walked backwards. O(n) but for runs of coincident points.
+std::vector<std::size_t> polygon_corners(const std::vector<Vec3>& closed);
+
 /// Distance from p to the polyline: to its nearest segment, to its point if it has one, 1e300
 /// if it has none. O(n).
 double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly);

@@ -352,3 +352,24 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: faceted curves tied by equalities get one multiplier of their facets", "[app][property]") {
+  // Seed 71000732: a paved loop of polygonal edges only, short of 6 nodes, had its edges
+  // doubled (at_least_six) while the same curves' twins across the walls kept their facet
+  // counts (4 against 2: "the hard goals differ but the curves must be equal"); now every
+  // curve tied to them takes the same multiplier (reasoners/interval_facets.h).
+  require_valid("s71000732", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    difference() {
+      cube([61.16, 132.95, 7.41]);
+      translate([42.27, 116.83, -1.00]) cylinder(r = 2.44, h = 9.41, $fn = 31);
+    }
+    translate([6.17, 2.49, 7.41]) cube([2.00, 130.46, 23.18]);
+    translate([42.27, 121.36, 7.41]) cylinder(r = 10.14, h = 8.69, $fn = 21);
+    translate([42.27, 111.22, -18.54]) cylinder(r = 5.61, h = 18.54, $fn = 25);
+  }
+  translate([42.27, 121.36, -1.00]) cylinder(r = 4.66, h = 18.10, $fn = 21);
+}
+)");
+}

@@ -3,6 +3,7 @@
 // topology, validity, names, the degenerate cases of README "Toolchain notes": CGAL booleans, OpenSCAD, bad results.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "kernel/build_model.h"
 #include "kernel/check_valid.h"
 #include "kernel/error.h"
+#include "kernel/polyline.h"
 
 using namespace vtm;
 using namespace vtm::kernel;
@@ -220,4 +222,56 @@ TEST_CASE("kernel/brep_builder: bad results are clear errors", "[kernel][unit]")
     CHECK_THROWS_WITH(build("square(size = [2, 2], center = false);"), Catch::Contains("2D"));
   }
   SECTION("no object") { CHECK_THROWS_AS(build("group() { }"), InputError); }
+}
+
+// Seed 71000497: a hole of 19 facets through a plate, its bottom ring a closed edge whose
+// points on the facet opposite the first vertex differ in x by rounding only. The seam was
+// put at the smallest point, there in the middle of that facet (then the ring has 20
+// segments, and its arcs after a split one facet more than the same ring's arcs on the top):
+// a closed edge now starts at a corner of its polygon.
+TEST_CASE("kernel/brep_builder: a closed edge starts at a corner of its polygon", "[kernel][property]") {
+  const Model m = build(R"csg(difference() {
+	union() {
+		difference() {
+			cube(size = [103.67, 152.51, 6.73], center = false);
+			multmatrix([[1, 0, 0, 78.44], [0, 1, 0, 44.29], [0, 0, 1, -1], [0, 0, 0, 1]]) {
+				cylinder($fn = 29, $fa = 12, $fs = 2, h = 8.73, r1 = 11.67, r2 = 11.67, center = false);
+			}
+		}
+		multmatrix([[1, 0, 0, 8.09], [0, 1, 0, 0], [0, 0, 1, 6.73], [0, 0, 0, 1]]) {
+			cube(size = [2.22, 152.51, 66.28], center = false);
+		}
+		multmatrix([[1, 0, 0, 10.31], [0, 1, 0, 1.23], [0, 0, 1, 6.73], [0, 0, 0, 1]]) {
+			cube(size = [93.36, 7.32, 5.79], center = false);
+		}
+		multmatrix([[1, 0, 0, 0], [0, 1, 0, 113.73], [0, 0, 1, 6.73], [0, 0, 0, 1]]) {
+			cube(size = [103.67, 3.95, 7.62], center = false);
+		}
+		multmatrix([[1, 0, 0, 8.09], [0, 1, 0, 15.3], [0, 0, 1, 6.73], [0, 0, 0, 1]]) {
+			multmatrix([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]]) {
+				linear_extrude(height = 6.46, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = 2) {
+					polygon(points = [[1.11, 7.28], [0, 7.28], [-5.86, 0], [-5.86, -1.11], [1.11, -1.11]], paths = undef, convexity = 1);
+				}
+			}
+		}
+	}
+	multmatrix([[1, 0, 0, 10.31], [0, 1, 0, 4.89], [0, 0, 1, -1], [0, 0, 0, 1]]) {
+		cylinder($fn = 19, $fa = 12, $fs = 2, h = 8.73, r1 = 2.77, r2 = 2.77, center = false);
+	}
+}
+
+)csg");
+  require_valid(m);
+  int closed = 0;
+  for (EdgeId e : m.edges()) {
+    if (m.edge(e).start != m.edge(e).end) continue;
+    ++closed;
+    std::vector<Vec3> ring = m.edge(e).polyline;
+    REQUIRE(ring.size() > 3);
+    ring.pop_back();  // the start, repeated at the end
+    const auto corners = polygon_corners(ring);
+    INFO("edge " << m.edge(e).name);
+    CHECK(std::find(corners.begin(), corners.end(), 0u) != corners.end());
+  }
+  CHECK(closed >= 2);
 }
