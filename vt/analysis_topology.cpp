@@ -562,14 +562,34 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
     if (ps.size() == 2 && !faces_at.count(e) && ps[0].node != ps[1].node) link(ps[0], ps[1], ps[0].sense == ps[1].sense ? 1 : 0);
   if (!consistent) return std::vector<int>(n, 0);  // no two closed shells: nothing separated
   // Face 0 is on side 0; a group tied to it by no constraint goes to side 1 as a whole.
-  std::vector<int> side(n, 0);
+  std::vector<int> side(n + pieces.size(), -1);
   std::map<std::uint32_t, int> flip_of;  // representative -> the side of parity 0
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n + pieces.size(); ++i) {
     int parity = 0;
     const std::uint32_t root = sides.find(static_cast<std::uint32_t>(i), parity);
+    if (i >= n && !flip_of.count(root)) continue;  // a piece tied to no face: oriented by split_body
     const auto [it, fresh] = flip_of.try_emplace(root, i == 0 ? parity : 1 ^ parity);
     side[i] = it->second ^ parity;
   }
+  // Each side with the pieces must be a closed shell, every edge used once each way: a sheet
+  // whose pieces meet at an edge of the body's faces would leave one side pinched there (the
+  // edge in four of its faces).
+  std::map<std::pair<AEdgeId, int>, std::pair<int, int>> uses;  // (edge, side) -> forward, reversed
+  for (const auto& [e, fs] : faces_at)
+    for (const Use& u : fs) {
+      auto& c = uses[{e, side[u.node]}];
+      ++(u.sense == Sense::Forward ? c.first : c.second);
+    }
+  for (const auto& [e, ps] : pieces_at)
+    for (const Use& u : ps)
+      if (side[u.node] >= 0)
+        for (int s : {0, 1}) {  // a piece bounds both sides, outwards from side[piece]
+          auto& c = uses[{e, s}];
+          ++((u.sense == Sense::Forward) == (s == side[u.node]) ? c.first : c.second);
+        }
+  for (const auto& [key, c] : uses)
+    if (c.first != 1 || c.second != 1) return std::vector<int>(n, 0);
+  side.resize(n);
   return side;
 }
 

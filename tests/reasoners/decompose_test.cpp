@@ -85,6 +85,45 @@ TEST_CASE("reasoners/decompose: what the sheets leave residual is decomposed aga
   check_plans(m, t2, d);
 }
 
+TEST_CASE("reasoners/decompose: cuts that meet at an edge of their cell keep every sequence's topology valid", "[reasoners][property]") {
+  // Random parts 71000256 (a rib into a wall over a through pocket: the prism pair's two cut
+  // pieces meet at an edge of the cell's faces) and 71000244 (four walls and a rib: a column
+  // cut's strips likewise). Cut as one sheet, the rest of the cell is pinched at that edge
+  // (four of its faces there): split_body's sides refuse such a sheet, and the pieces are cut
+  // one by one. Before, the topology was left invalid without a word (checking off).
+  const char* parts[] = {
+      "multmatrix([[0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]) { difference() { union() {"
+      " cube(size = [193.84, 34.72, 3.18]);"
+      " multmatrix([[1, 0, 0, 86.33], [0, 1, 0, 0], [0, 0, 1, 3.13], [0, 0, 0, 1]]) { cube(size = [7.67, 34.72, 65.99]); }"
+      " multmatrix([[1, 0, 0, 12.44], [0, 1, 0, 9.38], [0, 0, 1, 3.18], [0, 0, 0, 1]]) { cube(size = [77.72, 4.33, 7.98]); } }"
+      " multmatrix([[1, 0, 0, 65.43], [0, 1, 0, 10.12], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [49.47, 11.09, 5.18]); } } }",
+      "multmatrix([[1, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]]) { difference() { union() {"
+      " cube(size = [196.31, 117, 3.87]);"
+      " multmatrix([[1, 0, 0, 190.04], [0, 1, 0, 0], [0, 0, 1, 3.87], [0, 0, 0, 1]]) { cube(size = [6.27, 117, 30.42]); }"
+      " cube(size = [5.39, 117, 69.63]);"
+      " multmatrix([[1, 0, 0, 0], [0, 1, 0, 75.11], [0, 0, 1, 3.87], [0, 0, 0, 1]]) { cube(size = [196.31, 7.73, 30.15]); }"
+      " multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -16.02], [0, 0, 0, 1]]) { cube(size = [196.31, 7.75, 38.54]); }"
+      " multmatrix([[1, 0, 0, 186.78], [0, 1, 0, 3.88], [0, 0, 1, 3.87], [0, 0, 0, 1]]) { cube(size = [6.78, 71.08, 10.98]); } }"
+      " multmatrix([[1, 0, 0, 91.25], [0, 1, 0, 60.48], [0, 0, 1, -1], [0, 0, 0, 1]]) { cylinder($fn = 19, h = 5.87, r1 = 8.41, r2 = 8.41); } } }"};
+  const DecomposeOptions defaults;
+  std::vector<std::vector<std::string>> sequences{defaults.sequence};
+  sequences.insert(sequences.end(), defaults.fallbacks.begin(), defaults.fallbacks.end());
+  for (const char* csg : parts) {
+    const kernel::Model m = kernel::build_model(csg, "part.csg").model;
+    for (const auto& seq : sequences) {
+      INFO(csg << "\n" << seq.front() << " first");
+      DecomposeOptions alone;
+      alone.sequence = seq;
+      alone.fallbacks.clear();
+      vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+      t.set_checking(true);
+      const Decomposition d = decompose(m, t, alone);
+      test::require_valid(t);
+      check_plans(m, t, d);
+    }
+  }
+}
+
 TEST_CASE("reasoners/decompose: every corpus model decomposes into valid cells", "[reasoners][property]") {
   for (const test::CorpusModel& cm : test::corpus()) {
     INFO("model " << cm.name);
