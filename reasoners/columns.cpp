@@ -216,20 +216,12 @@ ABodyId cut_one(AnalysisTopology& t, ABodyId cell, AFaceId f, AFaceId g, Vec3 d,
         break;
       }
   }
-  std::vector<ABodyId> made;
-  std::vector<vt::CutPiece> sheet;
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    for (std::size_t i = 0; i < pieces.size(); ++i)
-      if (group[i] == k) sheet.push_back(pieces[i]);
-    if (sheet.empty()) continue;
-    const ABodyId holder = cell_holding(t, sheet);
-    if (!holder.valid()) throw Refusal("a strip round bottom face " + std::to_string(f.value()) + " lies in no cell");
-    if (!t.separates(holder, sheet)) continue;
-    const auto split = t.split_body(holder, std::move(sheet));
-    sheet.clear();
-    made.insert(made.end(), split.bodies.begin(), split.bodies.end());
-  }
-  if (!sheet.empty()) throw Refusal("the strips round bottom face " + std::to_string(f.value()) + " do not cut its column off");
+  std::vector<std::vector<vt::CutPiece>> sheets(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) sheets[group[i]].push_back(pieces[i]);
+  const SheetCuts cuts = cut_sheets(t, sheets);
+  if (cuts.homeless) throw Refusal("a strip round bottom face " + std::to_string(f.value()) + " lies in no cell");
+  if (cuts.leftover) throw Refusal("the strips round bottom face " + std::to_string(f.value()) + " do not cut its column off");
+  const std::vector<ABodyId>& made = cuts.made;
   ABodyId column;
   for (ABodyId b : made)
     if (t.body(b).alive && bounds(t, f, b)) column = b;

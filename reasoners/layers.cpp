@@ -396,16 +396,11 @@ void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   const vt::Translator tr(design, t);
   const auto edges = section_edges(t, tr, cell, d, z, tol);
   if (edges.empty()) throw Refusal("no section at height " + std::to_string(z));
-  std::vector<vt::CutPiece> sheet;
-  for (vt::CutPiece& piece : section_pieces(t, edges, d, z, tol)) {
-    sheet.push_back(std::move(piece));
-    const ABodyId holder = cell_holding(t, sheet);
-    if (!holder.valid()) throw Refusal("a level piece lies in no cell");
-    if (!t.separates(holder, sheet)) continue;  // cut together with the next piece
-    t.split_body(holder, std::move(sheet));
-    sheet.clear();
-  }
-  if (!sheet.empty()) throw Refusal("the level pieces do not separate the cell");
+  std::vector<std::vector<vt::CutPiece>> sheets;
+  for (vt::CutPiece& piece : section_pieces(t, edges, d, z, tol)) sheets.push_back({std::move(piece)});
+  const SheetCuts cuts = cut_sheets(t, sheets);
+  if (cuts.homeless) throw Refusal("a level piece lies in no cell");
+  if (cuts.leftover) throw Refusal("the level pieces do not separate the cell");
 }
 
 }  // namespace

@@ -102,6 +102,46 @@ vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::Cu
   return {};
 }
 
+SheetCuts cut_sheets(vt::AnalysisTopology& t, const std::vector<std::vector<vt::CutPiece>>& groups) {
+  SheetCuts out;
+  std::vector<vt::CutPiece> sheet;
+  auto split = [&](vt::ABodyId cell, std::vector<vt::CutPiece> pieces) {
+    const auto r = t.split_body(cell, std::move(pieces));
+    out.made.insert(out.made.end(), r.bodies.begin(), r.bodies.end());
+  };
+  for (const auto& group : groups) {
+    if (group.empty()) continue;
+    sheet.insert(sheet.end(), group.begin(), group.end());
+    const vt::ABodyId holder = cell_holding(t, sheet);
+    if (!holder.valid()) {
+      out.homeless = true;
+      return out;
+    }
+    if (t.separates(holder, sheet)) {
+      split(holder, std::move(sheet));
+      sheet.clear();
+      continue;
+    }
+    // Pieces that cut alone, then what is left of the sheet, if it now separates its cell.
+    for (std::size_t k = 0; sheet.size() > 1 && k < sheet.size();) {
+      const vt::ABodyId c = cell_holding(t, {sheet[k]});
+      if (c.valid() && t.separates(c, {sheet[k]})) {
+        split(c, {sheet[k]});
+        sheet.erase(sheet.begin() + static_cast<std::ptrdiff_t>(k));
+        k = 0;
+      } else {
+        ++k;
+      }
+    }
+    if (const vt::ABodyId c = cell_holding(t, sheet); c.valid() && t.separates(c, sheet)) {
+      split(c, std::move(sheet));
+      sheet.clear();
+    }
+  }
+  out.leftover = !sheet.empty();
+  return out;
+}
+
 double off_course(const std::vector<Vec3>& poly, Vec3 d, double tol) {
   const Vec3 a = poly.front();
   double off_level = 0, off_line = 0;

@@ -43,6 +43,22 @@ std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceI
 /// an orphan (orphans run through the cell's inside); invalid if none.
 vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet);
 
+/// What cut_sheets did: the bodies its splits made (both sides of each, in order), and why
+/// it stopped early, if it did.
+struct SheetCuts {
+  std::vector<vt::ABodyId> made;
+  bool homeless = false;   // a sheet lies in no cell (cell_holding invalid)
+  bool leftover = false;   // pieces are left that separate no cell, alone or together
+};
+
+/// Cuts the cells along `groups` of cutting pieces, in order (a group: pieces forming one
+/// connected sheet, e.g. sharing orphan edges). Each group splits the cell holding it; a group
+/// that does not separate its cell alone is cut together with the next one (a ring-shaped
+/// cell needs two cuts). Where the gathered pieces do not separate their cell but some of
+/// them do alone (together they would pinch the rest at an edge they share: vt's split_body
+/// refuses), those are cut one at a time first. Stops at the first homeless sheet.
+SheetCuts cut_sheets(vt::AnalysisTopology& t, const std::vector<std::vector<vt::CutPiece>>& groups);
+
 /// How far an edge's polyline strays from a course a sweep along unit d can take: 0 when all
 /// its points lie within tol of its start's height along d (a level edge); else how far they
 /// leave the line through its start along d (0 for an edge climbing straight along d).

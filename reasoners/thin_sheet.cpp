@@ -497,21 +497,18 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
       }
     }
   // A sheet that does not separate its cell alone (the cell is a ring, as the corner frame
-  // of a box is once its walls are out) is cut together with the next one.
-  std::vector<vt::ABodyId> touched;
-  std::vector<vt::CutPiece> sheet;
+  // of a box is once its walls are out) is cut together with the next one (cut_sheets).
+  std::vector<std::vector<vt::CutPiece>> sheets;
   for (std::size_t g = 0; g < pieces.size(); ++g) {
+    std::vector<vt::CutPiece> sheet;
     for (std::size_t i = 0; i < pieces.size(); ++i)
       if (group[i] == g) sheet.push_back(pieces[i]);
-    if (sheet.empty()) continue;
-    const vt::ABodyId cell = cell_holding(t, sheet);
-    if (!cell.valid()) throw Refusal("a cutting sheet lies in no cell");
-    if (!t.separates(cell, sheet)) continue;
-    const auto split = t.split_body(cell, std::move(sheet));
-    sheet.clear();
-    touched.insert(touched.end(), split.bodies.begin(), split.bodies.end());
+    if (!sheet.empty()) sheets.push_back(std::move(sheet));
   }
-  if (!sheet.empty()) throw Refusal("the cutting sheets do not separate the overlap from its cell");
+  const SheetCuts cuts = cut_sheets(t, sheets);
+  if (cuts.homeless) throw Refusal("a cutting sheet lies in no cell");
+  if (cuts.leftover) throw Refusal("the cutting sheets do not separate the overlap from its cell");
+  const std::vector<vt::ABodyId>& touched = cuts.made;
   const vt::Translator tr(design, t);
   for (vt::ABodyId cell : touched)
     if (t.body(cell).alive)
