@@ -27,12 +27,13 @@ std::vector<int> classes_of(const IntervalProblem& p) {
 
 }  // namespace
 
-std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six) {
+std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six,
+                                   FacetMultiplier rule) {
   VTM_REQUIRE(facets.size() == p.vars.size(), "facet_multipliers: one facet count per variable");
   VTM_REQUIRE(six.size() == p.even_sums.size(), "facet_multipliers: one flag per even sum");
   const std::vector<int> root = classes_of(p);
-  std::vector<int> k(p.vars.size(), 1);  // by class root
-  for (bool changed = true; changed;) {
+  std::vector<int> k(p.vars.size(), rule == FacetMultiplier::twice ? 2 : 1);  // by class root
+  for (bool changed = rule == FacetMultiplier::fewest; changed;) {
     changed = false;
     for (std::size_t s = 0; s < p.even_sums.size(); ++s) {
       const auto& vars = p.even_sums[s].vars;
@@ -56,8 +57,9 @@ std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<i
   return out;
 }
 
-void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six) {
-  const std::vector<int> k = facet_multipliers(p, facets, six);
+void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six,
+                 FacetMultiplier rule) {
+  const std::vector<int> k = facet_multipliers(p, facets, six, rule);
   for (std::size_t v = 0; v < k.size(); ++v)
     if (k[v] > 0) p.vars[v].fixed = k[v] * facets[v];
 }

@@ -9,11 +9,14 @@
 /// 18 facets whole on one side of a wall and cut into arcs of 5 + 13 on the other gets
 /// 18 = 5 + 13 (or 36 = 10 + 26) on both. Doubling edge by edge (each odd edge in two) is
 /// not additive: 18 = 10 + 26 cannot hold.
-/// Which k. 1, unless a paved loop (an EvenSum) made only of faceted edges would be odd with
+/// Which k (FacetMultiplier::fewest). 1, unless a paved loop (an EvenSum) made only of faceted edges would be odd with
 /// the current k, or would have fewer than 6 nodes where the caller asks for 6 (a hole of 23
 /// facets alone in its loop, a small polygonal hole): then every class of that loop takes
 /// k = 2; repeated until no such loop changes (k only grows, so this ends). A loop that holds
 /// a free edge is left to the solver, which makes it even with that edge.
+/// That test sees loops of faceted edges alone; a loop whose other edges the equalities tie
+/// to faceted ones may still be odd. FacetMultiplier::twice (k = 2 for every faceted edge:
+/// every hard goal even, as additive) is the caller's second try when the first is infeasible.
 /// Classes: union-find over every variable of every equality (both sides), free variables
 /// included, so that two curves tied through a band or a free edge share k too.
 /// Determinism: k depends only on the problem, not on the order of unions.
@@ -27,14 +30,21 @@
 
 namespace vtm::reasoners {
 
+enum class FacetMultiplier {
+  fewest,  // k = 2 only for the classes of loops that would be odd or short of 6 nodes
+  twice,   // k = 2 for every faceted edge
+};
+
 /// The multiplier k (1 or 2) of every variable; 0 for a variable with facets[v] <= 1 (not
 /// faceted). `six[s]`: even sum s also needs >= 6 nodes.
 /// Pre: facets.size() == p.vars.size(), six.size() == p.even_sums.size(), indices in range.
 /// Complexity: O((V + E) * C), C the number of classes that become 2 (usually 0 or a few).
-std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six);
+std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six,
+                                   FacetMultiplier rule = FacetMultiplier::fewest);
 
 /// Sets p.vars[v].fixed = k_v * facets[v] for every faceted variable (facet_multipliers).
 /// Pre: as facet_multipliers. Post: the faceted variables are fixed, the others unchanged.
-void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six);
+void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six,
+                 FacetMultiplier rule = FacetMultiplier::fewest);
 
 }  // namespace vtm::reasoners

@@ -37,11 +37,21 @@ class Builder {
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
-    fix_facets();
+    const IntervalProblem built = p_;  // the faceted edges not fixed yet
+    fix_facets(FacetMultiplier::fewest);
     if (unmappable_) return Diagnostic{"unmappable", *unmappable_, {}};
     Recipe r;
     r.size = size_;
     auto solved = solve_intervals(p_, opt_.intervals);
+    if (!solved && solved.error().code == "infeasible" && !facets_.empty()) {
+      // A loop the equalities tie to faceted edges may be odd with k = 1: every faceted
+      // edge twice as fine instead (interval_facets.h). The first failure is the one reported.
+      IntervalProblem first = std::move(p_);
+      p_ = built;
+      fix_facets(FacetMultiplier::twice);
+      if (auto again = solve_intervals(p_, opt_.intervals)) solved = std::move(again);
+      else p_ = std::move(first);
+    }
     if (!solved) return solved.error();
     r.solution = std::move(solved).value();
     r.edge_divisions.assign(t_.edge_count(), 0);
@@ -423,14 +433,15 @@ class Builder {
   }
 
   /// Faceted edges get k x their facets, one k for the edges tied by equalities, 2 where a
-  /// paved loop of faceted edges only would be odd or short of 6 (interval_facets.h); then
+  /// paved loop of faceted edges only would be odd or short of 6, or 2 for all (`rule`,
+  /// interval_facets.h); then
   /// the loops that need 6 nodes get their bounds (at_least_six).
-  void fix_facets() {
+  void fix_facets(FacetMultiplier rule) {
     std::vector<int> facets(p_.vars.size(), 1);
     for (const auto& [var, n] : facets_) facets[static_cast<std::size_t>(var)] = n;
     std::vector<bool> six(p_.even_sums.size(), false);
     for (std::size_t s : six_) six[s] = true;
-    fix_faceted(p_, facets, six);
+    fix_faceted(p_, facets, six, rule);
     for (std::size_t s : six_) at_least_six(p_.even_sums[s].vars);
   }
 

@@ -373,3 +373,19 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a paved loop that the equalities make odd takes every faceted curve twice", "[app][property]") {
+  // Seed 83000456: a boss of 17 facets under a rib, a rectangular hole beside it. With one
+  // multiplier per class of curves (k = 1: no loop of faceted curves alone is odd), a paved
+  // loop whose straight edges the walls tie to the boss's arcs cannot be even; the recipe's
+  // second try divides every faceted curve twice (reasoners/interval_facets.h).
+  require_valid("s83000456", R"(difference() {
+  union() {
+    cube([192.11, 69.87, 7.34]);
+    translate([126.44, 15.46, 7.34]) cube([2.08, 54.41, 14.52]);
+    translate([127.48, 15.46, -11.07]) cylinder(r = 9.02, h = 11.07, $fn = 17);
+  }
+  translate([139.77, 30.08, -1.00]) cube([17.82, 15.81, 9.34]);
+}
+)");
+}

@@ -74,3 +74,23 @@ TEST_CASE("reasoners/interval_facets: contracts", "[reasoners][unit]") {
   p.equalities.push_back({{0}, {7}, "out of range"});
   CHECK_THROWS_AS(facet_multipliers(p, {1, 1}, {}), ContractError);
 }
+
+TEST_CASE("reasoners/interval_facets: twice doubles every faceted curve and keeps the others free", "[reasoners][unit]") {
+  // The second try of the recipe: a loop of two curves of 3 facets and a free edge that an
+  // equality ties to a third curve of 3 facets is odd with k = 1 (3 + 3 + 3), and no loop of
+  // faceted curves alone tells the first rule so.
+  IntervalProblem p = problem_of(4);
+  p.equalities.push_back({{2}, {3}, "free = arc"});
+  p.even_sums.push_back({{0, 1, 2}, "loop"});
+  const std::vector<int> facets{3, 3, 1, 3};
+  CHECK(facet_multipliers(p, facets, {false}) == std::vector<int>{1, 1, 0, 1});
+  IntervalProblem fewest = p;
+  fix_faceted(fewest, facets, {false});
+  CHECK_FALSE(solve_intervals(fewest).has_value());
+  CHECK(facet_multipliers(p, facets, {false}, FacetMultiplier::twice) == std::vector<int>{2, 2, 0, 2});
+  fix_faceted(p, facets, {false}, FacetMultiplier::twice);
+  CHECK_FALSE(p.vars[2].fixed.has_value());
+  const auto solved = solve_intervals(p);
+  REQUIRE(solved.has_value());
+  CHECK(solved.value().divisions == std::vector<int>{6, 6, 6, 6});
+}
