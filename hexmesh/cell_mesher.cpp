@@ -467,11 +467,13 @@ class Mesher {
         const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
           if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
-          else mesh_apart(s.target, s.source, -1.0 * shift);  // swept onto the target's own mesh (target_points)
+          else mesh_apart(s.target, s.source, -1.0 * shift), translated_.erase(s.cell);  // swept onto the target's own mesh (target_points)
           changed = true;
         } else if (src && !tgt && shared(s, s.target)) {
+          // (A source paved on its own put its cell among the translated ones; a target
+          // meshed apart takes it out again, or the sweep would miss the target's nodes.)
           if (copy_fits(s.source, s.target, shift)) copy_across(s.source, s.target, shift), translated_.insert(s.cell);
-          else mesh_apart(s.source, s.target, shift);
+          else mesh_apart(s.source, s.target, shift), translated_.erase(s.cell);
           changed = true;
         }
       }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace vtm::vt {
 namespace {
@@ -113,6 +114,11 @@ Vec3 Translator::project(AFaceId f, Vec3 p) const {
   return p;
 }
 
+bool Translator::closed_same_sense(AEdgeId a, AEdgeId b, kernel::Vec3 shift) const {
+  const Vec3 q = edge_point(a, 0.25) + shift;
+  return kernel::distance(q, edge_point(b, 0.25)) <= kernel::distance(q, edge_point(b, 0.75));
+}
+
 std::vector<Translator::EdgeTwin> Translator::translated_edges(AFaceId from, AFaceId to, kernel::Vec3 shift,
                                                                double tol) const {
   std::vector<EdgeTwin> out;
@@ -120,16 +126,24 @@ std::vector<Translator::EdgeTwin> Translator::translated_edges(AFaceId from, AFa
     for (const AOrientedEdge& of : lf.edges) {
       const AEdge& a = t_.edge(of.edge);
       const kernel::Vec3 mid = edge_midpoint(of.edge) + shift;
+      // The midpoints of two polylines of one curve (the sides of a hole cut at two levels,
+      // whose facets were split at different points) can differ by more than tol.
+      double best = std::max(tol, kMidpointSlack * edge_length(of.edge));
+      std::optional<EdgeTwin> twin;
       for (const ALoop& lt : t_.face(to).loops)
         for (const AOrientedEdge& ot : lt.edges) {
           const AEdge& b = t_.edge(ot.edge);
-          if (ot.edge == of.edge || kernel::distance(mid, edge_midpoint(ot.edge)) > tol) continue;
+          const double d = kernel::distance(mid, edge_midpoint(ot.edge));
+          if (ot.edge == of.edge || d > best) continue;
           const bool same = kernel::distance(point(a.start) + shift, point(b.start)) <= tol &&
                             kernel::distance(point(a.end) + shift, point(b.end)) <= tol;
           const bool opposite = kernel::distance(point(a.start) + shift, point(b.end)) <= tol &&
                                 kernel::distance(point(a.end) + shift, point(b.start)) <= tol;
-          if (same || opposite) out.push_back({of.edge, ot.edge, same});
+          if (!same && !opposite) continue;
+          best = d;
+          twin = EdgeTwin{of.edge, ot.edge, same && (!opposite || closed_same_sense(of.edge, ot.edge, shift))};
         }
+      if (twin) out.push_back(*twin);
     }
   return out;
 }

@@ -41,8 +41,13 @@ class Translator {
   kernel::Vec3 project(AFaceId f, kernel::Vec3 p) const;
 
   /// An edge of face `from` and its image on face `to` under a translation (the edge of a
-  /// sweep's target that its source edge is moved onto): ends and arc-length midpoints
-  /// match within tol; `same_sense` when start goes onto start.
+  /// sweep's target that its source edge is moved onto): ends match within tol and the
+  /// arc-length midpoints within tol or kMidpointSlack of the edge's length, whichever is
+  /// larger (two polylines of one curve need not pass through the same points: a hole's
+  /// side split at two levels at different facet points); `same_sense` when start goes onto
+  /// start (for a closed edge, whose ends say nothing, when its quarter point goes onto the
+  /// image's). At most one image per edge: the one with the closest midpoint.
+  static constexpr double kMidpointSlack = 1e-4;
   struct EdgeTwin {
     AEdgeId edge, image;
     bool same_sense = true;
@@ -51,6 +56,8 @@ class Translator {
 
  private:
   bool is_design_face(AFaceId f) const;
+  /// Whether closed edge a moved by shift runs the way of closed edge b.
+  bool closed_same_sense(AEdgeId a, AEdgeId b, kernel::Vec3 shift) const;
   const kernel::Model& design_;
   const AnalysisTopology& t_;
 };

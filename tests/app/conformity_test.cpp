@@ -352,3 +352,44 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a hole's side cut at two levels through other points still twins across the sweep",
+          "[app][property]") {
+  // Seed 71001055: the round hole lies across the wall's side plane, and the plate's layer
+  // cut at the pocket's depth splits the hole's side at other facet points than the plate's
+  // top: the hole's edge on the cut is the top's edge with a corner cut by 1e-4, its
+  // arc-length midpoint 1.4e-6 off, and the twins across the sweep (matched at 1e-9 of the
+  // part's size) missed it. The target could then not be morphed from the source and was
+  // paved apart: 1077 source quads, 1071 target quads (exit 4).
+  require_valid("s71001055", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([176.72, 129.10, 2.41]);
+    translate([98.96, 0.00, -56.01]) cube([7.46, 129.10, 56.01]);
+    translate([106.42, 64.55, -16.62]) cylinder(r = 7.47, h = 16.62, $fn = 27);
+  }
+  translate([106.42, 57.08, -1.00]) cylinder(r = 3.89, h = 4.41, $fn = 28);
+  translate([32.89, 14.49, -1.00]) cube([35.91, 37.46, 2.08]);
+}
+)");
+  // Seed 71001152: the same with the round hole under the wall's foot, cut at the bottom
+  // pocket's depth; once twinned, two more faults showed: the boss hole's ring, one closed
+  // edge, was twinned in the wrong sense (its ends say nothing), and the plate cell whose
+  // source was paved first kept its translation sweep after its target was morphed apart (a
+  // crack on the target).
+  require_valid("s71001152", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    difference() {
+      cube([41.77, 190.38, 4.39]);
+      translate([1.81, 138.19, -1.00]) cube([10.66, 14.16, 2.42]);
+    }
+    translate([7.14, 53.52, 4.39]) cube([2.19, 136.86, 21.06]);
+    translate([0.00, 27.78, 4.26]) cube([41.77, 2.68, 15.79]);
+    translate([27.41, 92.62, 4.39]) cylinder(r = 8.15, h = 18.51, $fn = 26);
+  }
+  translate([27.41, 92.62, -1.00]) cylinder(r = 5.48, h = 24.90, $fn = 26);
+  translate([14.54, 106.28, -1.00]) cylinder(r = 5.78, h = 6.39, $fn = 26);
+}
+)");
+}
