@@ -326,8 +326,12 @@ std::vector<vt::CutPiece> pieces_of(std::vector<Ring> rings, const Frame& fr, Ve
     }
   for (std::size_t i = 0; i < rings.size(); ++i)
     if (depth[i] % 2 == 1) {
+      // A ring crossing itself or another one (an edge of the section missing or doubled)
+      // can put a hole's nearest enclosing ring among the holes.
+      const auto holder = piece_of.find(static_cast<std::size_t>(parent[i]));
+      if (holder == piece_of.end()) throw Refusal("the rings of the section do not nest (one crosses another)");
       orient(rings[i], false);
-      pieces.at(piece_of.at(static_cast<std::size_t>(parent[i]))).loops.push_back(rings[i].loop);
+      pieces[holder->second].loops.push_back(rings[i].loop);
     }
   return pieces;
 }

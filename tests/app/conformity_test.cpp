@@ -430,3 +430,21 @@ TEST_CASE("app/conformity: a paved loop that the equalities make odd takes every
 }
 )");
 }
+
+TEST_CASE("app/conformity: a level section whose rings do not nest is refused, not an internal error", "[app][property]") {
+  // Seed 83000365: in the sheets-first sequence a layered cell's section chained into an
+  // outer ring crossing itself, so a hole ring's nearest enclosing ring was a hole (map::at,
+  // exit 4). The cut is refused now, and the columns-first sequence meshes the part.
+  require_valid("s83000365", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([125.89, 108.10, 4.59]);
+    translate([74.06, 101.33, 0.00]) cube([20.09, 6.77, 45.08]);
+    translate([87.61, 48.65, 4.59]) cylinder(r = 6.61, h = 13.76, $fn = 18);
+  }
+  translate([14.59, 63.93, -1.00]) cylinder(r = 9.01, h = 6.59, $fn = 28);
+  translate([87.61, 55.26, -1.00]) cylinder(r = 2.89, h = 6.59, $fn = 19);
+  translate([86.72, 32.55, 2.98]) cube([15.00, 32.20, 2.61]);
+}
+)");
+}
