@@ -40,12 +40,9 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
       for (const vt::AOrientedEdge& oe : l.edges) {
         const auto& poly = t.edge(oe.edge).polyline;
         if (dist_to_polyline(q, poly) > tol) continue;
-        // A faceted curve is divided at its corners (the recipe fixes it to its facet count):
-        // split it at a corner only, or the facets of a closed loop no longer add up even.
-        const auto corners = kernel::polyline_corners(poly);
-        if (!corners.empty() &&
-            std::none_of(corners.begin(), corners.end(), [&](std::size_t c) { return kernel::distance(poly[c], q) <= tol; }))
-          return false;
+        // Inside a facet of a faceted curve too: the piece of the facet on each side counts as
+        // one facet, on both ends of the sweep alike (a wall's bottom and top then have the
+        // same counts); a closed loop made odd takes k = 2 (interval_facets.h).
         t.split_edge(oe.edge, q);
         return true;
       }
