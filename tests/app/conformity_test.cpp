@@ -373,3 +373,39 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a sweep's ends are split at the same point inside a facet", "[app][property]") {
+  // Seed 71000785: two overlapping bosses; the taller one's rim is split inside two facets
+  // where the other's rim crosses it, at one end of its upper sweep only: the sweep ends'
+  // matching copied a vertex onto a faceted curve only at a corner, so that end's ring kept
+  // 16 facets against 6 + 10 + 2 and the boss's wall could not have as many divisions at its
+  // bottom as at its top.
+  require_valid("s71000785", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([49.81, 199.90, 2.29]);
+    translate([35.36, 31.79, 2.29]) cylinder(r = 8.77, h = 19.23, $fn = 16);
+    translate([35.36, 23.02, 2.29]) cylinder(r = 9.27, h = 11.96, $fn = 20);
+  }
+  translate([35.36, 31.79, -1.00]) cylinder(r = 1.00, h = 23.52, $fn = 30);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a sweep's ends share the vertices at its reversed edges", "[app][property]") {
+  // Seed 71000805: the sweep ends' matching read a face's vertices as its edges' stored
+  // starts; where a loop turns from a forward edge to a reversed one the vertex between them
+  // was never read, so it was not copied to the other end of the sweep: the boss's rim was
+  // split where the rib meets it on one level only (2 + 9 + 5 facets against 3 + 2 + 2 + 3 + 7).
+  require_valid("s71000805", R"(difference() {
+  union() {
+    cube([120.91, 153.30, 3.53]);
+    translate([0.00, 64.53, 3.53]) cube([120.91, 2.01, 7.77]);
+    translate([110.98, 64.53, 3.51]) cube([2.84, 37.36, 12.60]);
+    translate([0.00, 52.95, 3.53]) cube([91.79, 7.12, 5.49]);
+    translate([45.90, 60.07, 3.53]) cylinder(r = 11.00, h = 7.24, $fn = 22);
+  }
+  translate([81.27, 45.51, -1.00]) cube([21.04, 28.71, 5.53]);
+}
+)");
+}
