@@ -2,9 +2,11 @@
 #include "reasoners/interval_facets.h"
 
 #include <cstdint>
+#include <set>
 
 #include "kernel/error.h"
 #include "kernel/union_find.h"
+#include "reasoners/interval_elimination.h"
 
 namespace vtm::reasoners {
 namespace {
@@ -23,6 +25,45 @@ std::vector<int> classes_of(const IntervalProblem& p) {
   std::vector<int> root(p.vars.size());
   for (std::size_t v = 0; v < root.size(); ++v) root[v] = static_cast<int>(uf.find(static_cast<std::uint32_t>(v)));
   return root;
+}
+
+/// The problem's equalities and even sums mod 2 with every faceted variable fixed to k x its
+/// facets (and every other fixed variable to its value): the variables of the rows of a
+/// contradiction, or none when the parities can all hold. Faceted curves decide parities
+/// beyond a single loop: two paved loops that share a free edge (a ring of 17 + 12 facets cut
+/// by one chord) can each hold but not together.
+std::vector<int> parity_conflict(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<int>& root,
+                                 const std::vector<int>& k) {
+  std::vector<std::vector<int>> row_vars;
+  for (const SideEquality& eq : p.equalities) {
+    std::vector<int> vars = eq.a;
+    vars.insert(vars.end(), eq.b.begin(), eq.b.end());
+    row_vars.push_back(std::move(vars));
+  }
+  for (const EvenSum& e : p.even_sums) row_vars.push_back(e.vars);
+  std::vector<ParityRow> rows;
+  std::size_t nonzeros = 0;
+  for (const std::vector<int>& vars : row_vars) {
+    ParityRow row;
+    std::set<int> odd;  // free variables counted an odd number of times
+    for (int v : vars) {
+      const auto u = static_cast<std::size_t>(v);
+      if (facets[u] > 1) row.parity ^= (k[static_cast<std::size_t>(root[u])] * facets[u]) & 1;
+      else if (p.vars[u].fixed) row.parity ^= *p.vars[u].fixed & 1;
+      else if (!odd.insert(v).second) odd.erase(v);
+    }
+    row.columns.assign(odd.begin(), odd.end());
+    nonzeros += row.columns.size() + 1;
+    rows.push_back(std::move(row));
+  }
+  const Elimination el = eliminate_parity(rows, 50 * static_cast<std::int64_t>(nonzeros) + 1'000'000);
+  std::vector<int> out;
+  if (el.contradiction)
+    for (int r : el.contradiction_support) {
+      const auto& vars = row_vars[static_cast<std::size_t>(r)];
+      out.insert(out.end(), vars.begin(), vars.end());
+    }
+  return out;
 }
 
 }  // namespace
@@ -48,6 +89,13 @@ std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<i
         int& kc = k[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
         if (kc == 1) kc = 2, changed = true;
       }
+    }
+    if (changed) continue;
+    // Then the parities all loops and equalities must hold together: the odd faceted curves
+    // of a contradiction's rows take k = 2 (their classes), until none is left or none changes.
+    for (int v : parity_conflict(p, facets, root, k)) {
+      int& kc = k[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
+      if (facets[static_cast<std::size_t>(v)] % 2 == 1 && kc == 1) kc = 2, changed = true;
     }
   }
   std::vector<int> out(p.vars.size(), 0);

@@ -13,7 +13,10 @@
 /// the current k, or would have fewer than 6 nodes where the caller asks for 6 (a hole of 23
 /// facets alone in its loop, a small polygonal hole): then every class of that loop takes
 /// k = 2; repeated until no such loop changes (k only grows, so this ends). A loop that holds
-/// a free edge is left to the solver, which makes it even with that edge.
+/// a free edge is left to the solver, which makes it even with that edge, unless the loops
+/// and equalities together cannot all hold mod 2 with the current k (two paved loops sharing
+/// one free edge, 10 + 7 facets on one side of it and 9 + 3 on the other): then the odd
+/// faceted curves of the contradiction (GF(2) elimination, interval_elimination.h) take k = 2.
 /// Classes: union-find over every variable of every equality (both sides), free variables
 /// included, so that two curves tied through a band or a free edge share k too.
 /// Determinism: k depends only on the problem, not on the order of unions.
@@ -30,7 +33,8 @@ namespace vtm::reasoners {
 /// The multiplier k (1 or 2) of every variable; 0 for a variable with facets[v] <= 1 (not
 /// faceted). `six[s]`: even sum s also needs >= 6 nodes.
 /// Pre: facets.size() == p.vars.size(), six.size() == p.even_sums.size(), indices in range.
-/// Complexity: O((V + E) * C), C the number of classes that become 2 (usually 0 or a few).
+/// Complexity: O((V + E) * C) plus one GF(2) elimination per round, C the number of classes
+/// that become 2 (usually 0 or a few).
 std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six);
 
 /// Sets p.vars[v].fixed = k_v * facets[v] for every faceted variable (facet_multipliers).

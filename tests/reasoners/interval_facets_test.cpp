@@ -74,3 +74,26 @@ TEST_CASE("reasoners/interval_facets: contracts", "[reasoners][unit]") {
   p.equalities.push_back({{0}, {7}, "out of range"});
   CHECK_THROWS_AS(facet_multipliers(p, {1, 1}, {}), ContractError);
 }
+
+TEST_CASE("reasoners/interval_facets: two loops sharing a free edge that cannot both be even double their arcs",
+          "[reasoners][unit]") {
+  // Seed 71000457: a ring cut by one chord (x4, free) into arcs of 10 + 7 facets on one side
+  // and 9 + 3 on the other; each loop alone can be even, both together cannot with k = 1.
+  IntervalProblem p = problem_of(6);
+  p.even_sums.push_back({{4, 0, 1}, "one side"});
+  p.even_sums.push_back({{2, 4, 3}, "other side"});
+  const std::vector<int> facets{10, 7, 9, 3, 1, 1};
+  const std::vector<int> k = facet_multipliers(p, facets, {false, false});
+  CHECK(k[1] == 2);  // an odd arc of the contradiction
+  CHECK(k[5] == 0);
+  fix_faceted(p, facets, {false, false});
+  CHECK_FALSE(p.vars[4].fixed.has_value());
+  CHECK(solve_intervals(p).has_value());
+}
+
+TEST_CASE("reasoners/interval_facets: loops whose parities hold together keep k = 1", "[reasoners][unit]") {
+  IntervalProblem p = problem_of(5);
+  p.even_sums.push_back({{4, 0, 1}, "one side"});
+  p.even_sums.push_back({{2, 4, 3}, "other side"});
+  CHECK(facet_multipliers(p, {10, 7, 9, 4, 1}, {false, false}) == std::vector<int>{1, 1, 1, 1, 0});
+}
