@@ -415,11 +415,11 @@ difference() {
 )");
 }
 
-TEST_CASE("app/conformity: a paved loop that the equalities make odd takes every faceted curve twice", "[app][property]") {
-  // Seed 83000456: a boss of 17 facets under a rib, a rectangular hole beside it. With one
-  // multiplier per class of curves (k = 1: no loop of faceted curves alone is odd), a paved
-  // loop whose straight edges the walls tie to the boss's arcs cannot be even; the recipe's
-  // second try divides every faceted curve twice (reasoners/interval_facets.h).
+TEST_CASE("app/conformity: paved loops that the equalities make odd together double their arcs", "[app][property]") {
+  // Seed 83000456: a boss of 17 facets under a rib, a rectangular hole beside it. No loop of
+  // faceted curves alone is odd, but the paved loops whose straight edges the walls tie to
+  // the boss's arcs cannot all be even with k = 1 ("these loops cannot all have an even
+  // number of divisions"); the parity elimination of reasoners/interval_facets.h doubles them.
   require_valid("s83000456", R"(difference() {
   union() {
     cube([192.11, 69.87, 7.34]);
@@ -445,6 +445,42 @@ difference() {
   translate([14.59, 63.93, -1.00]) cylinder(r = 9.01, h = 6.59, $fn = 28);
   translate([87.61, 55.26, -1.00]) cylinder(r = 2.89, h = 6.59, $fn = 19);
   translate([86.72, 32.55, 2.98]) cube([15.00, 32.20, 2.61]);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a sweep's ends are split at the same point inside a facet", "[app][property]") {
+  // Seed 71000785: two overlapping bosses; the taller one's rim is split inside two facets
+  // where the other's rim crosses it, at one end of its upper sweep only: the sweep ends'
+  // matching copied a vertex onto a faceted curve only at a corner, so that end's ring kept
+  // 16 facets against 6 + 10 + 2 and the boss's wall could not have as many divisions at its
+  // bottom as at its top.
+  require_valid("s71000785", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([49.81, 199.90, 2.29]);
+    translate([35.36, 31.79, 2.29]) cylinder(r = 8.77, h = 19.23, $fn = 16);
+    translate([35.36, 23.02, 2.29]) cylinder(r = 9.27, h = 11.96, $fn = 20);
+  }
+  translate([35.36, 31.79, -1.00]) cylinder(r = 1.00, h = 23.52, $fn = 30);
+}
+)");
+}
+
+TEST_CASE("app/conformity: a sweep's ends share the vertices at its reversed edges", "[app][property]") {
+  // Seed 71000805: the sweep ends' matching read a face's vertices as its edges' stored
+  // starts; where a loop turns from a forward edge to a reversed one the vertex between them
+  // was never read, so it was not copied to the other end of the sweep: the boss's rim was
+  // split where the rib meets it on one level only (2 + 9 + 5 facets against 3 + 2 + 2 + 3 + 7).
+  require_valid("s71000805", R"(difference() {
+  union() {
+    cube([120.91, 153.30, 3.53]);
+    translate([0.00, 64.53, 3.53]) cube([120.91, 2.01, 7.77]);
+    translate([110.98, 64.53, 3.51]) cube([2.84, 37.36, 12.60]);
+    translate([0.00, 52.95, 3.53]) cube([91.79, 7.12, 5.49]);
+    translate([45.90, 60.07, 3.53]) cylinder(r = 11.00, h = 7.24, $fn = 22);
+  }
+  translate([81.27, 45.51, -1.00]) cube([21.04, 28.71, 5.53]);
 }
 )");
 }
