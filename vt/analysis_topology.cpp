@@ -567,7 +567,8 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
   for (std::size_t i = 0; i < n + pieces.size(); ++i) {
     int parity = 0;
     const std::uint32_t root = sides.find(static_cast<std::uint32_t>(i), parity);
-    if (i >= n && !flip_of.count(root)) continue;  // a piece tied to no face: oriented by split_body
+    // A piece tied to no face, directly or through other pieces, cuts nothing of b.
+    if (i >= n && !flip_of.count(root)) return std::vector<int>(n, 0);
     const auto [it, fresh] = flip_of.try_emplace(root, i == 0 ? parity : 1 ^ parity);
     side[i] = it->second ^ parity;
   }
@@ -582,11 +583,10 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
     }
   for (const auto& [e, ps] : pieces_at)
     for (const Use& u : ps)
-      if (side[u.node] >= 0)
-        for (int s : {0, 1}) {  // a piece bounds both sides, outwards from side[piece]
-          auto& c = uses[{e, s}];
-          ++((u.sense == Sense::Forward) == (s == side[u.node]) ? c.first : c.second);
-        }
+      for (int s : {0, 1}) {  // a piece bounds both sides, outwards from side[piece]
+        auto& c = uses[{e, s}];
+        ++((u.sense == Sense::Forward) == (s == side[u.node]) ? c.first : c.second);
+      }
   for (const auto& [key, c] : uses)
     if (c.first != 1 || c.second != 1) return std::vector<int>(n, 0);
   side.resize(n);

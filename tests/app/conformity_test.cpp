@@ -484,3 +484,26 @@ TEST_CASE("app/conformity: a sweep's ends share the vertices at its reversed edg
 }
 )");
 }
+
+TEST_CASE("app/conformity: a cutting piece tied to no face of its cell cuts nothing", "[app][property]") {
+  // Seed 91001092: three walls and a rib on a plate with two holes. A sheet was found to
+  // separate a cell although one of its pieces shared no edge with the cell's faces (nor
+  // with a piece that did), and split_body then had nothing to orient that piece by ("a
+  // cutting piece touches no face of body 42 and no other piece", exit 4). split_body's
+  // sides now count such a sheet as separating nothing.
+  require_valid("s91001092", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    difference() {
+      cube([170.80, 63.34, 7.86]);
+      translate([121.17, 38.18, -1.00]) cube([20.06, 7.53, 9.86]);
+    }
+    translate([3.03, 20.05, 7.86]) cube([6.10, 43.29, 39.22]);
+    translate([0.00, 39.79, 7.72]) cube([120.44, 2.00, 35.95]);
+    translate([0.00, 45.47, 7.86]) cube([170.80, 5.94, 30.38]);
+    translate([15.69, 0.00, 7.86]) cube([5.67, 63.34, 19.03]);
+  }
+  translate([95.18, 19.57, -1.00]) cylinder(r = 9.00, h = 9.86, $fn = 28);
+}
+)");
+}
