@@ -3,12 +3,26 @@
 
 #include <algorithm>
 
+#include "kernel/error.h"
+
 namespace vtm::kernel {
 
 double polyline_length(const std::vector<Vec3>& p) {
   double l = 0;
   for (std::size_t i = 1; i < p.size(); ++i) l += distance(p[i - 1], p[i]);
   return l;
+}
+
+Vec3 polyline_point_at(const std::vector<Vec3>& poly, double s) {
+  VTM_REQUIRE(!poly.empty(), "polyline_point_at: empty polyline");
+  const double target = s * polyline_length(poly);
+  double walked = 0;
+  for (std::size_t i = 1; i < poly.size(); ++i) {
+    const double d = distance(poly[i - 1], poly[i]);
+    if (walked + d >= target && d > 0) return poly[i - 1] + ((target - walked) / d) * (poly[i] - poly[i - 1]);
+    walked += d;
+  }
+  return poly.back();
 }
 
 std::vector<std::size_t> polyline_corners(const std::vector<Vec3>& poly) {

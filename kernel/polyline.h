@@ -15,6 +15,10 @@ namespace vtm::kernel {
 /// Sum of the segment lengths. O(n).
 double polyline_length(const std::vector<Vec3>& poly);
 
+/// The point at fraction s (0..1) of the polyline's length from its first point.
+/// Pre: poly not empty.
+Vec3 polyline_point_at(const std::vector<Vec3>& poly, double s);
+
 /// The interior points where a polyline turns by more than 1e-3 rad: the corners of the
 /// polygon OpenSCAD faceted a curve into. Points the booleans left on a straight run (off it
 /// by rounding only) are not corners; segments shorter than 1e-9 of the length are skipped.

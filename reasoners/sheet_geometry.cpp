@@ -177,6 +177,17 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
     throw Refusal("face " + std::to_string(f.value()) + " is curved and has several loops");
   if (!t.cylinder_cut_closes_disk(f, a, b, path))
     throw Refusal("a cut on cylindrical face " + std::to_string(f.value()) + " closes off no disk");
+  // The cut's middle on the boundary: the cut runs along boundary edges (which edge_path did
+  // not follow), and one of the two faces would have no area (seed 91000284).
+  std::vector<Vec3> course{t.vertex(a).point};
+  course.insert(course.end(), path.begin(), path.end());
+  course.push_back(t.vertex(b).point);
+  const Vec3 middle = kernel::polyline_point_at(course, 0.5);
+  const double slack = 1e-9 * kernel::polyline_length(course);
+  for (const auto& l : loops)
+    for (const auto& oe : l.edges)
+      if (kernel::dist_to_polyline(middle, t.edge(oe.edge).polyline) <= slack)
+        throw Refusal("a cut on face " + std::to_string(f.value()) + " runs along its boundary");
   return t.split_face(f, a, b, std::move(path));
 }
 

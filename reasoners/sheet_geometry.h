@@ -109,8 +109,9 @@ std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABody
                                         vt::AVertexId a, vt::AVertexId b, double tol);
 
 /// split_face(f, a, b) as a reasoner plans it, or a Refusal when the operator's precondition
-/// does not hold for this geometry: a == b, a vertex twice on one loop, or a face with
-/// several loops that is neither planar nor cylindrical.
+/// does not hold for this geometry: a == b, a vertex twice on one loop, a face with several
+/// loops that is neither planar nor cylindrical, or a cut whose middle lies on the face's
+/// boundary (it would run along boundary edges and cut off a face of no area).
 vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
                                     std::vector<kernel::Vec3> path = {});
 

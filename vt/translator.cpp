@@ -29,17 +29,7 @@ bool Translator::is_design_face(AFaceId f) const {
 
 double Translator::edge_length(AEdgeId e) const { return kernel::polyline_length(t_.edge(e).polyline); }
 
-Vec3 Translator::edge_point(AEdgeId e, double s) const {
-  const auto& p = t_.edge(e).polyline;
-  const double target = s * kernel::polyline_length(p);
-  double walked = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    const double d = kernel::distance(p[i - 1], p[i]);
-    if (walked + d >= target && d > 0) return p[i - 1] + ((target - walked) / d) * (p[i] - p[i - 1]);
-    walked += d;
-  }
-  return p.back();
-}
+Vec3 Translator::edge_point(AEdgeId e, double s) const { return kernel::polyline_point_at(t_.edge(e).polyline, s); }
 
 Vec3 Translator::edge_midpoint(AEdgeId e) const { return edge_point(e, 0.5); }
 

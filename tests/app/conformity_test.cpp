@@ -507,3 +507,23 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a lateral cut along a side face's boundary is refused, not made", "[app][property]") {
+  // Seed 97000353: two walls, two ribs and two notches. It was refused (a residual cell)
+  // until split_or_refuse refused a cut whose middle lies on the face's boundary: such a cut
+  // runs along boundary edges and cuts off a face of no area (seed 91000284: a prism pair's
+  // lateral edge, after which the cells round it came out flat).
+  require_valid("s97000353", R"(rotate([0, 90, 0])
+union() {
+  difference() {
+    cube([56.29, 69.64, 6.98]);
+    translate([48.32, 6.17, -1.00]) cube([8.97, 5.87, 8.98]);
+    translate([34.76, -1.00, -1.00]) cube([6.15, 15.32, 8.98]);
+  }
+  translate([32.21, 63.82, -11.67]) cube([22.24, 5.82, 62.93]);
+  translate([19.13, 0.00, 6.98]) cube([6.41, 69.64, 19.41]);
+  translate([38.31, 0.00, 6.98]) cube([3.91, 44.52, 20.90]);
+  translate([5.69, 33.72, 6.98]) cube([6.03, 33.01, 11.24]);
+}
+)");
+}

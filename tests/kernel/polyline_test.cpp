@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "kernel/error.h"
 #include "kernel/polyline.h"
 
 using namespace vtm;
@@ -40,4 +41,13 @@ TEST_CASE("kernel/polyline: coincident points and degenerate polygons", "[kernel
   CHECK(std::find(c.begin(), c.end(), 0u) != c.end());
   CHECK(std::find(c.begin(), c.end(), 3u) != c.end());
   CHECK(polygon_corners({{0, 0, 0}, {1, 0, 0}}).empty());
+}
+
+TEST_CASE("kernel/polyline: the point at a fraction of the length", "[kernel][unit]") {
+  const std::vector<Vec3> p{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}};
+  CHECK(kernel::distance(polyline_point_at(p, 0), p[0]) == Approx(0).margin(1e-12));
+  CHECK(kernel::distance(polyline_point_at(p, 0.25), {1, 0, 0}) == Approx(0).margin(1e-12));
+  CHECK(kernel::distance(polyline_point_at(p, 0.75), {2, 1, 0}) == Approx(0).margin(1e-12));
+  CHECK(kernel::distance(polyline_point_at(p, 1), p[2]) == Approx(0).margin(1e-12));
+  CHECK_THROWS_AS(polyline_point_at({}, 0.5), ContractError);
 }
