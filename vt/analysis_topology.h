@@ -250,8 +250,10 @@ class AnalysisTopology {
   /// sides with the pieces are closed, consistently oriented shells: faces at an uncut edge
   /// on one side, faces at an edge a piece runs along once on the sides its loop's sense gives
   /// (a 2-colouring, kernel::ParityUnionFind). b's first face is on side 0; a group of faces
-  /// tied to it by no edge goes to side 1. All 0 when the constraints contradict each other
-  /// (the pieces do not cut b in two, e.g. one cut through a ring-shaped body).
+  /// tied to it by no edge goes to side 1. All 0 (nothing separated) when the constraints
+  /// contradict each other (one cut through a ring-shaped body), when a piece is tied to no
+  /// face, or when a side with the pieces would not be a closed shell with every edge used
+  /// once each way (two pieces meeting at an edge of b's faces pinch the rest there).
   std::vector<int> sides_of_cut(ABodyId b, const std::vector<CutPiece>& pieces) const;
   void after_operation(const char* op) const;
   AVertexId add_vertex(AVertex v);
