@@ -527,3 +527,21 @@ union() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a prism pair's rings get every vertex of both faces, at reversed edges too", "[app][property]") {
+  // Seed 97000517: a wall, a rib and a boss standing against the rib. The thin-sheet pairs
+  // put the faces' vertices back on the overlap's rings; they were read from each edge's
+  // stored start, so a vertex between a forward and a reversed edge of a loop was missed
+  // (the part was refused with a residual cell). Read by oriented edge (start_vertex) now.
+  require_valid("s97000517", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([59.58, 112.57, 5.91]);
+    translate([54.48, 0.00, 5.91]) cube([5.10, 112.57, 66.28]);
+    translate([9.08, 0.00, 5.91]) cube([3.45, 112.57, 14.04]);
+    translate([12.53, 56.28, 5.91]) cylinder(r = 7.50, h = 16.64, $fn = 28);
+  }
+  translate([20.03, 56.28, -1.00]) cylinder(r = 2.49, h = 7.91, $fn = 23);
+}
+)");
+}
