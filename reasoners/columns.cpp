@@ -84,7 +84,7 @@ std::vector<AOrientedEdge> run_on(const AnalysisTopology& t, AFaceId g, AVertexI
   for (const vt::ALoop& l : t.face(g).loops) {
     const std::size_t n = l.edges.size();
     for (std::size_t i = 0; i < n; ++i) {
-      if (start_vertex(t, l.edges[i]) != a) continue;
+      if (t.start_of(l.edges[i]) != a) continue;
       for (int dir : {1, -1}) {
         std::vector<AOrientedEdge> run;
         double len = 0;
@@ -94,9 +94,9 @@ std::vector<AOrientedEdge> run_on(const AnalysisTopology& t, AFaceId g, AVertexI
           for (const Vec3& q : t.edge(oe.edge).polyline) fits = fits && dist_to_polyline(q, along) <= tol;
           len += kernel::polyline_length(t.edge(oe.edge).polyline);
           run.push_back(oe);
-          if (end_vertex(t, oe) == b) break;
+          if (t.end_of(oe) == b) break;
         }
-        if (fits && end_vertex(t, run.back()) == b && std::abs(len - length) <= 10 * tol)
+        if (fits && t.end_of(run.back()) == b && std::abs(len - length) <= 10 * tol)
           return run;
       }
     }
@@ -170,14 +170,14 @@ ABodyId cut_one(AnalysisTopology& t, ABodyId cell, AFaceId f, AFaceId g, Vec3 d,
         }
   std::vector<vt::CutPiece> pieces;
   for (const AOrientedEdge& oe : feet) {
-    const AVertexId a = start_vertex(t, oe), b = end_vertex(t, oe);
+    const AVertexId a = t.start_of(oe), b = t.end_of(oe);
     std::vector<Vec3> foot = t.edge(oe.edge).polyline;
     if (oe.sense == kernel::Sense::Reversed) std::reverse(foot.begin(), foot.end());
     const kernel::Surface surface = strip_surface(foot, d, tol);
     const auto up_a = vertical(a), up_b = vertical(b);
     std::vector<Vec3> head;
     for (auto it = foot.rbegin(); it != foot.rend(); ++it) head.push_back(*it + h * d);
-    const AVertexId ta = end_vertex(t, up_a.back()), tb = end_vertex(t, up_b.back());
+    const AVertexId ta = t.end_of(up_a.back()), tb = t.end_of(up_b.back());
     const auto top = run_on(t, g, tb, ta, head, tol);
     if (top.empty()) throw Refusal("no edge path on top face " + std::to_string(g.value()) + " above edge " + std::to_string(oe.edge.value()));
     vt::ALoop loop;

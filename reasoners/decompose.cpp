@@ -26,7 +26,7 @@ void match_sources_and_targets(const kernel::Model& design, vt::AnalysisTopology
   auto vertices_of = [&](vt::AFaceId f) {
     std::vector<kernel::Vec3> out;
     for (const vt::ALoop& l : t.face(f).loops)
-      for (const vt::AOrientedEdge& oe : l.edges) out.push_back(t.vertex(start_vertex(t, oe)).point);
+      for (const vt::AOrientedEdge& oe : l.edges) out.push_back(t.vertex(t.start_of(oe)).point);
     return out;
   };
   auto split_at = [&](vt::AFaceId f, kernel::Vec3 q) {

@@ -191,14 +191,6 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
   return t.split_face(f, a, b, std::move(path));
 }
 
-vt::AVertexId start_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe) {
-  return oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).start : t.edge(oe.edge).end;
-}
-
-vt::AVertexId end_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe) {
-  return oe.sense == kernel::Sense::Forward ? t.edge(oe.edge).end : t.edge(oe.edge).start;
-}
-
 vt::AOrientedEdge reversed(vt::AOrientedEdge oe) {
   oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
   return oe;

@@ -88,10 +88,6 @@ using kernel::dist_to_polyline;  // kernel/polyline.h
 /// Pre: p is a vertex or lies on an alive edge (else ContractError).
 vt::AVertexId ensure_vertex(vt::AnalysisTopology& t, kernel::Vec3 p, double tol);
 
-/// The vertex an oriented edge starts from / ends at.
-vt::AVertexId start_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe);
-vt::AVertexId end_vertex(const vt::AnalysisTopology& t, const vt::AOrientedEdge& oe);
-
 /// The oriented edge run the other way; a chain of them from its end back to its start.
 vt::AOrientedEdge reversed(vt::AOrientedEdge oe);
 std::vector<vt::AOrientedEdge> reversed(std::vector<vt::AOrientedEdge> path);

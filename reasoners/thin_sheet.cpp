@@ -144,7 +144,7 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
   std::vector<Point2> corners;
   for (AFaceId x : {p.f, p.g})
     for (const vt::ALoop& l : t.face(x).loops)
-      for (const AOrientedEdge& oe : l.edges) corners.push_back(p.frame.to2(t.vertex(start_vertex(t, oe)).point));
+      for (const AOrientedEdge& oe : l.edges) corners.push_back(p.frame.to2(t.vertex(t.start_of(oe)).point));
   for (kernel::Loop2& ring : rings) {
     kernel::Loop2 refined;
     for (std::size_t i = 0; i < ring.size(); ++i) {

@@ -245,6 +245,10 @@ class AnalysisTopology {
            a.history_ == b.history_;
   }
 
+  /// The vertex an oriented edge runs from, and to.
+  AVertexId start_of(const AOrientedEdge& oe) const;
+  AVertexId end_of(const AOrientedEdge& oe) const;
+
  private:
   /// Side (0 or 1) of each of b's faces after cutting along the pieces' edges, such that both
   /// sides with the pieces are closed, consistently oriented shells: faces at an uncut edge
@@ -264,8 +268,6 @@ class AnalysisTopology {
   void replace_edge_in_loops(AEdgeId old, const std::vector<AEdgeId>& by);
   void replace_face_in_bodies(AFaceId old, const std::vector<AFaceId>& by);
   SplitFaceResult bridge_loops(AFaceId f, AVertexId a, AVertexId b, std::vector<kernel::Vec3> path);
-  AVertexId start_of(const AOrientedEdge& oe) const;
-  AVertexId end_of(const AOrientedEdge& oe) const;
 
   std::vector<AVertex> vertices_;
   std::vector<AEdge> edges_;

@@ -532,7 +532,7 @@ TEST_CASE("app/conformity: a prism pair's rings get every vertex of both faces, 
   // Seed 97000517: a wall, a rib and a boss standing against the rib. The thin-sheet pairs
   // put the faces' vertices back on the overlap's rings; they were read from each edge's
   // stored start, so a vertex between a forward and a reversed edge of a loop was missed
-  // (the part was refused with a residual cell). Read by oriented edge (start_vertex) now.
+  // (the part was refused with a residual cell). Read by oriented edge (AnalysisTopology::start_of) now.
   require_valid("s97000517", R"(rotate([-90, 0, 0])
 difference() {
   union() {
