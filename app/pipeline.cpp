@@ -69,9 +69,10 @@ vt::Cds pipeline_cds(const Pipeline& p) {
   for (const io::Override& o : p.source.overrides) cds.parameters.push_back({o.name, o.value});
   vt::store_analysis(cds, p.model, p.analysis);
   reasoners::store_strategies(cds, p.decomposition, p.decomposition.sequence);
+  const vt::AnalysisIds ids(cds);
   for (vt::AEdgeId e : p.analysis.edges())
     if (const int n = p.recipe.edge_divisions[e.value()]; n > 0)
-      cds.recipe.push_back({vt::entity_of(cds, 1, e.value()), "divisions", static_cast<std::int64_t>(n)});
+      cds.recipe.push_back({ids(1, e.value()), "divisions", static_cast<std::int64_t>(n)});
   return vt::sorted(std::move(cds));
 }
 

@@ -2,18 +2,20 @@
 /// The CDS store: one SQLite file per run holding every relation of the CDS (paper §3.1:
 /// "an external SQL relational database"; architecture: "CDS").
 ///
-/// Schema version 1 (all ids are vt::EntityId values; "-" = NULL where the type has no such
+/// Schema version 2 (all ids are vt::EntityId values; "-" = NULL where the type has no such
 /// attribute; every REAL array is a BLOB of little-endian IEEE doubles, x y z per point):
 ///
-///   meta(key PRIMARY KEY, value)   'application' = 'vtmesh-cds', 'schema_version' = '1',
-///                                  'source_hash' = Cds::source_hash
+///   meta(key PRIMARY KEY, value)   'application' = 'vtmesh-cds', 'schema_version' = '2',
+///                                  'source_hash' = Cds::source_hash,
+///                                  'last_id' = Cds::last_id (decimal)
 ///   parameter(name PRIMARY KEY, value)
 ///   reasoner(position PRIMARY KEY, name)
 ///   entity(id PRIMARY KEY, type, name, kind, origin,          -- enum words of vt/cds.h
 ///          point_x, point_y, point_z,                           -- vertex
 ///          start_vertex, end_vertex, mid_x, mid_y, mid_z, length, polyline,       -- edge
 ///          area, centroid_x, centroid_y, centroid_z, surface_kind, surface_params,  -- face
-///          provenance, patch_points, patch_triangles)
+///          provenance, patch_points, patch_triangles,
+///          design_index, analysis_index)                     -- NULL: vt::kNoIndex
 ///        surface_kind: kernel::surface_kind(); surface_params: BLOB of doubles, in order
 ///          plane: origin, normal; cylinder: origin, axis, radius; cone: apex, axis,
 ///          half_angle; sphere: center, radius; torus: center, axis, major, minor radius;
@@ -54,7 +56,8 @@ void write_cds(const std::filesystem::path& file, const vt::Cds& cds);
 /// Reads a CDS written by write_cds; the result equals the Cds that was written.
 /// Throws InputError naming the file if it does not exist, is not a SQLite database, is a
 /// SQLite database of another application (application id, meta or tables missing), has a
-/// schema version this build does not read, or holds rows that break check_valid.
+/// schema version this build does not read (version 1, before persistent ids, is named as
+/// written by an older vtmesh), or holds rows that break check_valid.
 /// Throws IoError if the file exists but cannot be opened or read.
 vt::Cds read_cds(const std::filesystem::path& file);
 

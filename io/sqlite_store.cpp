@@ -30,7 +30,7 @@ constexpr const char* kSchema[] = {
     " start_vertex INTEGER, end_vertex INTEGER, mid_x REAL, mid_y REAL, mid_z REAL,"
     " length REAL, polyline BLOB, area REAL, centroid_x REAL, centroid_y REAL,"
     " centroid_z REAL, surface_kind TEXT, surface_params BLOB, provenance TEXT,"
-    " patch_points BLOB, patch_triangles BLOB)",
+    " patch_points BLOB, patch_triangles BLOB, design_index INTEGER, analysis_index INTEGER)",
     "CREATE TABLE design_topology(bounded INTEGER NOT NULL, position INTEGER NOT NULL,"
     " bounding INTEGER NOT NULL, orientation INTEGER NOT NULL, role TEXT NOT NULL,"
     " PRIMARY KEY(bounded, position))",
@@ -224,6 +224,7 @@ void write_meta(Database& db, const vt::Cds& cds) {
   Statement s(db, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
   const std::pair<std::string, std::string> rows[] = {
       {"application", std::string(kApplicationName)},
+      {"last_id", std::to_string(cds.last_id)},
       {"schema_version", std::to_string(cds.schema_version)},
       {"source_hash", cds.source_hash}};
   for (const auto& [key, value] : rows) {
@@ -271,7 +272,7 @@ void bind_geometry(Statement& s, const vt::Geometry& geometry) {
 
 void write_entities(Database& db, const std::vector<vt::Entity>& entities) {
   Statement s(db, "INSERT INTO entity VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12,"
-                  " ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)");
+                  " ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26)");
   for (const vt::Entity& e : entities) {
     s.bind(1, e.id);
     s.bind(2, to_string(e.type));
@@ -279,6 +280,8 @@ void write_entities(Database& db, const std::vector<vt::Entity>& entities) {
     s.bind(4, to_string(e.kind));
     s.bind(5, to_string(e.origin));
     bind_geometry(s, e.geometry);
+    if (e.design_index != vt::kNoIndex) s.bind(25, static_cast<std::int64_t>(e.design_index));
+    if (e.analysis_index != vt::kNoIndex) s.bind(26, static_cast<std::int64_t>(e.analysis_index));
     s.run();
   }
 }
@@ -389,8 +392,13 @@ int orientation(Columns s, int c) {
   return static_cast<int>(v);
 }
 
-// Application id, schema version, tables and meta; returns the source hash.
-std::string read_identity(Database& db) {
+struct Identity {
+  std::string source_hash;
+  std::uint32_t last_id = 0;
+};
+
+// Application id, schema version, tables and meta.
+Identity read_identity(Database& db) {
   Statement app(db, "PRAGMA application_id");
   const std::int64_t id = app.next() ? app.integer(0) : 0;
   if (id != kApplicationId)
@@ -398,6 +406,10 @@ std::string read_identity(Database& db) {
                ", expected " + std::to_string(kApplicationId) + ")");
   Statement user(db, "PRAGMA user_version");
   const std::int64_t version = user.next() ? user.integer(0) : 0;
+  if (version > 0 && version < vt::kSchemaVersion)
+    db.invalid("CDS schema version " + std::to_string(version) + " was written by an older vtmesh and has no"
+               " persistent entity ids; this build reads version " + std::to_string(vt::kSchemaVersion) +
+               ": mesh the model again with `vtmesh mesh`");
   if (version != vt::kSchemaVersion)
     db.invalid("CDS schema version " + std::to_string(version) +
                " is not known to this build, which reads version " +
@@ -417,7 +429,10 @@ std::string read_identity(Database& db) {
     db.invalid("meta 'schema_version' is '" + meta["schema_version"] +
                "' but the header's user_version is " + std::to_string(version));
   if (!meta.count("source_hash")) db.invalid("meta 'source_hash' is missing");
-  return meta["source_hash"];
+  const std::string& last = meta["last_id"];
+  const bool digits = !last.empty() && last.size() <= 10 && last.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoull(last) > 0xFFFFFFFEull) db.invalid("meta 'last_id' is '" + last + "', not an entity id");
+  return {meta["source_hash"], static_cast<std::uint32_t>(std::stoull(last))};
 }
 
 std::vector<vt::Parameter> read_parameters(Database& db) {
@@ -459,7 +474,8 @@ std::vector<vt::Entity> read_entities(Database& db) {
   Statement s(db, "SELECT id, type, name, kind, origin, point_x, point_y, point_z,"
                   " start_vertex, end_vertex, mid_x, mid_y, mid_z, length, polyline, area,"
                   " centroid_x, centroid_y, centroid_z, surface_kind, surface_params,"
-                  " provenance, patch_points, patch_triangles FROM entity ORDER BY id",
+                  " provenance, patch_points, patch_triangles, design_index, analysis_index"
+                  " FROM entity ORDER BY id",
               "entity");
   std::vector<vt::Entity> out;
   while (s.next()) {
@@ -470,6 +486,8 @@ std::vector<vt::Entity> read_entities(Database& db) {
     e.kind = word(s, 3, vt::kind_from_string);
     e.origin = word(s, 4, vt::origin_from_string);
     e.geometry = read_geometry(s, e.type);
+    e.design_index = s.is_null(24) ? vt::kNoIndex : s.u32(24);
+    e.analysis_index = s.is_null(25) ? vt::kNoIndex : s.u32(25);
     out.push_back(std::move(e));
   }
   return out;
@@ -530,7 +548,9 @@ vt::Cds read_cds(const fs::path& file) {
     throw InputError("read_cds: '" + file.string() + "': is a folder, not a CDS file");
   Database db(file, false);
   vt::Cds cds;
-  cds.source_hash = read_identity(db);
+  const Identity identity = read_identity(db);
+  cds.source_hash = identity.source_hash;
+  cds.last_id = identity.last_id;
   cds.parameters = read_parameters(db);
   cds.reasoners = read_reasoners(db);
   cds.entities = read_entities(db);

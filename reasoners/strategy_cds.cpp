@@ -12,9 +12,10 @@ void store_strategies(vt::Cds& cds, const Decomposition& d, const std::vector<st
   const std::vector<std::string> keys = {"direction_x", "direction_y", "direction_z", "length", "reasoner",
                                          "source",      "strategy",    "target",      "walls"};
   std::erase_if(cds.recipe, [&](const vt::RecipeRow& r) { return std::find(keys.begin(), keys.end(), r.key) != keys.end(); });
-  auto face = [&](vt::AFaceId f) { return std::to_string(vt::entity_of(cds, 2, f.value()).value()); };
+  const vt::AnalysisIds ids(cds);
+  auto face = [&](vt::AFaceId f) { return std::to_string(ids(2, f.value()).value()); };
   for (const SweepPlan& s : d.sweeps) {
-    const vt::EntityId cell = vt::entity_of(cds, 3, s.cell.value());
+    const vt::EntityId cell = ids(3, s.cell.value());
     std::string walls;
     for (vt::AFaceId w : s.walls) walls += (walls.empty() ? "" : " ") + face(w);
     cds.recipe.push_back({cell, "strategy", std::string("sweep")});
@@ -27,7 +28,7 @@ void store_strategies(vt::Cds& cds, const Decomposition& d, const std::vector<st
     cds.recipe.push_back({cell, "direction_z", s.direction.z});
     cds.recipe.push_back({cell, "length", s.length});
   }
-  for (vt::ABodyId b : d.residual) cds.recipe.push_back({vt::entity_of(cds, 3, b.value()), "strategy", std::string("residual")});
+  for (vt::ABodyId b : d.residual) cds.recipe.push_back({ids(3, b.value()), "strategy", std::string("residual")});
   cds = vt::sorted(std::move(cds));
 }
 

@@ -15,82 +15,168 @@ using kernel::Sense;
 
 constexpr std::array<EntityType, 4> kByDim{EntityType::Vertex, EntityType::Edge, EntityType::Face, EntityType::Body};
 
-/// Design entity ids per type: the first id and the count (make_cds numbers them densely).
-struct DesignRange {
-  std::map<EntityType, std::pair<std::uint32_t, std::uint32_t>> range;  // type -> (first, count)
-  std::uint32_t first(EntityType t) const { return range.count(t) ? range.at(t).first : 0; }
-  std::uint32_t count(EntityType t) const { return range.count(t) ? range.at(t).second : 0; }
-};
-
-DesignRange design_range(const Cds& cds) {
-  DesignRange r;
-  for (const Entity& e : cds.entities) {
-    if (e.origin != Origin::Design) continue;
-    auto [it, fresh] = r.range.try_emplace(e.type, e.id.value(), 0);
-    ++it->second.second;
-  }
-  return r;
-}
-
-/// Analysis (dim, index) <-> CDS entity id.
-class IdMap {
+/// Design entity ids by (type, design index): the current design's kernel ids.
+class DesignIds {
  public:
-  IdMap(const DesignRange& d, std::uint32_t next) : d_(d), next_(next) {}
-  void add_virtual(int dim, std::uint32_t index) { virtual_[{dim, index}] = EntityId(next_++); }
-  EntityId operator()(int dim, std::uint32_t index) const {
-    const EntityType t = kByDim.at(static_cast<std::size_t>(dim));
-    if (index < d_.count(t)) return EntityId(d_.first(t) + index);
-    return virtual_.at({dim, index});
+  explicit DesignIds(const Cds& cds) {
+    for (const Entity& e : cds.entities)
+      if (e.origin == Origin::Design) ids_[{e.type, e.design_index}] = e.id;
   }
-  EntityId fresh() { return EntityId(next_++); }
+  /// Pre: the design holds that entity (else ContractError).
+  EntityId operator()(EntityType t, std::uint32_t index) const {
+    const auto it = ids_.find({t, index});
+    VTM_REQUIRE(it != ids_.end(), "store_analysis: the CDS has no design " + std::string(to_string(t)) + " " +
+                                      std::to_string(index) + ": it was not made from this design");
+    return it->second;
+  }
 
  private:
-  const DesignRange& d_;
-  std::uint32_t next_;
-  std::map<std::pair<int, std::uint32_t>, EntityId> virtual_;
+  std::map<std::pair<EntityType, std::uint32_t>, EntityId> ids_;
 };
+
+/// The first VT row of each virtual entity, in canonical (operation) order: the operation and
+/// host that made it, its stable key across stores.
+std::map<EntityId, const VtRow*> making_rows(const Cds& cds) {
+  std::map<EntityId, const VtRow*> out;
+  for (const VtRow& r : cds.vt_relation) out.try_emplace(r.virtual_entity, &r);
+  return out;
+}
 
 int orient(Sense s) { return s == Sense::Forward ? +1 : -1; }
 
-Entity virtual_entity(EntityId id, EntityType type, Kind kind, Geometry g) {
-  return Entity{id, type, "", kind, Origin::Analysis, std::move(g)};
+Entity virtual_entity(EntityId id, EntityType type, Kind kind, std::uint32_t analysis_index, Geometry g) {
+  return Entity{id, type, "", kind, Origin::Analysis, std::move(g), kNoIndex, analysis_index};
+}
+
+// The ids of t's entities: the CDS's entity at the same analysis index where there is one
+// (t continues the stored topology: same kind, made by the same operation on the same host),
+// else a new virtual entity with a new id. Vertices first, then edges, faces, bodies.
+AnalysisIds assign_ids(Cds& cds, const AnalysisTopology& t, const AnalysisTopology::Parts& parts) {
+  const AnalysisIds stored(cds);
+  const std::array<std::size_t, 4> sizes{parts.vertices.size(), parts.edges.size(), parts.faces.size(),
+                                         parts.bodies.size()};
+  auto kind_of = [&](int dim, std::uint32_t k) {
+    return dim == 0 ? parts.vertices[k].kind : dim == 1 ? parts.edges[k].kind : dim == 2 ? parts.faces[k].kind : parts.bodies[k].kind;
+  };
+  // Check first, so that a refusal leaves the CDS as it was.
+  const auto made_by = making_rows(cds);
+  std::map<std::pair<int, std::uint32_t>, const VtRecord*> first_record;
+  for (const VtRecord& r : t.history()) first_record.try_emplace({r.virtual_dim, r.virtual_id}, &r);
+  for (int dim = 0; dim < 4; ++dim) {
+    VTM_REQUIRE(stored.count(dim) <= sizes[dim], "store_analysis: the CDS holds more analysis entities of type " +
+                                                     std::string(to_string(kByDim[dim])) + " than the topology");
+    for (std::uint32_t k = 0; k < stored.count(dim); ++k) {
+      const Entity& e = entity(cds, stored(dim, k));
+      if (e.origin != Origin::Analysis) continue;
+      const auto row = made_by.find(e.id);
+      const auto rec = first_record.find({dim, k});
+      bool same = kind_of(dim, k) == e.kind && row != made_by.end() && rec != first_record.end() &&
+                  row->second->operation == rec->second->operation && row->second->kind == rec->second->kind;
+      if (same) {
+        const Host& h = rec->second->host;
+        const bool stored_host = h.dim >= 0 && h.id < stored.count(h.dim);
+        same = h.dim < 0 ? !row->second->host.valid() : stored_host && row->second->host == stored(h.dim, h.id);
+      }
+      VTM_REQUIRE(same, "store_analysis: the topology does not continue the CDS's analysis: " +
+                            std::string(to_string(e.type)) + " " + std::to_string(k) + " (entity " +
+                            std::to_string(e.id.value()) + ") was made by another operation or on another host");
+    }
+  }
+  std::array<std::vector<EntityId>, 4> ids;
+  for (int dim = 0; dim < 4; ++dim)
+    for (std::uint32_t k = 0; k < sizes[dim]; ++k)
+      ids[dim].push_back(k < stored.count(dim) ? stored(dim, k) : issue_entity_id(cds));
+  return AnalysisIds(std::move(ids));
 }
 
 }  // namespace
 
-void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopology& t) {
-  const DesignRange d = design_range(cds);
-  std::erase_if(cds.entities, [](const Entity& e) { return e.origin == Origin::Analysis; });
-  std::uint32_t next = 1;
-  for (const Entity& e : cds.entities) next = std::max(next, e.id.value() + 1);
-  IdMap ids(d, next);
-  const Translator tr(design, t);
-  const auto parts = t.parts();
+AnalysisIds::AnalysisIds(const Cds& cds) {
+  for (const Entity& e : cds.entities) {
+    if (e.analysis_index == kNoIndex) continue;
+    const auto it = std::find(kByDim.begin(), kByDim.end(), e.type);
+    if (it == kByDim.end()) continue;
+    auto& v = ids_[static_cast<std::size_t>(it - kByDim.begin())];
+    if (v.size() <= e.analysis_index) v.resize(e.analysis_index + 1);
+    v[e.analysis_index] = e.id;
+  }
+  for (int dim = 0; dim < 4; ++dim)
+    for (std::size_t k = 0; k < ids_[dim].size(); ++k)
+      if (!ids_[dim][k].valid())
+        throw InputError("CDS: no entity of type " + std::string(to_string(kByDim[dim])) +
+                         " has analysis index " + std::to_string(k));
+}
 
-  // Virtual entities, dead ones included, vertices first.
-  for (std::uint32_t k = d.count(EntityType::Vertex); k < parts.vertices.size(); ++k) {
-    ids.add_virtual(0, k);
-    cds.entities.push_back(virtual_entity(ids(0, k), EntityType::Vertex, parts.vertices[k].kind,
-                                          VertexGeometry{parts.vertices[k].point}));
-  }
-  for (std::uint32_t k = d.count(EntityType::Edge); k < parts.edges.size(); ++k) ids.add_virtual(1, k);
-  for (std::uint32_t k = d.count(EntityType::Edge); k < parts.edges.size(); ++k) {
-    const AEdge& e = parts.edges[k];
-    const AEdgeId id(k);
-    cds.entities.push_back(virtual_entity(
-        ids(1, k), EntityType::Edge, e.kind,
-        EdgeGeometry{ids(0, e.start.value()), ids(0, e.end.value()), tr.edge_midpoint(id), tr.edge_length(id), e.polyline}));
-  }
-  for (std::uint32_t k = d.count(EntityType::Face); k < parts.faces.size(); ++k) {
-    ids.add_virtual(2, k);
-    const AFaceId id(k);
-    FaceGeometry g{tr.face_area(id), tr.face_centroid(id), parts.faces[k].surface, {}, {}};
-    cds.entities.push_back(virtual_entity(ids(2, k), EntityType::Face, parts.faces[k].kind, std::move(g)));
-  }
-  for (std::uint32_t k = d.count(EntityType::Body); k < parts.bodies.size(); ++k) {
-    ids.add_virtual(3, k);
-    cds.entities.push_back(virtual_entity(ids(3, k), EntityType::Body, parts.bodies[k].kind, {}));
-  }
+EntityId AnalysisIds::operator()(int dim, std::uint32_t index) const {
+  VTM_REQUIRE(dim >= 0 && dim < 4, "AnalysisIds: dimension out of range");
+  VTM_REQUIRE(index < ids_[dim].size(), "AnalysisIds: no analysis " + std::string(to_string(kByDim[dim])) + " " +
+                                             std::to_string(index) + " in the CDS");
+  return ids_[dim][index];
+}
+
+std::size_t AnalysisIds::count(int dim) const {
+  VTM_REQUIRE(dim >= 0 && dim < 4, "AnalysisIds: dimension out of range");
+  return ids_[dim].size();
+}
+
+void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopology& t) {
+  cds = sorted(std::move(cds));
+  const DesignIds d(cds);
+  const auto parts = t.parts();
+  const AnalysisIds ids = assign_ids(cds, t, parts);
+  // Loops and shells of the analysis topology are rebuilt; each keeps the id of the one it
+  // replaces at the same (face or body, position).
+  std::map<std::pair<EntityId, std::uint32_t>, EntityId> kept_boundary;
+  for (const TopologyRow& r : cds.analysis_topology)
+    if (const Entity& b = entity(cds, r.bounding); b.origin == Origin::Analysis &&
+                                                   (b.type == EntityType::Loop || b.type == EntityType::Shell))
+      kept_boundary[{r.bounded, r.position}] = r.bounding;
+  std::erase_if(cds.entities, [](const Entity& e) {
+    return e.origin == Origin::Analysis && (e.type == EntityType::Loop || e.type == EntityType::Shell);
+  });
+  auto boundary_id = [&](EntityId owner, std::uint32_t position) {
+    const auto it = kept_boundary.find({owner, position});
+    return it != kept_boundary.end() ? it->second : issue_entity_id(cds);
+  };
+  const Translator tr(design, t);
+  auto put = [&](Entity e) {
+    const auto it = std::lower_bound(cds.entities.begin(), cds.entities.end(), e.id,
+                                     [](const Entity& x, EntityId id) { return x.id < id; });
+    if (it != cds.entities.end() && it->id == e.id) *it = std::move(e);
+    else cds.entities.insert(it, std::move(e));
+  };
+  // An entity the CDS does not hold yet is a new virtual one.
+  auto is_virtual = [&](int dim, std::uint32_t k) {
+    const EntityId id = ids(dim, k);
+    return !has_entity(cds, id) || entity(cds, id).origin == Origin::Analysis;
+  };
+  // The kernel entity of an analysis entity that is still its design entity, if it is one.
+  auto design_of = [&](int dim, std::uint32_t k) -> std::optional<std::uint32_t> {
+    const EntityId id = ids(dim, k);
+    if (!has_entity(cds, id)) return std::nullopt;
+    const Entity& e = entity(cds, id);
+    return e.origin == Origin::Design ? std::optional(e.design_index) : std::nullopt;
+  };
+
+  // Virtual entities, dead ones included: their attributes as the topology has them now.
+  for (std::uint32_t k = 0; k < parts.vertices.size(); ++k)
+    if (is_virtual(0, k))
+      put(virtual_entity(ids(0, k), EntityType::Vertex, parts.vertices[k].kind, k, VertexGeometry{parts.vertices[k].point}));
+  for (std::uint32_t k = 0; k < parts.edges.size(); ++k)
+    if (is_virtual(1, k)) {
+      const AEdge& e = parts.edges[k];
+      const AEdgeId id(k);
+      put(virtual_entity(ids(1, k), EntityType::Edge, e.kind, k,
+                         EdgeGeometry{ids(0, e.start.value()), ids(0, e.end.value()), tr.edge_midpoint(id), tr.edge_length(id), e.polyline}));
+    }
+  for (std::uint32_t k = 0; k < parts.faces.size(); ++k)
+    if (is_virtual(2, k)) {
+      const AFaceId id(k);
+      put(virtual_entity(ids(2, k), EntityType::Face, parts.faces[k].kind, k,
+                         FaceGeometry{tr.face_area(id), tr.face_centroid(id), parts.faces[k].surface, {}, {}}));
+    }
+  for (std::uint32_t k = 0; k < parts.bodies.size(); ++k)
+    if (is_virtual(3, k)) put(virtual_entity(ids(3, k), EntityType::Body, parts.bodies[k].kind, k, {}));
 
   std::vector<TopologyRow> rows;
   for (AEdgeId e : t.edges()) {
@@ -99,67 +185,65 @@ void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopolog
   }
   for (AFaceId f : t.faces()) {
     const AFace& fc = t.face(f);
+    const EntityId face = ids(2, f.value());
     // Design loops are kept while the face is its design face with the same loops.
     std::vector<EntityId> loop_ids;
-    if (f.value() < d.count(EntityType::Face) && fc.kind == Kind::Original) {
-      const auto& dl = design.face(kernel::FaceId(f.value())).loops;
+    if (const auto kf = design_of(2, f.value()); kf && fc.kind == Kind::Original) {
+      const auto& dl = design.face(kernel::FaceId(*kf)).loops;
       bool same = dl.size() == fc.loops.size();
       for (std::size_t i = 0; same && i < dl.size(); ++i) {
         const auto& de = design.loop(dl[i]).edges;
         same = de.size() == fc.loops[i].edges.size();
         for (std::size_t k = 0; same && k < de.size(); ++k)
-          same = de[k].edge.value() == fc.loops[i].edges[k].edge.value() && de[k].sense == fc.loops[i].edges[k].sense;
+          same = design_of(1, fc.loops[i].edges[k].edge.value()) == de[k].edge.value() &&
+                 de[k].sense == fc.loops[i].edges[k].sense;
       }
       if (same)
-        for (kernel::LoopId l : dl) loop_ids.push_back(EntityId(d.first(EntityType::Loop) + l.value()));
+        for (kernel::LoopId l : dl) loop_ids.push_back(d(EntityType::Loop, l.value()));
     }
-    if (loop_ids.empty())
-      for (std::size_t i = 0; i < fc.loops.size(); ++i) {
-        loop_ids.push_back(ids.fresh());
-        cds.entities.push_back(virtual_entity(loop_ids.back(), EntityType::Loop, Kind::Subset, {}));
-        const auto& edges = fc.loops[i].edges;
-        for (std::uint32_t k = 0; k < edges.size(); ++k)
-          rows.push_back({loop_ids.back(), ids(1, edges[k].edge.value()), orient(edges[k].sense), Role::None, k});
-      }
-    else
-      for (std::size_t i = 0; i < fc.loops.size(); ++i) {
-        const auto& edges = fc.loops[i].edges;
-        for (std::uint32_t k = 0; k < edges.size(); ++k)
-          rows.push_back({loop_ids[i], ids(1, edges[k].edge.value()), orient(edges[k].sense), Role::None, k});
-      }
+    const bool own_loops = loop_ids.empty();
+    for (std::uint32_t i = 0; own_loops && i < fc.loops.size(); ++i) {
+      loop_ids.push_back(boundary_id(face, i));
+      put(virtual_entity(loop_ids.back(), EntityType::Loop, Kind::Subset, kNoIndex, {}));
+    }
+    for (std::size_t i = 0; i < fc.loops.size(); ++i) {
+      const auto& edges = fc.loops[i].edges;
+      for (std::uint32_t k = 0; k < edges.size(); ++k)
+        rows.push_back({loop_ids[i], ids(1, edges[k].edge.value()), orient(edges[k].sense), Role::None, k});
+    }
     for (std::uint32_t i = 0; i < loop_ids.size(); ++i)
-      rows.push_back({ids(2, f.value()), loop_ids[i], +1, i == 0 ? Role::Outer : Role::Inner, i});
+      rows.push_back({face, loop_ids[i], +1, i == 0 ? Role::Outer : Role::Inner, i});
   }
   for (ABodyId b : t.bodies()) {
     const ABody& body = t.body(b);
+    const EntityId cell = ids(3, b.value());
     // A body still made of exactly its design faces keeps its design shells and their rows.
-    std::size_t design_faces = 0;
-    bool untouched = b.value() < d.count(EntityType::Body) && body.kind == Kind::Original;
+    const auto kb = design_of(3, b.value());
+    bool untouched = kb && body.kind == Kind::Original;
     if (untouched) {
-      for (kernel::ShellId s : design.body(kernel::BodyId(b.value())).shells) design_faces += design.shell(s).faces.size();
+      std::size_t design_faces = 0;
+      for (kernel::ShellId s : design.body(kernel::BodyId(*kb)).shells) design_faces += design.shell(s).faces.size();
       for (const AOrientedFace& of : body.faces)
-        untouched = untouched && of.face.value() < d.count(EntityType::Face) && t.face(of.face).kind == Kind::Original;
+        untouched = untouched && design_of(2, of.face.value()) && t.face(of.face).kind == Kind::Original;
       untouched = untouched && design_faces == body.faces.size();
     }
     std::vector<EntityId> shell_ids;
-    if (untouched)
-      for (kernel::ShellId s : design.body(kernel::BodyId(b.value())).shells)
-        shell_ids.push_back(EntityId(d.first(EntityType::Shell) + s.value()));
-    if (!untouched) {
-      shell_ids = {ids.fresh()};
-      cds.entities.push_back(virtual_entity(shell_ids[0], EntityType::Shell, Kind::Subset, {}));
+    if (untouched) {
+      for (kernel::ShellId s : design.body(kernel::BodyId(*kb)).shells) shell_ids.push_back(d(EntityType::Shell, s.value()));
+      for (const TopologyRow& r : cds.design_topology)
+        if (std::find(shell_ids.begin(), shell_ids.end(), r.bounded) != shell_ids.end()) rows.push_back(r);
+    } else {
+      shell_ids = {boundary_id(cell, 0)};
+      put(virtual_entity(shell_ids[0], EntityType::Shell, Kind::Subset, kNoIndex, {}));
       for (std::uint32_t i = 0; i < body.faces.size(); ++i) {
         const AFace& fc = t.face(body.faces[i].face);
         const bool out_of_this = fc.cells[0] == b;
         rows.push_back({shell_ids[0], ids(2, body.faces[i].face.value()),
                         (fc.sense == Sense::Forward) == out_of_this ? +1 : -1, Role::None, i});
       }
-    } else {
-      for (const TopologyRow& r : cds.design_topology)
-        if (std::find(shell_ids.begin(), shell_ids.end(), r.bounded) != shell_ids.end()) rows.push_back(r);
     }
     for (std::uint32_t i = 0; i < shell_ids.size(); ++i)
-      rows.push_back({ids(3, b.value()), shell_ids[i], +1, i == 0 ? Role::Outer : Role::Inner, i});
+      rows.push_back({cell, shell_ids[i], +1, i == 0 ? Role::Outer : Role::Inner, i});
   }
   cds.analysis_topology = std::move(rows);
   cds.vt_relation.clear();
@@ -169,31 +253,19 @@ void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopolog
   cds = sorted(std::move(cds));
 }
 
-EntityId entity_of(const Cds& cds, int dim, std::uint32_t index) {
-  VTM_REQUIRE(dim >= 0 && dim < 4, "entity_of: dimension out of range");
-  const DesignRange d = design_range(cds);
-  const EntityType type = kByDim[static_cast<std::size_t>(dim)];
-  if (index < d.count(type)) return EntityId(d.first(type) + index);
-  std::uint32_t rank = d.count(type);
-  for (const Entity& e : cds.entities)
-    if (e.type == type && e.origin == Origin::Analysis && rank++ == index) return e.id;
-  throw ContractError("entity_of: no analysis " + std::string(to_string(type)) + " " + std::to_string(index));
-}
-
 AnalysisTopology load_analysis(const Cds& cds) {
-  const DesignRange d = design_range(cds);
-  // Entity id -> analysis (dim, index): design entities by offset, virtual ones in id order.
+  const AnalysisIds ids(cds);
+  // Entity id -> analysis (dim, index), from the entities' analysis indices.
   std::map<EntityId, std::pair<int, std::uint32_t>> index;
   std::array<std::uint32_t, 4> count{};
-  for (int dim = 0; dim < 4; ++dim) count[dim] = d.count(kByDim[dim]);
-  std::map<EntityId, const Entity*> by_id;
-  for (const Entity& e : cds.entities) {
-    by_id[e.id] = &e;
-    const auto it = std::find(kByDim.begin(), kByDim.end(), e.type);
-    if (it == kByDim.end()) continue;
-    const int dim = static_cast<int>(it - kByDim.begin());
-    index[e.id] = e.origin == Origin::Design ? std::pair(dim, e.id.value() - d.first(e.type)) : std::pair(dim, count[dim]++);
+  for (int dim = 0; dim < 4; ++dim) {
+    count[dim] = static_cast<std::uint32_t>(ids.count(dim));
+    for (std::uint32_t k = 0; k < count[dim]; ++k)
+      if (!index.emplace(ids(dim, k), std::pair(dim, k)).second)
+        throw InputError("CDS: entity " + std::to_string(ids(dim, k).value()) + " has two analysis indices");
   }
+  std::map<EntityId, const Entity*> by_id;
+  for (const Entity& e : cds.entities) by_id[e.id] = &e;
   auto at = [&](EntityId id, int dim) {
     const auto it = index.find(id);
     if (it == index.end() || it->second.first != dim)
@@ -223,7 +295,8 @@ AnalysisTopology load_analysis(const Cds& cds) {
   for (const auto& [id, di] : index) {
     const Entity& e = *by_id.at(id);
     const auto [dim, k] = di;
-    const Host host = e.origin == Origin::Design ? Host{dim, k, true} : (host_of.count(id) ? host_of.at(id) : Host{});
+    const Host host = e.origin == Origin::Design ? Host{dim, e.design_index, true}
+                                                 : (host_of.count(id) ? host_of.at(id) : Host{});
     const bool live = alive.count(id) > 0;
     if (dim == 0) p.vertices[k] = {e.vertex().point, e.kind, host, live};
     if (dim == 1)

@@ -88,34 +88,38 @@ Patch face_patch(const kernel::Model& m, const kernel::Face& f) {
   return patch;
 }
 
-Entity design_entity(EntityId id, EntityType type, std::string name, Geometry geometry) {
-  return Entity{id, type, std::move(name), Kind::Original, Origin::Design, std::move(geometry)};
+// A first design's entity: its kernel index is its design index and, for the types the
+// analysis topology holds, its analysis index (AnalysisTopology::from_design keeps the order).
+Entity design_entity(EntityId id, EntityType type, std::uint32_t index, std::string name, Geometry geometry) {
+  const bool analysed = type != EntityType::Loop && type != EntityType::Shell;
+  return Entity{id, type, std::move(name), Kind::Original, Origin::Design, std::move(geometry), index,
+                analysed ? index : kNoIndex};
 }
 
 std::vector<Entity> design_entities(const kernel::Model& m, const Offsets& o) {
   std::vector<Entity> out;
   for (kernel::VertexId v : m.vertices())
-    out.push_back(design_entity(EntityId(o.vertex + v.value()), EntityType::Vertex, "",
+    out.push_back(design_entity(EntityId(o.vertex + v.value()), EntityType::Vertex, v.value(), "",
                                 VertexGeometry{m.vertex(v).point}));
   for (kernel::EdgeId e : m.edges()) {
     const kernel::Edge& edge = m.edge(e);
     EdgeGeometry g{to_entity(o.vertex, m.num_vertices(), edge.start, "vertex"),
                    to_entity(o.vertex, m.num_vertices(), edge.end, "vertex"), edge.midpoint,
                    edge.length, edge.polyline};
-    out.push_back(design_entity(EntityId(o.edge + e.value()), EntityType::Edge, edge.name, g));
+    out.push_back(design_entity(EntityId(o.edge + e.value()), EntityType::Edge, e.value(), edge.name, g));
   }
   for (kernel::LoopId l : m.loops())
-    out.push_back(design_entity(EntityId(o.loop + l.value()), EntityType::Loop, "", {}));
+    out.push_back(design_entity(EntityId(o.loop + l.value()), EntityType::Loop, l.value(), "", {}));
   for (kernel::FaceId f : m.faces()) {
     const kernel::Face& face = m.face(f);
     FaceGeometry g{face.area, face.centroid, face.surface, face.provenance, face_patch(m, face)};
-    out.push_back(design_entity(EntityId(o.face + f.value()), EntityType::Face, face.name, g));
+    out.push_back(design_entity(EntityId(o.face + f.value()), EntityType::Face, f.value(), face.name, g));
   }
   for (kernel::ShellId s : m.shells())
-    out.push_back(design_entity(EntityId(o.shell + s.value()), EntityType::Shell, "", {}));
+    out.push_back(design_entity(EntityId(o.shell + s.value()), EntityType::Shell, s.value(), "", {}));
   for (kernel::BodyId b : m.bodies())
     out.push_back(
-        design_entity(EntityId(o.body + b.value()), EntityType::Body, m.body(b).name, {}));
+        design_entity(EntityId(o.body + b.value()), EntityType::Body, b.value(), m.body(b).name, {}));
   return out;
 }
 
@@ -229,6 +233,7 @@ Cds make_cds(const kernel::Model& model, std::string source_hash) {
   Cds cds;
   cds.source_hash = std::move(source_hash);
   cds.entities = design_entities(model, o);
+  cds.last_id = cds.entities.empty() ? 0 : cds.entities.back().id.value();
   cds.design_topology = edge_and_loop_rows(model, o);
   const std::vector<TopologyRow> upper = face_shell_body_rows(model, o);
   cds.design_topology.insert(cds.design_topology.end(), upper.begin(), upper.end());
@@ -279,11 +284,18 @@ const Entity& entity(const Cds& cds, EntityId id) {
 }
 
 EntityId next_entity_id(const Cds& cds) {
-  std::uint32_t next = 1;
   for (const Entity& e : cds.entities)
-    if (e.id.valid()) next = std::max(next, e.id.value() + 1);
-  VTM_REQUIRE(next != std::numeric_limits<std::uint32_t>::max(), "next_entity_id: ids exhausted");
-  return EntityId(next);
+    VTM_REQUIRE(!e.id.valid() || e.id.value() <= cds.last_id,
+                "next_entity_id: entity " + std::to_string(e.id.value()) + " lies above last_id " +
+                    std::to_string(cds.last_id));
+  VTM_REQUIRE(cds.last_id + 1 < std::numeric_limits<std::uint32_t>::max(), "next_entity_id: ids exhausted");
+  return EntityId(cds.last_id + 1);
+}
+
+EntityId issue_entity_id(Cds& cds) {
+  const EntityId id = next_entity_id(cds);
+  cds.last_id = id.value();
+  return id;
 }
 
 }  // namespace vtm::vt

@@ -23,8 +23,20 @@
 ///                         points out of the solid, else -1)
 ///   body    3    shell   (position = shell index, outer shell first; role Outer / Inner, +1)
 ///
-/// Ids are unique across types. make_cds numbers entities from 1 in the order vertices, edges,
-/// loops, faces, shells, bodies, each in kernel id order. Names: edges, faces and bodies carry
+/// Identity (§4: a design change is traced by what keeps its id). Ids are unique across types
+/// and never reused: Cds::last_id is the largest id ever issued, every entity's id is at most
+/// last_id, and a new entity gets issue_entity_id() = last_id + 1 even when the entity that held
+/// last_id is gone. Ids carry no meaning beyond identity: code finds an entity's place in a
+/// topology through its explicit indices, never by arithmetic on ids:
+///   design_index    the kernel id (vertex, edge, loop, face, shell or body id) of a Design
+///                   entity in the current design; kNoIndex for Analysis entities
+///   analysis_index  the entity's index in the analysis topology (vt::AnalysisTopology: vertex,
+///                   edge, face, body vectors, dead entities included); kNoIndex for loops,
+///                   shells and design entities that the analysis topology never held
+/// Per type, the design indices of the Design entities are exactly 0..n-1 (the current
+/// design) and the analysis indices exactly 0..m-1 (checked by check_valid).
+/// make_cds numbers a first design from 1 in the order vertices, edges, loops, faces, shells,
+/// bodies, each in kernel id order; later ids come from the change that makes them. Names: edges, faces and bodies carry
 /// the kernel name; vertices, loops and shells have none (empty; §4.1.2: vertices are tracked
 /// through their edges). Non-empty names are unique per (type, origin).
 ///
@@ -58,8 +70,12 @@
 
 namespace vtm::vt {
 
-/// The schema of the CDS this build reads and writes.
-inline constexpr int kSchemaVersion = 1;
+/// The schema of the CDS this build reads and writes. Version 2 added persistent identity
+/// (Cds::last_id, Entity::design_index and analysis_index); version 1 is refused.
+inline constexpr int kSchemaVersion = 2;
+
+/// Entity::design_index / analysis_index of an entity that has no such index.
+inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFF;
 
 using EntityId = vtm::Id<struct CdsEntityTag>;
 
@@ -130,6 +146,8 @@ struct Entity {
   Kind kind = Kind::Original;
   Origin origin = Origin::Design;
   Geometry geometry;
+  std::uint32_t design_index = kNoIndex;    // see "Identity" above
+  std::uint32_t analysis_index = kNoIndex;
 
   /// The geometric attributes. Pre: the entity has that type (else ContractError).
   const VertexGeometry& vertex() const;
@@ -197,6 +215,7 @@ struct Parameter {
 struct Cds {
   int schema_version = kSchemaVersion;
   std::string source_hash;                  // hash of the model source and its parameters
+  std::uint32_t last_id = 0;                // the largest entity id ever issued (0: none)
   std::vector<Parameter> parameters;
   std::vector<std::string> reasoners;       // the decomposition reasoner sequence (§3.6)
   std::vector<Entity> entities;
@@ -218,9 +237,10 @@ struct Cds {
 Cds make_cds(const kernel::Model& model, std::string source_hash);
 
 /// Every violation of the CDS invariants, one message each (empty: valid): dangling ids,
-/// duplicate ids, duplicate names per (type, origin), rows that join the wrong types or
-/// roles, kinds inconsistent with origins, geometry not matching the type, non-finite
-/// numbers, rows out of canonical order.
+/// duplicate ids, ids above last_id, duplicate names per (type, origin), rows that join the
+/// wrong types or roles, kinds inconsistent with origins, geometry not matching the type,
+/// non-finite numbers, design or analysis indices that are missing, repeated or not 0..n-1
+/// per type, rows out of canonical order.
 std::vector<std::string> check_valid(const Cds& cds);
 
 /// The canonical order of each relation as a strict "less" (see the top of this file).
@@ -238,7 +258,11 @@ Cds sorted(Cds cds);
 /// The entity with id `id`. Pre: it exists (else ContractError). O(log n).
 const Entity& entity(const Cds& cds, EntityId id);
 bool has_entity(const Cds& cds, EntityId id);
-/// One more than the largest entity id (1 for an empty CDS): the id for a new entity.
+/// The id the next new entity gets: last_id + 1 (1 for an empty CDS). Ids of removed entities
+/// are never given out again.
+/// Pre: last_id is at least every entity's id (else ContractError), and ids are not exhausted.
 EntityId next_entity_id(const Cds& cds);
+/// next_entity_id(cds), and records it as issued (last_id grows by one).
+EntityId issue_entity_id(Cds& cds);
 
 }  // namespace vtm::vt

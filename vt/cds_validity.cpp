@@ -97,6 +97,7 @@ class Checker {
     for (std::size_t i = 0; i < cds_.reasoners.size(); ++i)
       if (cds_.reasoners[i].empty()) fail("reasoners: entry " + std::to_string(i) + " is empty");
     check_entities();
+    check_identity();
     check_topology(cds_.design_topology, "design_topology", true);
     check_topology(cds_.analysis_topology, "analysis_topology", false);
     check_design_coverage();
@@ -156,6 +157,42 @@ class Checker {
       }
       check_geometry(e);
     }
+  }
+
+  // Ids at most last_id; per type, design indices of the design entities and analysis indices
+  // of the analysis entities exactly 0..n-1; an analysis topology row names only entities with
+  // an analysis index (loops and shells excepted).
+  void check_identity() {
+    std::map<EntityType, std::set<std::uint32_t>> design, analysis;
+    for (const Entity& e : cds_.entities) {
+      if (e.id.valid() && e.id.value() > cds_.last_id)
+        fail("entities: " + describe(e) + " has an id above last_id " + std::to_string(cds_.last_id));
+      const bool has_design = e.design_index != kNoIndex;
+      if ((e.origin == Origin::Design) != has_design)
+        fail("entities: " + describe(e) + (has_design ? " is virtual but has" : " is a design entity without") +
+             " a design index");
+      if (has_design && !design[e.type].insert(e.design_index).second)
+        fail("entities: " + describe(e) + " repeats design index " + std::to_string(e.design_index));
+      const bool indexed_type = e.type != EntityType::Loop && e.type != EntityType::Shell;
+      if (e.analysis_index == kNoIndex) continue;
+      if (!indexed_type)
+        fail("entities: " + describe(e) + " has an analysis index, but loops and shells have none");
+      else if (!analysis[e.type].insert(e.analysis_index).second)
+        fail("entities: " + describe(e) + " repeats analysis index " + std::to_string(e.analysis_index));
+    }
+    for (const auto& [type, indices] : design)
+      if (!indices.empty() && *indices.rbegin() + 1 != indices.size())
+        fail("entities: the design indices of type " + std::string(to_string(type)) + " are not 0.." +
+             std::to_string(indices.size() - 1));
+    for (const auto& [type, indices] : analysis)
+      if (!indices.empty() && *indices.rbegin() + 1 != indices.size())
+        fail("entities: the analysis indices of type " + std::string(to_string(type)) + " are not 0.." +
+             std::to_string(indices.size() - 1));
+    for (const TopologyRow& r : cds_.analysis_topology)
+      for (EntityId id : {r.bounded, r.bounding})
+        if (const Entity* e = find(id); e && e->type != EntityType::Loop && e->type != EntityType::Shell &&
+                                        e->analysis_index == kNoIndex)
+          fail("analysis_topology: " + describe(*e) + " has no analysis index");
   }
 
   void check_geometry(const Entity& e) {

@@ -79,6 +79,13 @@ vt::Cds sample_cds() {
   e.push_back({EntityId(38), vt::EntityType::Edge, "", vt::Kind::Orphan, vt::Origin::Analysis,
                vt::EdgeGeometry{EntityId(1), EntityId(8), {0.5, 0.5, 0.5}, 1.7320508075688772,
                                 {}}});
+  // Analysis indices after the cube's 12 edges and 6 faces; ids 39 and 40 were issued to
+  // entities that are gone since: they are never given out again.
+  e[34].analysis_index = 12;
+  e[35].analysis_index = 6;
+  e[36].analysis_index = 7;
+  e[37].analysis_index = 13;
+  cds.last_id = 40;
   cds.analysis_topology.push_back({EntityId(35), EntityId(2), -1, vt::Role::Start, 0});
   cds.analysis_topology.push_back({EntityId(35), EntityId(8), +1, vt::Role::End, 1});
   cds.analysis_topology.push_back({EntityId(38), EntityId(1), -1, vt::Role::Start, 0});
@@ -100,6 +107,7 @@ vt::Cds sample_cds() {
 void check_same(const vt::Cds& a, const vt::Cds& b) {
   CHECK(a.schema_version == b.schema_version);
   CHECK(a.source_hash == b.source_hash);
+  CHECK(a.last_id == b.last_id);
   CHECK(a.parameters == b.parameters);
   CHECK(a.reasoners == b.reasoners);
   CHECK(a.entities == b.entities);
@@ -162,7 +170,7 @@ TEST_CASE("io/cds_store: the same CDS gives a byte-identical file", "[io][unit]"
   CHECK(a == read_bytes(dir.path() / "c.sqlite"));
   // The SQLite header: magic, user_version (offset 60) and application_id (offset 68).
   CHECK(a.substr(0, 16) == std::string("SQLite format 3\0", 16));
-  CHECK(a.substr(60, 4) == std::string("\0\0\0\1", 4));
+  CHECK(a.substr(60, 4) == std::string("\0\0\0\2", 4));
   CHECK(a.substr(68, 4) == "VTMC");
 }
 
@@ -206,7 +214,7 @@ TEST_CASE("io/cds_store: a foreign SQLite database is an input error", "[io][uni
                       Catch::Contains("application_id 0"));
   }
   SECTION("our application id but no tables") {
-    run_sql(file, "PRAGMA application_id = 1448365379; PRAGMA user_version = 1;"
+    run_sql(file, "PRAGMA application_id = 1448365379; PRAGMA user_version = 2;"
                   "CREATE TABLE meta(key TEXT, value TEXT);");
     const std::string m = message_of<InputError>([&] { read_cds(file); });
     CHECK_THAT(m, Catch::Contains("table 'analysis_topology' is missing"));
@@ -230,11 +238,18 @@ TEST_CASE("io/cds_store: an unknown schema version is an input error", "[io][uni
   const fs::path file = dir.path() / "cds.sqlite";
   write_cds(file, sample_cds());
   SECTION("written by a newer build") {
-    run_sql(file, "PRAGMA user_version = 2;"
-                  "UPDATE meta SET value = '2' WHERE key = 'schema_version';");
+    run_sql(file, "PRAGMA user_version = 3;"
+                  "UPDATE meta SET value = '3' WHERE key = 'schema_version';");
     const std::string m = message_of<InputError>([&] { read_cds(file); });
-    CHECK_THAT(m, Catch::Contains(file.string()) && Catch::Contains("schema version 2") &&
-                      Catch::Contains("reads version 1"));
+    CHECK_THAT(m, Catch::Contains(file.string()) && Catch::Contains("schema version 3") &&
+                      Catch::Contains("reads version 2"));
+  }
+  SECTION("written by an older build, before persistent ids") {
+    run_sql(file, "PRAGMA user_version = 1;"
+                  "UPDATE meta SET value = '1' WHERE key = 'schema_version';");
+    const std::string m = message_of<InputError>([&] { read_cds(file); });
+    CHECK_THAT(m, Catch::Contains(file.string()) && Catch::Contains("schema version 1") &&
+                      Catch::Contains("older vtmesh") && Catch::Contains("vtmesh mesh"));
   }
   SECTION("header and meta disagree") {
     run_sql(file, "UPDATE meta SET value = '7' WHERE key = 'schema_version';");
@@ -263,6 +278,22 @@ TEST_CASE("io/cds_store: tampered rows are input errors", "[io][unit]") {
   SECTION("a blob of the wrong length") {
     sql = "UPDATE entity SET polyline = x'0102' WHERE id = 9;";
     expected = "column 'polyline' holds the invalid value";
+  }
+  SECTION("an id above the last one issued") {
+    sql = "UPDATE meta SET value = '37' WHERE key = 'last_id';";
+    expected = "has an id above last_id 37";
+  }
+  SECTION("a last id that is not a number") {
+    sql = "UPDATE meta SET value = '4x' WHERE key = 'last_id';";
+    expected = "meta 'last_id' is '4x'";
+  }
+  SECTION("two entities at one analysis index") {
+    sql = "UPDATE entity SET analysis_index = 6 WHERE id = 37;";
+    expected = "repeats analysis index 6";
+  }
+  SECTION("a design entity without its design index") {
+    sql = "UPDATE entity SET design_index = NULL WHERE id = 3;";
+    expected = "is a design entity without a design index";
   }
   run_sql(file, sql);
   const std::string m = message_of<InputError>([&] { read_cds(file); });

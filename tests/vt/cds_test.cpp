@@ -323,4 +323,57 @@ TEST_CASE("vt/cds: enum names round trip", "[vt][unit]") {
   CHECK(dimension(EntityType::Body) == 3);
 }
 
+
+TEST_CASE("vt/cds: ids are never given out twice", "[vt][unit]") {
+  Cds cds = make_cds(test::unit_cube_model(), "h");
+  CHECK(cds.last_id == 34);
+  // The explicit indices: kernel ids, and the analysis topology's copy of the design.
+  CHECK(cds.entities[0].design_index == 0);
+  CHECK(cds.entities[0].analysis_index == 0);
+  CHECK(entity(cds, EntityId(21)).type == EntityType::Loop);
+  CHECK(entity(cds, EntityId(21)).design_index == 0);
+  CHECK(entity(cds, EntityId(21)).analysis_index == kNoIndex);
+  CHECK(entity(cds, EntityId(34)).analysis_index == 0);  // the body
+  // Removing the entity with the largest id does not free its id.
+  cds.entities.pop_back();
+  CHECK(next_entity_id(cds) == EntityId(35));
+  CHECK(issue_entity_id(cds) == EntityId(35));
+  CHECK(cds.last_id == 35);
+  CHECK(next_entity_id(cds) == EntityId(36));
+  // An entity above last_id breaks the invariant that the next id is new.
+  Cds bad = make_cds(test::unit_cube_model(), "h");
+  bad.last_id = 30;
+  CHECK_THROWS_AS(next_entity_id(bad), ContractError);
+}
+
+TEST_CASE("vt/check_valid: identity violations", "[vt][unit]") {
+  const Cds good = make_cds(test::unit_cube_model(), "h");
+  Cds cds = good;
+  SECTION("an id above last_id") {
+    cds.last_id = 33;
+    CHECK(reports(check_valid(cds), {"body 34", "above last_id 33"}));
+  }
+  SECTION("a repeated design index") {
+    cds.entities[1].design_index = 0;
+    CHECK(reports(check_valid(cds), {"vertex 2", "repeats design index 0"}));
+  }
+  SECTION("a gap in the analysis indices") {
+    cds.entities[7].analysis_index = 9;  // the last vertex: indices 0..6, 9
+    CHECK(reports(check_valid(cds), {"analysis indices of type vertex are not 0..7"}));
+  }
+  SECTION("a virtual entity with a design index") {
+    Entity v{issue_entity_id(cds), EntityType::Vertex, "", Kind::Parasite, Origin::Analysis, VertexGeometry{}};
+    v.design_index = 8;
+    v.analysis_index = 8;
+    cds.entities.push_back(v);
+    CHECK(reports(check_valid(cds), {"vertex 35", "is virtual but has a design index"}));
+  }
+  SECTION("an analysis row naming an entity without an analysis index") {
+    cds.entities[8].analysis_index = kNoIndex;  // edge 9
+    CHECK(reports(check_valid(cds), {"analysis_topology: edge 9", "has no analysis index"}));
+  }
+  CHECK_FALSE(check_valid(cds).empty());
+  CHECK(check_valid(good).empty());
+}
+
 }  // namespace vtm::vt
