@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/mesh_command.h"
 #include "app/cell_labels.h"
+#include "app/mesh_cds.h"
 #include "app/mesh_size.h"
 #include "app/mesh_verification.h"
 #include "app/pipeline.h"
@@ -121,7 +122,9 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
-  io::write_cds(run.file("cds.sqlite"), pipeline_cds(p));
+  vt::Cds cds = pipeline_cds(p);
+  store_mesh(cds, cm, faces, attrs);
+  io::write_cds(run.file("cds.sqlite"), cds);
   write_json(run.file("report.json"), mesh_report(cl, p, cm, attrs, q, check));
 }
 

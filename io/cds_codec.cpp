@@ -79,6 +79,20 @@ std::optional<std::vector<std::array<std::uint32_t, 3>>> decode_triangles(std::s
   return out;
 }
 
+std::string encode_ids(const std::vector<std::uint32_t>& ids) {
+  std::string out;
+  out.reserve(4 * ids.size());
+  for (std::uint32_t v : ids) put_u32(out, v);
+  return out;
+}
+std::optional<std::vector<std::uint32_t>> decode_ids(std::string_view bytes) {
+  if (bytes.size() % 4 != 0) return std::nullopt;
+  std::vector<std::uint32_t> out;
+  out.reserve(bytes.size() / 4);
+  for (std::size_t at = 0; at < bytes.size(); at += 4) out.push_back(get_u32(bytes, at));
+  return out;
+}
+
 std::string encode_surface_params(const kernel::Surface& surface) {
   struct Visitor {
     std::vector<double> operator()(const kernel::Plane& p) const {

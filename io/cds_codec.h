@@ -24,6 +24,10 @@ std::optional<std::vector<kernel::Vec3>> decode_points(std::string_view bytes);
 std::string encode_triangles(const std::vector<std::array<std::uint32_t, 3>>& triangles);
 std::optional<std::vector<std::array<std::uint32_t, 3>>> decode_triangles(std::string_view bytes);
 
+/// A list of ids (node ids of a collector) as little-endian uint32.
+std::string encode_ids(const std::vector<std::uint32_t>& ids);
+std::optional<std::vector<std::uint32_t>> decode_ids(std::string_view bytes);
+
 /// The parameters of a surface as doubles, in the order listed in io/cds_store.h.
 std::string encode_surface_params(const kernel::Surface& surface);
 /// `kind` as given by kernel::surface_kind().

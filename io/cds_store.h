@@ -7,7 +7,8 @@
 ///
 ///   meta(key PRIMARY KEY, value)   'application' = 'vtmesh-cds', 'schema_version' = '2',
 ///                                  'source_hash' = Cds::source_hash,
-///                                  'last_id' = Cds::last_id (decimal)
+///                                  'last_id' = Cds::last_id (decimal),
+///                                  'size' = Cds::size (the shortest decimal that reads back)
 ///   parameter(name PRIMARY KEY, value)
 ///   reasoner(position PRIMARY KEY, name)
 ///   entity(id PRIMARY KEY, type, name, kind, origin,          -- enum words of vt/cds.h
@@ -26,7 +27,9 @@
 ///   analysis_topology(...the same columns...)
 ///   vt_relation(operation, kind, virtual_entity, host, orientation)  host NULL for an orphan
 ///   recipe(entity, key, value)      value keeps its SQLite type: INTEGER, REAL or TEXT
-///   collector(cell PRIMARY KEY, property_id, first_element, last_element, element_count)
+///   collector(cell PRIMARY KEY, property_id, first_element, last_element, element_count,
+///             nodes)                 nodes: BLOB of little-endian uint32 node ids
+///   band(cell, position, from_height, to_height, layers)   PRIMARY KEY(cell, position)
 ///
 /// The file header also carries PRAGMA application_id = 0x56544D43 ("VTMC") and
 /// user_version = schema version, so that `file` or a hex dump identifies it.

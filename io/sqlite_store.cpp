@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The CDS store on SQLite (schema in io/cds_store.h). The only file that includes sqlite3.h.
+#include <charconv>
+
+#include <fmt/format.h>
 #include <sqlite3.h>
 
 #include <array>
@@ -44,11 +47,13 @@ constexpr const char* kSchema[] = {
     " PRIMARY KEY(entity, key))",
     "CREATE TABLE collector(cell INTEGER PRIMARY KEY, property_id INTEGER NOT NULL,"
     " first_element INTEGER NOT NULL, last_element INTEGER NOT NULL,"
-    " element_count INTEGER NOT NULL)",
+    " element_count INTEGER NOT NULL, nodes BLOB NOT NULL)",
+    "CREATE TABLE band(cell INTEGER NOT NULL, position INTEGER NOT NULL, from_height REAL NOT NULL,"
+    " to_height REAL NOT NULL, layers INTEGER NOT NULL, PRIMARY KEY(cell, position))",
 };
-constexpr std::array<std::string_view, 9> kTables{
-    "analysis_topology", "collector", "design_topology", "entity", "meta",
-    "parameter",         "reasoner",  "recipe",          "vt_relation"};
+constexpr std::array<std::string_view, 10> kTables{
+    "analysis_topology", "band",     "collector", "design_topology", "entity",
+    "meta",              "parameter", "reasoner", "recipe",          "vt_relation"};
 
 // Reading blames the file's content for what SQLite reports, unless the environment failed.
 bool is_environment_failure(int rc) {
@@ -225,6 +230,7 @@ void write_meta(Database& db, const vt::Cds& cds) {
   const std::pair<std::string, std::string> rows[] = {
       {"application", std::string(kApplicationName)},
       {"last_id", std::to_string(cds.last_id)},
+      {"size", fmt::format("{}", cds.size)},  // the shortest text that reads back exactly
       {"schema_version", std::to_string(cds.schema_version)},
       {"source_hash", cds.source_hash}};
   for (const auto& [key, value] : rows) {
@@ -322,14 +328,24 @@ void write_recipe_and_collectors(Database& db, const vt::Cds& cds) {
     r.run();
   }
   Statement c(db, "INSERT INTO collector(cell, property_id, first_element, last_element,"
-                  " element_count) VALUES (?1, ?2, ?3, ?4, ?5)");
+                  " element_count, nodes) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const vt::CollectorRow& x : cds.collectors) {
     c.bind(1, x.cell);
     c.bind(2, static_cast<std::int64_t>(x.property_id));
     c.bind(3, static_cast<std::int64_t>(x.first_element));
     c.bind(4, static_cast<std::int64_t>(x.last_element));
     c.bind(5, static_cast<std::int64_t>(x.element_count));
+    c.bind_blob(6, detail::encode_ids(x.nodes));
     c.run();
+  }
+  Statement b(db, "INSERT INTO band(cell, position, from_height, to_height, layers) VALUES (?1, ?2, ?3, ?4, ?5)");
+  for (const vt::BandRow& x : cds.bands) {
+    b.bind(1, x.cell);
+    b.bind(2, static_cast<std::int64_t>(x.position));
+    b.bind(3, x.from);
+    b.bind(4, x.to);
+    b.bind(5, x.layers);
+    b.run();
   }
 }
 
@@ -395,6 +411,7 @@ int orientation(Columns s, int c) {
 struct Identity {
   std::string source_hash;
   std::uint32_t last_id = 0;
+  double size = 0;
 };
 
 // Application id, schema version, tables and meta.
@@ -432,7 +449,12 @@ Identity read_identity(Database& db) {
   const std::string& last = meta["last_id"];
   const bool digits = !last.empty() && last.size() <= 10 && last.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || std::stoull(last) > 0xFFFFFFFEull) db.invalid("meta 'last_id' is '" + last + "', not an entity id");
-  return {meta["source_hash"], static_cast<std::uint32_t>(std::stoull(last))};
+  const std::string& size_text = meta["size"];
+  double size = 0;
+  const auto [end, ec] = std::from_chars(size_text.data(), size_text.data() + size_text.size(), size);
+  if (size_text.empty() || ec != std::errc() || end != size_text.data() + size_text.size())
+    db.invalid("meta 'size' is '" + size_text + "', not a number");
+  return {meta["source_hash"], static_cast<std::uint32_t>(std::stoull(last)), size};
 }
 
 std::vector<vt::Parameter> read_parameters(Database& db) {
@@ -530,11 +552,22 @@ std::vector<vt::RecipeRow> read_recipe(Database& db) {
 }
 
 std::vector<vt::CollectorRow> read_collectors(Database& db) {
-  Statement s(db, "SELECT cell, property_id, first_element, last_element, element_count"
+  Statement s(db, "SELECT cell, property_id, first_element, last_element, element_count, nodes"
                   " FROM collector ORDER BY cell",
               "collector");
   std::vector<vt::CollectorRow> out;
-  while (s.next()) out.push_back({s.id(0), s.u32(1), s.u32(2), s.u32(3), s.u32(4)});
+  while (s.next()) {
+    auto nodes = detail::decode_ids(s.blob(5));
+    if (!nodes) s.bad(5, "a blob of " + std::to_string(s.blob(5).size()) + " bytes");
+    out.push_back({s.id(0), s.u32(1), s.u32(2), s.u32(3), s.u32(4), std::move(*nodes)});
+  }
+  return out;
+}
+
+std::vector<vt::BandRow> read_bands(Database& db) {
+  Statement s(db, "SELECT cell, position, from_height, to_height, layers FROM band ORDER BY cell, position", "band");
+  std::vector<vt::BandRow> out;
+  while (s.next()) out.push_back({s.id(0), s.u32(1), s.real(2), s.real(3), s.integer(4)});
   return out;
 }
 
@@ -551,6 +584,7 @@ vt::Cds read_cds(const fs::path& file) {
   const Identity identity = read_identity(db);
   cds.source_hash = identity.source_hash;
   cds.last_id = identity.last_id;
+  cds.size = identity.size;
   cds.parameters = read_parameters(db);
   cds.reasoners = read_reasoners(db);
   cds.entities = read_entities(db);
@@ -559,6 +593,7 @@ vt::Cds read_cds(const fs::path& file) {
   cds.vt_relation = read_vt_relation(db);
   cds.recipe = read_recipe(db);
   cds.collectors = read_collectors(db);
+  cds.bands = read_bands(db);
   const std::vector<std::string> violations = vt::check_valid(cds);
   if (!violations.empty()) {
     std::string first;

@@ -257,6 +257,9 @@ bool canonical_less(const RecipeRow& a, const RecipeRow& b) {
   return std::tie(a.entity, a.key) < std::tie(b.entity, b.key);
 }
 bool canonical_less(const CollectorRow& a, const CollectorRow& b) { return a.cell < b.cell; }
+bool canonical_less(const BandRow& a, const BandRow& b) {
+  return std::tie(a.cell, a.position) < std::tie(b.cell, b.position);
+}
 
 Cds sorted(Cds cds) {
   sort_canonical(cds.parameters);
@@ -266,6 +269,7 @@ Cds sorted(Cds cds) {
   sort_canonical(cds.vt_relation);
   sort_canonical(cds.recipe);
   sort_canonical(cds.collectors);
+  sort_canonical(cds.bands);
   return cds;
 }
 

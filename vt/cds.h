@@ -7,8 +7,12 @@
 ///   design_topology    cellular model of the design: bounded cell <- bounding cell (+ orientation)
 ///   analysis_topology  the same for the decomposed model; a copy of the design at first (§3.1)
 ///   vt_relation        history of virtual split / merge operations: virtual -> host (§3.3)
-///   recipe             meshing recipe: (entity, key) -> value, e.g. edge divisions (§3.4)
-///   collectors         mesh collectors: analysis cell -> property id + element ids (§5)
+///   recipe             meshing recipe: (entity, key) -> value, e.g. edge divisions, a
+///                      cell's strategy, a paved face (§3.4)
+///   collectors         mesh collectors: analysis cell or face -> property id, element ids and
+///                      node ids (§5)
+///   bands              the layers of each swept cell between heights (§3.4)
+/// and the element size the mesh was made with.
 ///
 /// Entity types and their topological dimension. Loops and shells are entities too: they hold
 /// the order and orientation of a face's edges and of a body's faces, so that the design can be
@@ -47,7 +51,7 @@
 /// Canonical order (checked by check_valid; the SQLite store reads rows back in this order):
 ///   parameters by name; reasoners in run order; entities by id; topology rows by
 ///   (bounded, position); vt_relation by (operation, virtual_entity, host, no host last);
-///   recipe by (entity, key); collectors by cell.
+///   recipe by (entity, key); collectors by cell; bands by (cell, position).
 ///
 /// Source: paper §3.1 (relations), §3.3 (virtual entity kinds), §3.4 (recipe), §4.1 (name and
 /// geometric attributes), §5 (mesh collectors). Deviations: geometry that the paper keeps in
@@ -193,16 +197,30 @@ struct RecipeRow {
   friend bool operator==(const RecipeRow&, const RecipeRow&) = default;
 };
 
-/// A mesh collector (§5): the elements of one analysis cell (a body) or of one interface (a
-/// face), under one Nastran property id. Element ids lie in [first_element, last_element];
+/// A mesh collector (§5): the elements of one analysis cell (a body, in mesh.bdf) or of one
+/// interface (a face, in interfaces.bdf), under one Nastran property id, unique among the
+/// collectors of its deck. Element ids lie in [first_element, last_element];
 /// element_count <= last - first + 1 (0 for an empty collector, with first = last = 0).
+/// `nodes`: the ids of the nodes its elements use, strictly ascending: for a face, the
+/// interface nodes that an update freezes and reads back by id (§5.3).
 struct CollectorRow {
   EntityId cell;
   std::uint32_t property_id = 0;
   std::uint32_t first_element = 0;
   std::uint32_t last_element = 0;
   std::uint32_t element_count = 0;
+  std::vector<std::uint32_t> nodes;
   friend bool operator==(const CollectorRow&, const CollectorRow&) = default;
+};
+
+/// A band of a swept cell (§3.4): `layers` element layers between the heights `from` < `to`
+/// above the cell's source; position 0, 1, ... from the source up.
+struct BandRow {
+  EntityId cell;
+  std::uint32_t position = 0;
+  double from = 0, to = 0;
+  std::int64_t layers = 0;
+  friend bool operator==(const BandRow&, const BandRow&) = default;
 };
 
 /// A model parameter of the run (an OpenSCAD -D override): name = value text.
@@ -224,6 +242,8 @@ struct Cds {
   std::vector<VtRow> vt_relation;
   std::vector<RecipeRow> recipe;
   std::vector<CollectorRow> collectors;
+  std::vector<BandRow> bands;
+  double size = 0;                          // the element size of the mesh (0: no mesh)
   friend bool operator==(const Cds&, const Cds&) = default;
 };
 
@@ -250,6 +270,7 @@ bool canonical_less(const TopologyRow& a, const TopologyRow& b);
 bool canonical_less(const VtRow& a, const VtRow& b);
 bool canonical_less(const RecipeRow& a, const RecipeRow& b);
 bool canonical_less(const CollectorRow& a, const CollectorRow& b);
+bool canonical_less(const BandRow& a, const BandRow& b);
 
 /// `cds` with every relation (but the reasoner sequence) sorted into canonical order, for
 /// code that appends rows. Stable: rows with equal keys keep their relative order.

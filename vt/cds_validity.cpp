@@ -27,6 +27,9 @@ std::string key_text(const RecipeRow& r) {
   return "(entity " + id_text(r.entity) + ", key '" + r.key + "')";
 }
 std::string key_text(const CollectorRow& r) { return "cell " + id_text(r.cell); }
+std::string key_text(const BandRow& r) {
+  return "(cell " + id_text(r.cell) + ", position " + std::to_string(r.position) + ")";
+}
 
 bool finite(const kernel::Vec3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -104,6 +107,8 @@ class Checker {
     check_vt_relation();
     check_recipe();
     check_collectors();
+    check_bands();
+    if (!std::isfinite(cds_.size) || cds_.size < 0) fail("size " + std::to_string(cds_.size) + " is not a size");
     return std::move(out_);
   }
 
@@ -353,17 +358,23 @@ class Checker {
 
   void check_collectors() {
     check_order(cds_.collectors, "collectors");
-    std::map<std::uint32_t, EntityId> properties;
+    std::map<std::pair<EntityType, std::uint32_t>, EntityId> properties;  // per deck: bodies, faces
     for (std::size_t i = 0; i < cds_.collectors.size(); ++i) {
       const CollectorRow& r = cds_.collectors[i];
       const std::string where = "collectors row " + std::to_string(i) + " " + key_text(r);
       const Entity* cell = require(r.cell, where);
       if (cell && cell->type != EntityType::Body && cell->type != EntityType::Face)
         fail(where + ": " + describe(*cell) + " is neither a body nor a face");
-      const auto [it, fresh] = properties.emplace(r.property_id, r.cell);
+      if (!cell) continue;
+      const auto [it, fresh] = properties.emplace(std::pair(cell->type, r.property_id), r.cell);
       if (!fresh)
         fail(where + ": property id " + std::to_string(r.property_id) + " also used by cell " +
              id_text(it->second));
+      for (std::size_t k = 0; k < r.nodes.size(); ++k)
+        if (r.nodes[k] == 0 || (k > 0 && r.nodes[k - 1] >= r.nodes[k])) {
+          fail(where + ": its node ids are not positive and strictly ascending at position " + std::to_string(k));
+          break;
+        }
       const bool empty_ok = r.first_element == 0 && r.last_element == 0;
       const bool range_ok = r.element_count == 0
                                 ? empty_ok
@@ -372,6 +383,22 @@ class Checker {
       if (!range_ok)
         fail(where + ": " + std::to_string(r.element_count) + " elements do not fit ids [" +
              std::to_string(r.first_element) + ", " + std::to_string(r.last_element) + "]");
+    }
+  }
+
+  void check_bands() {
+    check_order(cds_.bands, "bands");
+    for (std::size_t i = 0; i < cds_.bands.size(); ++i) {
+      const BandRow& r = cds_.bands[i];
+      const std::string where = "bands row " + std::to_string(i) + " " + key_text(r);
+      const bool continues = i > 0 && cds_.bands[i - 1].cell == r.cell;
+      if (r.position != (continues ? cds_.bands[i - 1].position + 1 : 0))
+        fail(where + ": the bands of a cell are not numbered 0, 1, ...");
+      if (const Entity* cell = require(r.cell, where); cell && cell->type != EntityType::Body)
+        fail(where + ": " + describe(*cell) + " is not a body");
+      if (!std::isfinite(r.from) || !std::isfinite(r.to) || !(r.from < r.to))
+        fail(where + ": heights " + std::to_string(r.from) + " .. " + std::to_string(r.to) + " are not a band");
+      if (r.layers < 1) fail(where + ": " + std::to_string(r.layers) + " layers");
     }
   }
 

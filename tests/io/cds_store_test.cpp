@@ -100,7 +100,9 @@ vt::Cds sample_cds() {
                 {EntityId(34), "target_size", 0.25},
                 {EntityId(35), "divisions", std::int64_t{1} << 40},
                 {EntityId(35), "weight", 3.0}};
-  cds.collectors = {{EntityId(34), 1, 1, 100, 100}, {EntityId(36), 2, 0, 0, 0}};
+  cds.collectors = {{EntityId(34), 1, 1, 100, 100, {1, 2, 7, 4000000000u}}, {EntityId(36), 2, 0, 0, 0, {}}};
+  cds.bands = {{EntityId(34), 0, 0, 0.1, 1}, {EntityId(34), 1, 0.1, 1.0 / 3, 7}};
+  cds.size = 0.1 + 0.2;  // not a short decimal: it must read back exactly
   return vt::sorted(std::move(cds));
 }
 

@@ -274,13 +274,30 @@ TEST_CASE("vt/check_valid: catches broken invariants", "[vt][unit]") {
   SECTION("recipe and collectors") {
     cds.recipe = {{EntityId(kFirstEdge), "divisions", std::int64_t{4}},
                   {EntityId(500), "divisions", std::int64_t{4}}};
-    cds.collectors = {{EntityId(kFirstLoop), 1, 1, 10, 10}, {EntityId(kBody), 1, 5, 6, 3}};
+    // Property ids are unique per deck: a body's (mesh.bdf) may equal a face's (interfaces.bdf).
+    cds.collectors = {{EntityId(kFirstLoop), 1, 1, 10, 10, {}},
+                      {EntityId(kFirstFace), 2, 1, 4, 4, {1, 2, 3}},
+                      {EntityId(kFirstFace + 1), 2, 5, 8, 4, {4, 4}},
+                      {EntityId(kBody), 2, 5, 6, 3, {}}};
     const auto v = check_valid(cds);
     INFO(joined(v));
     CHECK(reports(v, {"recipe row 1", "missing entity 500"}));
     CHECK(reports(v, {"collectors row 0", "loop 21 is neither a body nor a face"}));
-    CHECK(reports(v, {"collectors row 1", "property id 1 also used by cell 21"}));
-    CHECK(reports(v, {"collectors row 1", "3 elements do not fit ids [5, 6]"}));
+    CHECK(reports(v, {"collectors row 2", "property id 2 also used by cell 27"}));
+    CHECK(reports(v, {"collectors row 2", "not positive and strictly ascending at position 1"}));
+    CHECK(reports(v, {"collectors row 3", "3 elements do not fit ids [5, 6]"}));
+    CHECK_FALSE(reports(v, {"collectors row 3", "property id"}));
+  }
+  SECTION("bands and size") {
+    cds.bands = {{EntityId(kBody), 0, 0, 1, 2}, {EntityId(kBody), 2, 1, 0.5, 0}, {EntityId(kFirstFace), 0, 0, 1, 1}};
+    cds.size = -1;
+    const auto v = check_valid(cds);
+    INFO(joined(v));
+    CHECK(reports(v, {"bands row 1", "not numbered 0, 1"}));
+    CHECK(reports(v, {"bands row 1", "are not a band"}));
+    CHECK(reports(v, {"bands row 1", "0 layers"}));
+    CHECK(reports(v, {"bands row 2", "face 27", "is not a body"}));
+    CHECK(reports(v, {"size -1"}));
   }
 }
 
