@@ -82,14 +82,26 @@ kernel::Vec3 inside(const AnalysisTopology& t, AEdgeId e) {
   return p[0] + (p[1] - p[0]) * 0.5;
 }
 
+/// The L-bracket with its base sheet cut off (tests/support/vt_fixtures.h).
+AnalysisTopology cut_bracket(const kernel::Model& m) {
+  AnalysisTopology t = AnalysisTopology::from_design(m);
+  test::cut_l_bracket_base(t);
+  return t;
+}
+
+/// The CDS of design m with analysis t stored.
+Cds stored(const kernel::Model& m, const AnalysisTopology& t) {
+  Cds cds = make_cds(m, "hash");
+  store_analysis(cds, m, t);
+  return cds;
+}
+
 }  // namespace
 
 TEST_CASE("vt/analysis_cds: ids persist from store to store, new ones lie above every id issued", "[vt][unit]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
-  AnalysisTopology t = AnalysisTopology::from_design(m);
-  test::cut_l_bracket_base(t);
-  Cds cds = make_cds(m, "hash");
-  store_analysis(cds, m, t);
+  const AnalysisTopology t = cut_bracket(m);
+  Cds cds = stored(m, t);
   const auto before = analysis_ids_of(cds);
   const std::uint32_t last = cds.last_id;
 
@@ -120,10 +132,8 @@ TEST_CASE("vt/analysis_cds: ids persist from store to store, new ones lie above 
 
 TEST_CASE("vt/analysis_cds: a topology that does not continue the stored one is refused", "[vt][unit]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
-  AnalysisTopology t = AnalysisTopology::from_design(m);
-  test::cut_l_bracket_base(t);
-  Cds cds = make_cds(m, "hash");
-  store_analysis(cds, m, t);
+  const AnalysisTopology t = cut_bracket(m);
+  Cds cds = stored(m, t);
   // A fresh decomposition whose first operation splits another edge: its parasite vertex 0
   // has another host than the stored one.
   AnalysisTopology other = AnalysisTopology::from_design(m);
@@ -136,10 +146,8 @@ TEST_CASE("vt/analysis_cds: a topology that does not continue the stored one is 
 
 TEST_CASE("vt/analysis_cds: ids are found through analysis indices, not by their values", "[vt][unit]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
-  AnalysisTopology t = AnalysisTopology::from_design(m);
-  test::cut_l_bracket_base(t);
-  Cds cds = make_cds(m, "hash");
-  store_analysis(cds, m, t);
+  const AnalysisTopology t = cut_bracket(m);
+  Cds cds = stored(m, t);
   // Give every entity a new id far apart (as after many updates), keeping every reference.
   std::map<EntityId, EntityId> moved;
   for (const Entity& e : cds.entities) moved[e.id] = EntityId(e.id.value() * 7 + 1000);
