@@ -188,6 +188,14 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
     for (const auto& oe : l.edges)
       if (kernel::dist_to_polyline(middle, t.edge(oe.edge).polyline) <= slack)
         throw Refusal("a cut on face " + std::to_string(f.value()) + " runs along its boundary");
+  // The cut through a vertex of the face's loops: it touches the boundary between its ends,
+  // and one of the two faces would have a loop that runs out along a line and back (a cut
+  // that goes on along a boundary edge past its corner, seed 101000517).
+  for (const auto& l : loops)
+    for (const auto& oe : l.edges)
+      if (const vt::AVertexId v = t.start_of(oe);
+          v != a && v != b && kernel::dist_to_polyline(t.vertex(v).point, course) <= 1000 * slack)
+        throw Refusal("a cut on face " + std::to_string(f.value()) + " passes through its vertex " + std::to_string(v.value()));
   return t.split_face(f, a, b, std::move(path));
 }
 

@@ -107,7 +107,9 @@ std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABody
 /// split_face(f, a, b) as a reasoner plans it, or a Refusal when the operator's precondition
 /// does not hold for this geometry: a == b, a vertex twice on one loop, a face with several
 /// loops that is neither planar nor cylindrical, or a cut whose middle lies on the face's
-/// boundary (it would run along boundary edges and cut off a face of no area).
+/// boundary (it would run along boundary edges and cut off a face of no area), or a cut
+/// through a vertex of f's loops other than a and b (one face's loop would run out along a
+/// line and back).
 vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
                                     std::vector<kernel::Vec3> path = {});
 

@@ -381,25 +381,62 @@ void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector
   }
 }
 
+/// The vertices on the lateral from pf to pg of the cell's faces on the side face's surface,
+/// strictly between its ends, from pf on: where the lateral meets the side faces' boundary.
+std::vector<AVertexId> side_stops(const AnalysisTopology& t, const Pair& p, AFaceId side, Vec3 pf, Vec3 pg, double tol) {
+  std::vector<std::pair<double, AVertexId>> at;
+  for (const vt::AOrientedFace& of : t.body(p.cell).faces) {
+    if (!kernel::same_surface(t.face(of.face).surface, t.face(side).surface, 1e-9, tol)) continue;
+    for (const vt::ALoop& l : t.face(of.face).loops)
+      for (const AOrientedEdge& oe : l.edges) {
+        const AVertexId v = t.start_of(oe);
+        const Vec3 q = t.vertex(v).point;
+        const double h = depth(p, q);
+        if (h > tol && h < p.d - tol && kernel::dist_to_polyline(q, {pf, pg}) <= tol &&
+            std::none_of(at.begin(), at.end(), [&](const auto& x) { return x.second == v; }))
+          at.emplace_back(h, v);
+      }
+  }
+  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<AVertexId> out;
+  for (const auto& x : at) out.push_back(x.second);
+  return out;
+}
+
 /// The lateral edges at one end of a run, from the first face to the second (Step 3): the
-/// edges already there, a new parasite edge on the side face, or an orphan edge inside.
+/// edges already there, new parasite edges on the side faces, or an orphan edge inside.
+/// Where the lateral meets a vertex of the side faces it is cut there: from that vertex on it
+/// may run along an edge already there (a cut on past it would leave a face whose loop runs
+/// along the line and back).
 std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at, AFaceId side,
                                    std::map<std::pair<double, double>, AEdgeId>& orphans, double tol) {
   const Vec3 pf = p.frame.to3(at, 0), pg = p.frame.to3(at, -p.d);
   const AVertexId vf = ensure_vertex(t, pf, tol), vg = ensure_vertex(t, pg, tol);
   if (vf == vg) throw Refusal("a lateral edge would join vertex " + std::to_string(vf.value()) + " to itself");
   if (auto existing = edge_path(t, vf, vg, {pf, pg}, tol); !existing.empty()) return existing;
-  AEdgeId e;
-  if (side.valid()) {
-    const auto face = face_through(t, p.cell, t.face(side).surface, vf, vg, tol);
-    if (!face) throw Refusal("no side face holds a lateral edge");
-    e = split_or_refuse(t, *face, vf, vg).edge;
-  } else {
+  if (!side.valid()) {
     const auto key = std::pair(at[0], at[1]);
     if (!orphans.count(key)) orphans[key] = t.add_orphan_edge(vf, vg);
-    e = orphans.at(key);
+    const AEdgeId e = orphans.at(key);
+    return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
   }
-  return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+  const kernel::Surface surface = t.face(side).surface;
+  std::vector<AVertexId> stops{vf};
+  for (AVertexId v : side_stops(t, p, side, pf, pg, tol)) stops.push_back(v);
+  stops.push_back(vg);
+  std::vector<AOrientedEdge> out;
+  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+    const AVertexId a = stops[k], b = stops[k + 1];
+    auto piece = edge_path(t, a, b, {t.vertex(a).point, t.vertex(b).point}, tol);
+    if (piece.empty()) {
+      const auto face = face_through(t, p.cell, surface, a, b, tol);
+      if (!face) throw Refusal("no side face holds a lateral edge");
+      const AEdgeId e = split_or_refuse(t, *face, a, b).edge;
+      piece = {{e, t.edge(e).start == a ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+    }
+    out.insert(out.end(), piece.begin(), piece.end());
+  }
+  return out;
 }
 
 /// Whether every vertex of the face lies inside the overlap or on its boundary.
