@@ -109,13 +109,16 @@ class Checker {
 
   /// No two edges of f overlap: the midpoint of every segment of an edge lies on no other
   /// edge of f (a loop that runs out along a line and back, around a piece split off the face
-  /// without splitting the edges it touches).
+  /// without splitting the edges it touches). A midpoint within the tolerance of an end of
+  /// the edge proves nothing: a segment shorter than twice the tolerance next to a corner (a
+  /// point the booleans left on the edge, seed 101001120) has it on the edge after the corner.
   std::optional<PlanDefect> slit(vt::AFaceId f, const char* role) const {
     const auto edges = edges_of(t_, f);
     for (vt::AEdgeId e : edges) {
       const auto& poly = t_.edge(e).polyline;
       for (std::size_t i = 1; i < poly.size(); ++i) {
         const Vec3 m = 0.5 * (poly[i - 1] + poly[i]);
+        if (kernel::distance(m, poly.front()) <= tol_ || kernel::distance(m, poly.back()) <= tol_) continue;
         for (vt::AEdgeId o : edges)
           if (o != e && kernel::dist_to_polyline(m, t_.edge(o).polyline) <= tol_)
             return defect(f, face_name(role, f) + ": edges " + std::to_string(e.value()) + " and " + std::to_string(o.value()) +
