@@ -152,13 +152,15 @@ union() {
 )");
 }
 
-TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and back is not swept", "[app][property]") {
+TEST_CASE("app/conformity: no cut leaves a face whose loop runs along a line and back", "[app][property]") {
   // Seed 21000863: the cross rib sinks 0.05 into the plate and ends 0.41 over the rib below
   // it; the cut left the plate cell between them a top face whose loop runs out along the
   // rib's foot and back (its edges were not split where the foot's piece was split off), and
-  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h now
-  // leaves that cell residual in the sheets' sequence, and the layers-first fallback meshes
-  // the part.
+  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h
+  // left that cell residual in the sheets' sequence, and the layers-first fallback meshed the
+  // part. Such a face comes from a cut through a corner of the face that runs on along the
+  // edge there (seed 101000517, a lateral edge): lateral edges now stop at such a corner and
+  // split_or_refuse refuses a cut through one, and the sheets' sequence makes no such face.
   test::TempDir dir;
   const fs::path scad = dir.path() / "s21000863.scad";
   const std::string source = R"(union() {
@@ -176,8 +178,25 @@ TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and b
                                         " --reasoners thin-sheet,sweepable,prism,layers");
   INFO(sheets.output);
   CHECK(sheets.exit_code == 0);
-  CHECK(sheets.output.find("overlap (its loop runs along a line and back); left residual") != std::string::npos);
+  CHECK(sheets.output.find("its loop runs along a line and back") == std::string::npos);
   require_valid("s21000863", source);
+}
+
+TEST_CASE("app/conformity: a lateral edge through a corner of its side face stops there", "[app][property]") {
+  // Seed 101000517: the rib sinks 0.1 into the plate beside the wall's foot, so the plate's top
+  // beside the wall is an L. The thin sheet cutting the plate under the wall off made its
+  // lateral edge on that top as one cut through the L's inner corner and on along the edge
+  // from it: the piece cut off had a loop that runs out along that edge and back, and its
+  // cell was left residual. The lateral edge is now cut at the corner and takes the edge
+  // there from it on.
+  require_valid("s101000517", R"(rotate([-90, 0, 0])
+union() {
+  cube([73.92, 33.68, 7.36]);
+  translate([0.00, 1.62, -22.94]) cube([2.48, 32.06, 53.62]);
+  translate([0.00, 2.19, 7.26]) cube([73.92, 5.88, 20.81]);
+  translate([2.48, 16.67, 7.36]) cube([6.07, 4.58, 7.40]);
+}
+)");
 }
 
 TEST_CASE("app/conformity: a small triangular source gets six nodes, not four", "[app][property]") {

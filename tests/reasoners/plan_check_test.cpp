@@ -96,3 +96,29 @@ TEST_CASE("reasoners/plan_check: decompose leaves a cell whose wall climbs off t
   CHECK(!x.d.residual.empty());
   CHECK(plan_defects(x.t, x.d.sweeps, model_tolerance(x.model)).empty());  // the plans kept pass
 }
+
+TEST_CASE("reasoners/plan_check: a short segment next to a corner is no overlap of edges", "[reasoners][unit]") {
+  // Seed 101001120: a rectangular hole overlaps a through pocket; the booleans left a point
+  // 3.4e-4 (about 1.5 tolerances) before the corner where the hole's side meets the pocket's,
+  // so that segment's midpoint lies within the tolerance of the next edge. The slit test took
+  // that for a loop running along a line and back, and left the plate's cell residual.
+  const char* csg =
+      "multmatrix([[1, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]]) { difference() { union() {"
+      " difference() { cube(size = [172.83, 131.37, 3.67], center = false);"
+      " multmatrix([[1, 0, 0, 29.46], [0, 1, 0, 41.02], [0, 0, 1, -1], [0, 0, 0, 1]]) {"
+      " cube(size = [46.43, 35.76, 5.67], center = false); } }"
+      " multmatrix([[1, 0, 0, 0], [0, 1, 0, 91.64], [0, 0, 1, 3.67], [0, 0, 0, 1]]) {"
+      " cube(size = [172.83, 6.22, 60.83], center = false); } }"
+      " multmatrix([[1, 0, 0, 24.89], [0, 1, 0, 48.99], [0, 0, 1, -1], [0, 0, 0, 1]]) {"
+      " cube(size = [25.91, 9.91, 5.67], center = false); }"
+      " multmatrix([[1, 0, 0, 51.25], [0, 1, 0, 110.97], [0, 0, 1, -1], [0, 0, 0, 1]]) {"
+      " cube(size = [14.99, 21.4, 5.67], center = false); } } }";
+  DecomposeOptions o;
+  o.sequence = {"thin-sheet", "sweepable", "prism", "layers"};
+  o.fallbacks = {};
+  const Decomposed x = decomposed(csg, o);
+  for (const std::string& n : x.d.notes) UNSCOPED_INFO(n);
+  CHECK(x.d.residual.empty());
+  CHECK(x.d.sweeps.size() == 4);
+  CHECK(plan_defects(x.t, x.d.sweeps, model_tolerance(x.model)).empty());
+}
