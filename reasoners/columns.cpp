@@ -153,8 +153,12 @@ ABodyId cut_one(AnalysisTopology& t, ABodyId cell, AFaceId f, AFaceId g, Vec3 d,
           wall = of.face;
           break;
         }
-      const AEdgeId e = wall.valid() ? split_or_refuse(t, wall, v, *top).edge : t.add_orphan_edge(v, *top);
-      path = {{e, t.edge(e).start == v ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+      if (wall.valid()) {
+        path = straight_path(t, cell, t.face(wall).surface, v, *top, tol);
+      } else {
+        const AEdgeId e = t.add_orphan_edge(v, *top);
+        path = {{e, t.edge(e).start == v ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+      }
     }
     return up[v] = path;
   };

@@ -199,6 +199,42 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
   return t.split_face(f, a, b, std::move(path));
 }
 
+std::vector<vt::AOrientedEdge> straight_path(vt::AnalysisTopology& t, vt::ABodyId cell, const kernel::Surface& surface,
+                                             vt::AVertexId a, vt::AVertexId b, double tol) {
+  const Vec3 pa = t.vertex(a).point, pb = t.vertex(b).point;
+  std::vector<std::pair<double, vt::AVertexId>> on;  // the faces' vertices strictly inside, by distance from a
+  for (const vt::AOrientedFace& of : t.body(cell).faces) {
+    if (!kernel::same_surface(t.face(of.face).surface, surface, 1e-9, tol)) continue;
+    for (const vt::ALoop& l : t.face(of.face).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) {
+        const vt::AVertexId v = t.start_of(oe);
+        const Vec3 q = t.vertex(v).point;
+        const double s = kernel::distance(pa, q);
+        if (s > tol && kernel::distance(q, pb) > tol && kernel::dist_to_polyline(q, {pa, pb}) <= tol &&
+            std::none_of(on.begin(), on.end(), [&](const auto& x) { return x.second == v; }))
+          on.emplace_back(s, v);
+      }
+  }
+  std::sort(on.begin(), on.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<vt::AVertexId> stops{a};
+  for (const auto& x : on) stops.push_back(x.second);
+  stops.push_back(b);
+  std::vector<vt::AOrientedEdge> out;
+  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+    const vt::AVertexId u = stops[k], w = stops[k + 1];
+    auto piece = edge_path(t, u, w, {t.vertex(u).point, t.vertex(w).point}, tol);
+    if (piece.empty()) {
+      const auto face = face_through(t, cell, surface, u, w, tol);
+      if (!face) throw Refusal("no face of cell " + std::to_string(cell.value()) + " holds a cut from vertex " +
+                               std::to_string(u.value()) + " to vertex " + std::to_string(w.value()));
+      const vt::AEdgeId e = split_or_refuse(t, *face, u, w).edge;
+      piece = {{e, t.edge(e).start == u ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+    }
+    out.insert(out.end(), piece.begin(), piece.end());
+  }
+  return out;
+}
+
 vt::AOrientedEdge reversed(vt::AOrientedEdge oe) {
   oe.sense = oe.sense == kernel::Sense::Forward ? kernel::Sense::Reversed : kernel::Sense::Forward;
   return oe;

@@ -113,6 +113,14 @@ std::optional<vt::AFaceId> face_through(const vt::AnalysisTopology& t, vt::ABody
 vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::AVertexId a, vt::AVertexId b,
                                     std::vector<kernel::Vec3> path = {});
 
+/// The chain of edges from a to b along the straight segment between them, on the faces of
+/// `cell` on `surface`: cut at every vertex of those faces that lies on the segment, each piece
+/// the edges already there along it or a new parasite edge (split_or_refuse on the face
+/// holding both its ends). A single cut through such a vertex would leave a face whose loop
+/// runs out along the segment and back. Refusal if no face holds a piece.
+std::vector<vt::AOrientedEdge> straight_path(vt::AnalysisTopology& t, vt::ABodyId cell, const kernel::Surface& surface,
+                                             vt::AVertexId a, vt::AVertexId b, double tol);
+
 /// A chain of alive edges from a to b whose points all lie within tol of `path` (a polyline),
 /// oriented from a to b; empty if there is none. Breadth-first over edges, ascending ids.
 std::vector<vt::AOrientedEdge> edge_path(const vt::AnalysisTopology& t, vt::AVertexId a, vt::AVertexId b,

@@ -381,28 +381,6 @@ void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector
   }
 }
 
-/// The vertices on the lateral from pf to pg of the cell's faces on the side face's surface,
-/// strictly between its ends, from pf on: where the lateral meets the side faces' boundary.
-std::vector<AVertexId> side_stops(const AnalysisTopology& t, const Pair& p, AFaceId side, Vec3 pf, Vec3 pg, double tol) {
-  std::vector<std::pair<double, AVertexId>> at;
-  for (const vt::AOrientedFace& of : t.body(p.cell).faces) {
-    if (!kernel::same_surface(t.face(of.face).surface, t.face(side).surface, 1e-9, tol)) continue;
-    for (const vt::ALoop& l : t.face(of.face).loops)
-      for (const AOrientedEdge& oe : l.edges) {
-        const AVertexId v = t.start_of(oe);
-        const Vec3 q = t.vertex(v).point;
-        const double h = depth(p, q);
-        if (h > tol && h < p.d - tol && kernel::dist_to_polyline(q, {pf, pg}) <= tol &&
-            std::none_of(at.begin(), at.end(), [&](const auto& x) { return x.second == v; }))
-          at.emplace_back(h, v);
-      }
-  }
-  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<AVertexId> out;
-  for (const auto& x : at) out.push_back(x.second);
-  return out;
-}
-
 /// The lateral edges at one end of a run, from the first face to the second (Step 3): the
 /// edges already there, new parasite edges on the side faces, or an orphan edge inside.
 /// Where the lateral meets a vertex of the side faces it is cut there: from that vertex on it
@@ -420,23 +398,7 @@ std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at
     const AEdgeId e = orphans.at(key);
     return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
   }
-  const kernel::Surface surface = t.face(side).surface;
-  std::vector<AVertexId> stops{vf};
-  for (AVertexId v : side_stops(t, p, side, pf, pg, tol)) stops.push_back(v);
-  stops.push_back(vg);
-  std::vector<AOrientedEdge> out;
-  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
-    const AVertexId a = stops[k], b = stops[k + 1];
-    auto piece = edge_path(t, a, b, {t.vertex(a).point, t.vertex(b).point}, tol);
-    if (piece.empty()) {
-      const auto face = face_through(t, p.cell, surface, a, b, tol);
-      if (!face) throw Refusal("no side face holds a lateral edge");
-      const AEdgeId e = split_or_refuse(t, *face, a, b).edge;
-      piece = {{e, t.edge(e).start == a ? kernel::Sense::Forward : kernel::Sense::Reversed}};
-    }
-    out.insert(out.end(), piece.begin(), piece.end());
-  }
-  return out;
+  return straight_path(t, p.cell, t.face(side).surface, vf, vg, tol);
 }
 
 /// Whether every vertex of the face lies inside the overlap or on its boundary.
