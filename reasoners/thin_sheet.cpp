@@ -382,23 +382,24 @@ void imprint(AnalysisTopology& t, const kernel::Model& design, const std::vector
 }
 
 /// The lateral edges at one end of a run, from the first face to the second (Step 3): the
-/// edges already there, new parasite edges on the side faces, or an orphan edge inside.
-/// Where the lateral meets a vertex of the side faces it is cut there: from that vertex on it
-/// may run along an edge already there (a cut on past it would leave a face whose loop runs
-/// along the line and back).
+/// edges already there, a new parasite edge on the side face, or an orphan edge inside.
 std::vector<AOrientedEdge> lateral(AnalysisTopology& t, const Pair& p, Point2 at, AFaceId side,
                                    std::map<std::pair<double, double>, AEdgeId>& orphans, double tol) {
   const Vec3 pf = p.frame.to3(at, 0), pg = p.frame.to3(at, -p.d);
   const AVertexId vf = ensure_vertex(t, pf, tol), vg = ensure_vertex(t, pg, tol);
   if (vf == vg) throw Refusal("a lateral edge would join vertex " + std::to_string(vf.value()) + " to itself");
   if (auto existing = edge_path(t, vf, vg, {pf, pg}, tol); !existing.empty()) return existing;
-  if (!side.valid()) {
+  AEdgeId e;
+  if (side.valid()) {
+    const auto face = face_through(t, p.cell, t.face(side).surface, vf, vg, tol);
+    if (!face) throw Refusal("no side face holds a lateral edge");
+    e = split_or_refuse(t, *face, vf, vg).edge;
+  } else {
     const auto key = std::pair(at[0], at[1]);
     if (!orphans.count(key)) orphans[key] = t.add_orphan_edge(vf, vg);
-    const AEdgeId e = orphans.at(key);
-    return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
+    e = orphans.at(key);
   }
-  return straight_path(t, p.cell, t.face(side).surface, vf, vg, tol);
+  return {{e, t.edge(e).start == vf ? kernel::Sense::Forward : kernel::Sense::Reversed}};
 }
 
 /// Whether every vertex of the face lies inside the overlap or on its boundary.

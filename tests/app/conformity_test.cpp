@@ -159,8 +159,9 @@ TEST_CASE("app/conformity: no cut leaves a face whose loop runs along a line and
   // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h
   // left that cell residual in the sheets' sequence, and the layers-first fallback meshed the
   // part. Such a face comes from a cut through a corner of the face that runs on along the
-  // edge there (seed 101000517, a lateral edge): lateral edges now stop at such a corner and
-  // split_or_refuse refuses a cut through one, and the sheets' sequence makes no such face.
+  // edge there (here the prism reasoner's, seed 101000517 a thin sheet's lateral edge):
+  // split_or_refuse now refuses a cut through a vertex of the face, and the sheets' sequence
+  // makes no such face.
   test::TempDir dir;
   const fs::path scad = dir.path() / "s21000863.scad";
   const std::string source = R"(union() {
@@ -182,13 +183,13 @@ TEST_CASE("app/conformity: no cut leaves a face whose loop runs along a line and
   require_valid("s21000863", source);
 }
 
-TEST_CASE("app/conformity: a lateral edge through a corner of its side face stops there", "[app][property]") {
+TEST_CASE("app/conformity: a lateral edge through a corner of its side face is refused", "[app][property]") {
   // Seed 101000517: the rib sinks 0.1 into the plate beside the wall's foot, so the plate's top
   // beside the wall is an L. The thin sheet cutting the plate under the wall off made its
   // lateral edge on that top as one cut through the L's inner corner and on along the edge
   // from it: the piece cut off had a loop that runs out along that edge and back, and its
-  // cell was left residual. The lateral edge is now cut at the corner and takes the edge
-  // there from it on.
+  // cell was left residual. split_or_refuse now refuses that cut, and the other pairs and
+  // reasoners decompose the part.
   require_valid("s101000517", R"(rotate([-90, 0, 0])
 union() {
   cube([73.92, 33.68, 7.36]);

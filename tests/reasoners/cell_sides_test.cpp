@@ -80,7 +80,7 @@ TEST_CASE("reasoners/cell_sides: a boundary face with another cell's prism beyon
   }
 }
 
-TEST_CASE("reasoners/cell_sides: decompose keeps no plan with a boundary face reaching over a neighbour",
+TEST_CASE("reasoners/cell_sides: decompose leaves cells residual when a boundary face reaches over a neighbour",
           "[reasoners][unit]") {
   // Seed 13000172 (tests/support/shape_generator.h): a plate, a rib under it, a short rib on
   // it over the first one's edge. The prism reasoner's cut did not split the plate cell's top
@@ -100,14 +100,11 @@ TEST_CASE("reasoners/cell_sides: decompose keeps no plan with a boundary face re
   DecomposeOptions o;
   o.fallbacks = {};
   const Decomposition d = decompose(m, t, o);
-  // Since lateral edges stop at the corners of the side faces they pass (sheet_geometry.h,
-  // straight_path) and split_or_refuse refuses a cut through a corner, the reasoners no longer
-  // make that cut and the note is not needed here; where it is given, the cell is residual. Either way no plan kept has a boundary face
-  // with another cell's prism beyond it.
   const auto note = std::find_if(d.notes.begin(), d.notes.end(), [](const std::string& n) {
     return n.find("reaches over cell") != std::string::npos;
   });
-  if (note != d.notes.end()) CHECK(!d.residual.empty());
+  REQUIRE(note != d.notes.end());
+  CHECK(!d.residual.empty());
   const vt::Translator tr(m, t);
   CHECK(covered_boundary_faces(t, tr, d.sweeps, model_tolerance(m)).empty());
 }

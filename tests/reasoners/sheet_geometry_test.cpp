@@ -77,3 +77,25 @@ TEST_CASE("reasoners/sheet_geometry: a cut across the face between two of its ed
   CHECK(r.faces[0].valid());
   CHECK(r.faces[1].valid());
 }
+
+TEST_CASE("reasoners/sheet_geometry: straight_path stops at the corner and takes the edge on from there", "[reasoners][unit]") {
+  // The same course as above through straight_path: a new edge from (5, 0, 0) to the corner,
+  // then the edge already there up the wall's side to (5, 0, 8).
+  const kernel::Model m = kernel::build_model(test::kLBracketCsg, "part.csg").model;
+  auto t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  const vt::AVertexId foot = t.split_edge(test::edge_through(t, {5, 0, 0}), {5, 0, 0}).vertex;
+  const vt::AVertexId top = t.split_edge(test::edge_through(t, {5, 0, 8}), {5, 0, 8}).vertex;
+  const vt::AVertexId corner = test::vertex_at(t, {5, 0, 5});
+  const vt::AFaceId front = test::face_with(t, foot, top, {0, -1, 0});
+  const vt::AEdgeId along_wall = test::edge_between(t, corner, top);
+  REQUIRE(t.bodies().size() == 1);
+  const auto path = straight_path(t, t.bodies()[0], t.face(front).surface, foot, top, 1e-6);
+  test::require_valid(t);
+  REQUIRE(path.size() == 2);
+  CHECK(t.start_of(path[0]) == foot);
+  CHECK(t.end_of(path[0]) == corner);
+  CHECK(path[1].edge == along_wall);
+  CHECK(t.end_of(path[1]) == top);
+  for (vt::AFaceId f : t.faces_of(path[0].edge)) CHECK_FALSE(has_overlapping_edges(t, f));
+}
