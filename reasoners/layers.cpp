@@ -186,8 +186,13 @@ bool inside_unrolled(const AnalysisTopology& t, AFaceId x, const CylinderSection
     for (const AOrientedEdge& oe : l.edges) {
       const auto& poly = t.edge(oe.edge).polyline;
       for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-        const double a0 = wrap(s.angle(poly[i]) - angle), a1 = a0 + wrap(s.angle(poly[i + 1]) - s.angle(poly[i]));
-        if ((a0 > 0) == (a1 > 0)) continue;  // the segment does not pass the ray's angle
+        // Each point's offset from the ray by the same expression for both segments it ends:
+        // a polyline point on the ray (a facet's vertex at the probe's angle) then falls on
+        // the same side for the segment before it and the one after, and the rim through it
+        // counts once (offsets summed along the segment rounded apart and counted it never). A segment whose
+        // offsets differ by more than half a turn passes the opposite angle, not the ray.
+        const double a0 = wrap(s.angle(poly[i]) - angle), a1 = wrap(s.angle(poly[i + 1]) - angle);
+        if ((a0 > 0) == (a1 > 0) || std::abs(a1 - a0) > std::numbers::pi) continue;
         const double u = a0 / (a0 - a1);
         const double h = (1 - u) * kernel::dot(poly[i], d) + u * kernel::dot(poly[i + 1], d);
         crossings += h > z;
