@@ -188,6 +188,15 @@ vt::SplitFaceResult split_or_refuse(vt::AnalysisTopology& t, vt::AFaceId f, vt::
     for (const auto& oe : l.edges)
       if (kernel::dist_to_polyline(middle, t.edge(oe.edge).polyline) <= slack)
         throw Refusal("a cut on face " + std::to_string(f.value()) + " runs along its boundary");
+  // A vertex of the face on the cut between its ends: the cut runs along the boundary up to
+  // it or touches the boundary there, and split_face would leave a face whose loop runs back
+  // along itself (a notch's corner on a lateral cut, seed 101000931).
+  for (const auto& l : loops)
+    for (const auto& oe : l.edges) {
+      const vt::AVertexId v = t.start_of(oe);
+      if (v != a && v != b && kernel::dist_to_polyline(t.vertex(v).point, course) <= slack)
+        throw Refusal("a cut on face " + std::to_string(f.value()) + " passes through its vertex " + std::to_string(v.value()));
+    }
   return t.split_face(f, a, b, std::move(path));
 }
 

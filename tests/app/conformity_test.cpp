@@ -545,3 +545,29 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a boss centred on a rib's side face and a notch biting into a wall's foot mesh", "[app][property]") {
+  // Seed 101000460: the level at the rib's top met the boss's wall where its arc's middle lay
+  // on a facet's vertex; the wall test (a ray up from the arc) missed the rim there and the
+  // section lacked that arc (layers' inside_unrolled). Seed 101000931: a lateral cut ran up a
+  // notch's edge and on through the plate's bottom face, leaving a loop that runs back along
+  // itself (split_or_refuse refuses a cut through a vertex of its face now). Both were
+  // refused with residual cells ("the section has 1 edges at vertex ...").
+  require_valid("s101000460", R"(rotate([-90, 0, 0])
+union() {
+  cube([108.60, 178.39, 2.61]);
+  translate([31.81, 82.44, 2.61]) cube([2.82, 14.99, 13.94]);
+  translate([0.00, 156.24, 2.61]) cube([108.60, 5.31, 4.30]);
+  translate([34.63, 89.94, 2.61]) cylinder(r = 3.81, h = 16.69, $fn = 29);
+}
+)");
+  require_valid("s101000931", R"(rotate([-90, 0, 0])
+difference() {
+  union() {
+    cube([148.77, 56.92, 7.59]);
+    translate([0.00, 33.30, 7.59]) cube([148.77, 2.65, 20.35]);
+  }
+  translate([-1.00, 27.67, -1.00]) cube([28.92, 6.68, 9.59]);
+}
+)");
+}

@@ -3,6 +3,7 @@
 // topology valid after the whole sequence, every claimed cell a proper one-to-one sweep.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
 
 #include "kernel/build_model.h"
@@ -122,6 +123,39 @@ TEST_CASE("reasoners/decompose: cuts that meet at an edge of their cell keep eve
       check_plans(m, t, d);
     }
   }
+}
+
+TEST_CASE("reasoners/decompose: a lateral cut through a notch's corner is refused, not made with a spike", "[reasoners][property]") {
+  // Random part 101000931 (turned to lie along y): a notch through the plate bites 1 mm into a
+  // wall's foot. A thin-sheet pair's lateral cut on the plate's bottom face ran from the
+  // wall's side up along the notch's edge and on through the face: split_face left a face
+  // whose loop runs back along itself, the cells round it overlapped the notch's faces, and
+  // the layers' section at the notch's floor missed edges (the part was refused). The cut
+  // passes through a vertex of the face, which split_or_refuse refuses now.
+  const kernel::Model m = kernel::build_model(
+      "multmatrix([[1, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]]) { difference() { union() {"
+      " cube(size = [148.77, 56.92, 7.59]);"
+      " multmatrix([[1, 0, 0, 0], [0, 1, 0, 33.3], [0, 0, 1, 7.59], [0, 0, 0, 1]]) { cube(size = [148.77, 2.65, 20.35]); } }"
+      " multmatrix([[1, 0, 0, -1], [0, 1, 0, 27.67], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [28.92, 6.68, 9.59]); } } }",
+      "n.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  t.set_checking(true);
+  const Decomposition d = decompose(m, t);
+  for (const auto& n : d.notes) UNSCOPED_INFO(n);
+  test::require_valid(t);
+  CHECK(d.residual.empty());
+  check_plans(m, t, d);
+  // Every face's loops turn at every vertex: no edge runs back along the one before it.
+  for (vt::AFaceId f : t.faces())
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (std::size_t i = 0; i < l.edges.size(); ++i) {
+        auto a = t.edge(l.edges[i].edge).polyline, b = t.edge(l.edges[(i + 1) % l.edges.size()].edge).polyline;
+        if (l.edges[i].sense == kernel::Sense::Reversed) std::reverse(a.begin(), a.end());
+        if (l.edges[(i + 1) % l.edges.size()].sense == kernel::Sense::Reversed) std::reverse(b.begin(), b.end());
+        const kernel::Vec3 back = kernel::normalized(a[a.size() - 2] - a.back()), on = kernel::normalized(b[1] - b.front());
+        INFO("face " << f.value() << ", edges " << l.edges[i].edge.value() << " and " << l.edges[(i + 1) % l.edges.size()].edge.value());
+        CHECK(kernel::dot(back, on) < 1 - 1e-9);
+      }
 }
 
 TEST_CASE("reasoners/decompose: every corpus model decomposes into valid cells", "[reasoners][property]") {

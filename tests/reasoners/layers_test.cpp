@@ -167,3 +167,19 @@ TEST_CASE("reasoners/layers: an overlap ring with two points closer than the tol
   CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
   CHECK(swept_volume(r) == Approx(137.75 * 185.36 * 5.96 - 38.89 * 32.47 * 1.94 - 8.41 * 26.91 * 2.05).epsilon(1e-6));
 }
+
+TEST_CASE("reasoners/layers: a boss centred on a rib's side face is cut round its whole wall at the rib's top", "[reasoners][property]") {
+  // Random part 101000460 without its second rib, turned to lie along z: the boss's axis lies
+  // in the rib's side plane, so the level at the rib's top meets the boss's wall at its two
+  // points on that plane, and the arc between them has its middle on a facet's vertex. The
+  // test whether that arc is on the wall (a ray up from it) missed the rim through that vertex
+  // and left the arc out: the section had 1 edge at a vertex and the boss stayed residual.
+  const Layered r = layered(
+      "union() { cube(size = [108.6, 178.39, 2.61]);"
+      " multmatrix([[1, 0, 0, 31.81], [0, 1, 0, 82.44], [0, 0, 1, 2.61], [0, 0, 0, 1]]) { cube(size = [2.82, 14.99, 13.94]); }"
+      " multmatrix([[1, 0, 0, 34.63], [0, 1, 0, 89.94], [0, 0, 1, 2.61], [0, 0, 0, 1]]) "
+      "{ cylinder($fn = 29, h = 16.69, r1 = 3.81, r2 = 3.81, center = false); } }");
+  for (const auto& n : r.d.notes) CHECK(n.find("the section has") == std::string::npos);
+  CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
+  swept_volume(r);  // every plan's walls and ends checked
+}
