@@ -189,8 +189,9 @@ bool inside_unrolled(const AnalysisTopology& t, AFaceId x, const CylinderSection
         // Each point's offset from the ray by the same expression for both segments it ends:
         // a polyline point on the ray (a facet's vertex at the probe's angle) then falls on
         // the same side for the segment before it and the one after, and the rim through it
-        // counts once (offsets summed along the segment rounded apart and counted it never). A segment whose
-        // offsets differ by more than half a turn passes the opposite angle, not the ray.
+        // counts once. (The end's offset as the start's plus the step rounded differently
+        // from the next segment's start and counted that rim never, seed 101000460.) A
+        // segment whose offsets differ by more than half a turn passes the opposite angle.
         const double a0 = wrap(s.angle(poly[i]) - angle), a1 = wrap(s.angle(poly[i + 1]) - angle);
         if ((a0 > 0) == (a1 > 0) || std::abs(a1 - a0) > std::numbers::pi) continue;
         const double u = a0 / (a0 - a1);

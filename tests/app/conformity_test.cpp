@@ -156,9 +156,10 @@ TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and b
   // Seed 21000863: the cross rib sinks 0.05 into the plate and ends 0.41 over the rib below
   // it; the cut left the plate cell between them a top face whose loop runs out along the
   // rib's foot and back (its edges were not split where the foot's piece was split off), and
-  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h now
-  // leaves that cell residual in the sheets' sequence, and the layers-first fallback meshes
-  // the part.
+  // its sweep met the rib's hexes without sharing nodes (exit 4). reasoners/plan_check.h
+  // left that cell residual in the sheets' sequence; now the prism pair's cut that made the
+  // loop (up the foot's edge and on through the face) is refused by split_or_refuse, as it
+  // passes through a vertex of the face. The layers-first fallback meshes the part.
   test::TempDir dir;
   const fs::path scad = dir.path() / "s21000863.scad";
   const std::string source = R"(union() {
@@ -176,7 +177,8 @@ TEST_CASE("app/conformity: a cell with a face whose loop runs along a line and b
                                         " --reasoners thin-sheet,sweepable,prism,layers");
   INFO(sheets.output);
   CHECK(sheets.exit_code == 0);
-  CHECK(sheets.output.find("overlap (its loop runs along a line and back); left residual") != std::string::npos);
+  CHECK(sheets.output.find("passes through its vertex") != std::string::npos);
+  CHECK(sheets.output.find(", 0 residual)") == std::string::npos);  // that sequence leaves cells
   require_valid("s21000863", source);
 }
 
