@@ -91,8 +91,10 @@ vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::Cu
     for (const vt::CutPiece& piece : sheet)
       for (const vt::ALoop& l : piece.loops)
         for (const vt::AOrientedEdge& oe : l.edges) {
-          if (t.edge(oe.edge).kind == vt::Kind::Orphan) continue;
+          // An orphan edge runs through a cell's inside until a cut puts faces on it; from
+          // then on it bounds those faces' cells like any other edge.
           const auto fs = t.faces_of(oe.edge);
+          if (t.edge(oe.edge).kind == vt::Kind::Orphan && fs.empty()) continue;
           if (std::none_of(fs.begin(), fs.end(), [&](vt::AFaceId f) { return bounds(t, f, c); })) return false;
         }
     return true;
