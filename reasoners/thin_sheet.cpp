@@ -226,7 +226,9 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
 
 /// Whether a cut segment's neighbouring face reaches into the slab between the pair's planes
 /// (a blind pocket's wall below its rim): the lateral there is partly the model's boundary, so
-/// the pair cannot be cut as a whole yet.
+/// the pair cannot be cut as a whole yet. Only the neighbour's boundary over the segment
+/// counts: a large face (a plate's top beside a gusset) may have corners inside the slab's
+/// depth far away, at other features, that the cutting piece never meets.
 bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vector<std::vector<Segment>>& rings, double tol) {
   // Vertices, not polyline points: an edge that runs across the slab from one plane to the
   // other (a notch's edge where a rib meets a wall) is no reach into it.
@@ -235,8 +237,9 @@ bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vect
       if (!s.cut || !s.neighbor.valid()) continue;
       for (const vt::ALoop& l : t.face(s.neighbor).loops)
         for (const AOrientedEdge& oe : l.edges) {
-          const double h = depth(p, t.vertex(t.edge(oe.edge).start).point);
-          if (h > tol && h < p.d - tol) return true;
+          const Vec3 q = t.vertex(t.edge(oe.edge).start).point;
+          const double h = depth(p, q);
+          if (h > tol && h < p.d - tol && kernel::distance_to_loop({s.a, s.b}, p.frame.to2(q)) <= tol) return true;
         }
     }
   return false;
@@ -414,6 +417,16 @@ bool face_within(const vt::Translator& tr, AFaceId f, const Frame& fr, const ker
   return true;
 }
 
+/// Whether every face of the cell lies on one plane: a cell of no volume, which a cutting piece
+/// laid over a face of its own cell would cut off.
+bool is_flat(const AnalysisTopology& t, vt::ABodyId cell, double tol) {
+  const auto& faces = t.body(cell).faces;
+  return std::all_of(faces.begin(), faces.end(), [&](const vt::AOrientedFace& of) {
+    const kernel::Surface& s = t.face(of.face).surface;
+    return std::holds_alternative<kernel::Plane>(s) && kernel::same_surface(s, t.face(faces.front().face).surface, 1e-9, tol);
+  });
+}
+
 /// Step 4: the plan of the cell holding the overlap.
 std::optional<SweepPlan> plan_for(const AnalysisTopology& t, const vt::Translator& tr, const Pair& p, vt::ABodyId cell,
                                   double tol, const std::string& reasoner) {
@@ -509,6 +522,8 @@ SweepPlan extract(AnalysisTopology& t, const kernel::Model& design, const Pair& 
   if (cuts.homeless) throw Refusal("a cutting sheet lies in no cell");
   if (cuts.leftover) throw Refusal("the cutting sheets do not separate the overlap from its cell");
   const std::vector<vt::ABodyId>& touched = cuts.made;
+  for (vt::ABodyId cell : touched)
+    if (t.body(cell).alive && is_flat(t, cell, tol)) throw Refusal("a cutting piece lies on a face of its cell (a cell of no volume)");
   const vt::Translator tr(design, t);
   for (vt::ABodyId cell : touched)
     if (t.body(cell).alive)
