@@ -235,12 +235,19 @@ bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vect
   for (const auto& segs : rings)
     for (const Segment& s : segs) {
       if (!s.cut || !s.neighbor.valid()) continue;
-      for (const vt::ALoop& l : t.face(s.neighbor).loops)
-        for (const AOrientedEdge& oe : l.edges) {
-          const Vec3 q = t.vertex(t.edge(oe.edge).start).point;
-          const double h = depth(p, q);
-          if (h > tol && h < p.d - tol && kernel::distance_to_loop({s.a, s.b}, p.frame.to2(q)) <= tol) return true;
-        }
+      // The neighbour, and any face of the cell itself on the cutting surface (the outer face
+      // of a wall above a gusset that stands against it: the piece would lie over it).
+      std::vector<AFaceId> reaching{s.neighbor};
+      for (const vt::AOrientedFace& of : t.body(p.cell).faces)
+        if (of.face != s.neighbor && kernel::same_surface(t.face(of.face).surface, s.surface, 1e-9, tol))
+          reaching.push_back(of.face);
+      for (AFaceId x : reaching)
+        for (const vt::ALoop& l : t.face(x).loops)
+          for (const AOrientedEdge& oe : l.edges) {
+            const Vec3 q = t.vertex(t.edge(oe.edge).start).point;
+            const double h = depth(p, q);
+            if (h > tol && h < p.d - tol && kernel::distance_to_loop({s.a, s.b}, p.frame.to2(q)) <= tol) return true;
+          }
     }
   return false;
 }

@@ -63,13 +63,17 @@ TEST_CASE("reasoners/decompose: unknown reasoners are named", "[reasoners][unit]
 }
 
 TEST_CASE("reasoners/decompose: what the sheets leave residual is decomposed again in layers first", "[reasoners][unit]") {
-  // A blind pocket that a rectangular hole cuts into (random part 12000071, along z): sheets
-  // first leave a residual cell beside the hole; layers first claim every cell.
+  // A round hole that cuts into a rib's foot (random part 103000350, along z): sheets first
+  // leave a residual cell beside the hole; layers first claim every cell. (Random part
+  // 12000071, a blind pocket that a rectangular hole cuts into, was the example until the
+  // sheets learnt to cut it too.)
   const kernel::Model m = kernel::build_model(
-      "difference() { difference() { cube(size = [168.63, 129.47, 6.89]);"
-      " multmatrix([[1, 0, 0, 126.16], [0, 1, 0, 9.13], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [21.76, 10.14, 3.45]); } }"
-      " multmatrix([[1, 0, 0, 122.4], [0, 1, 0, 5.09], [0, 0, 1, -1], [0, 0, 0, 1]]) { cube(size = [23.48, 13.01, 8.89]); } }",
-      "pocket.csg").model;
+      "union() { difference() { cube(size = [110.75, 33.77, 6.33], center = false);"
+      " multmatrix([[1, 0, 0, 74.69], [0, 1, 0, 19.13], [0, 0, 1, -1], [0, 0, 0, 1]]) {"
+      " cylinder($fn = 32, $fa = 12, $fs = 2, h = 8.33, r1 = 2.89, r2 = 2.89, center = false); } }"
+      " multmatrix([[1, 0, 0, 71.57], [0, 1, 0, 5.45], [0, 0, 1, 6.33], [0, 0, 0, 1]]) {"
+      " cube(size = [3.12, 27.36, 8.79], center = false); } }",
+      "rib_hole.csg").model;
   DecomposeOptions alone;
   alone.fallbacks.clear();
   vt::AnalysisTopology t1 = vt::AnalysisTopology::from_design(m);
