@@ -4,10 +4,12 @@
 // leave (random parts of issue 8, tests/support/shape_generator.h).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 
 #include "kernel/build_model.h"
 #include "reasoners/decompose.h"
+#include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
 #include "tests/support/vt_fixtures.h"
 #include "vt/translator.h"
@@ -99,4 +101,38 @@ TEST_CASE("reasoners/thin_sheet: a plate's corners far from a gusset do not hold
       CHECK(design_name(m, t, of.face).find("linear_extrude") == std::string::npos);
     }
   CHECK(gusset_swept_between_caps(m, t, d));
+}
+
+TEST_CASE("reasoners/thin_sheet: no cut is laid over a face of its own cell beside a gusset", "[reasoners][unit]") {
+  // Random part 101000578 without its boss and holes: a gusset against a wall's outer face,
+  // with a stiffener on the same face further along. A prism pair across the wall (its top
+  // and the plate's top) reached the gusset's cap, and its cut along the wall's outer plane
+  // ran on over the wall's own outer face above the gusset: the cells left had no volume
+  // between the face and the cut, and the gusset stayed residual with them. That face of the
+  // cell, on the cut's surface and reaching into the slab over the cut segment, now holds
+  // the pair up as a neighbour reaching into the slab does.
+  const kernel::Model m = kernel::build_model(
+      "multmatrix([[1, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]]) { union() {"
+      " cube(size = [134.14, 55.9, 7.97], center = false);"
+      " multmatrix([[1, 0, 0, 0], [0, 1, 0, 40.82], [0, 0, 1, 7.97], [0, 0, 0, 1]]) { cube(size = [134.14, 5.76, 20.2], center = false); }"
+      " multmatrix([[1, 0, 0, 95.79], [0, 1, 0, 46.58], [0, 0, 1, 7.97], [0, 0, 0, 1]]) { cube(size = [3.04, 6.42, 11.98], center = false); }"
+      " multmatrix([[1, 0, 0, 37], [0, 1, 0, 46.58], [0, 0, 1, 7.97], [0, 0, 0, 1]]) {"
+      " multmatrix([[0, 0, 1, 0], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1]]) {"
+      " linear_extrude(height = 7.35, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = 2) {"
+      " polygon(points = [[0, 0], [5.22, 0], [0, 14.64]], paths = undef, convexity = 1); } } } } }",
+      "gusset_stiffener.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  const Decomposition d = default_sequence(m, t);
+  CHECK(d.residual.empty());
+  CHECK(gusset_swept_between_caps(m, t, d));
+  for (vt::ABodyId c : t.bodies())  // the cell's extent along each axis: no cell is flat
+    for (const kernel::Vec3 axis : {kernel::Vec3{1, 0, 0}, kernel::Vec3{0, 1, 0}, kernel::Vec3{0, 0, 1}}) {
+      double lo = 1e300, hi = -1e300;
+      for (const vt::AOrientedFace& of : t.body(c).faces) {
+        const auto [a, b] = extent_along(t, of.face, axis);
+        lo = std::min(lo, a), hi = std::max(hi, b);
+      }
+      INFO("cell " << c.value());
+      CHECK(hi - lo > 1e-3);
+    }
 }
