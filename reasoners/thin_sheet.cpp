@@ -224,30 +224,46 @@ std::vector<std::vector<Segment>> classify(const AnalysisTopology& t, const vt::
   return out;
 }
 
+/// Whether face x holds a point of the strip segment s x [0, d] just beside its corner q (on
+/// the segment's line, inside the slab): above or below q, moved a little towards the
+/// segment's middle. A face that only touches the strip along its lateral line holds none.
+bool covers_strip(const vt::Translator& tr, const Pair& p, const Segment& s, AFaceId x, Vec3 q) {
+  const double dx = s.b[0] - s.a[0], dy = s.b[1] - s.a[1], len = std::hypot(dx, dy);
+  if (!(len > 0)) return false;
+  const Point2 q2 = p.frame.to2(q);
+  const double along = std::clamp(((q2[0] - s.a[0]) * dx + (q2[1] - s.a[1]) * dy) / len, 0.01 * len, 0.99 * len);
+  const Point2 at{s.a[0] + along * dx / len, s.a[1] + along * dy / len};
+  const double h = depth(p, q), step = 0.01 * std::min(h, p.d - h);
+  return tr.face_contains(x, p.frame.to3(at, -(h + step))) || tr.face_contains(x, p.frame.to3(at, -(h - step)));
+}
+
 /// Whether a cut segment's neighbouring face reaches into the slab between the pair's planes
 /// (a blind pocket's wall below its rim): the lateral there is partly the model's boundary, so
 /// the pair cannot be cut as a whole yet. Only the neighbour's boundary over the segment
 /// counts: a large face (a plate's top beside a gusset) may have corners inside the slab's
 /// depth far away, at other features, that the cutting piece never meets.
-bool reaches_into_slab(const AnalysisTopology& t, const Pair& p, const std::vector<std::vector<Segment>>& rings, double tol) {
+bool reaches_into_slab(const AnalysisTopology& t, const vt::Translator& tr, const Pair& p,
+                       const std::vector<std::vector<Segment>>& rings, double tol) {
   // Vertices, not polyline points: an edge that runs across the slab from one plane to the
   // other (a notch's edge where a rib meets a wall) is no reach into it.
   for (const auto& segs : rings)
     for (const Segment& s : segs) {
       if (!s.cut || !s.neighbor.valid()) continue;
-      // The neighbour, and any face of the cell itself on the cutting surface (the outer face
-      // of a wall above a gusset that stands against it: the piece would lie over it).
-      std::vector<AFaceId> reaching{s.neighbor};
-      for (const vt::AOrientedFace& of : t.body(p.cell).faces)
-        if (of.face != s.neighbor && kernel::same_surface(t.face(of.face).surface, s.surface, 1e-9, tol))
-          reaching.push_back(of.face);
-      for (AFaceId x : reaching)
+      // The neighbour, and any face of the cell itself on the cutting surface that covers part
+      // of the strip the piece would fill (the outer face of a wall above a gusset that stands
+      // against it: the piece would lie over it).
+      for (const vt::AOrientedFace& of : t.body(p.cell).faces) {
+        const AFaceId x = of.face;
+        const bool own = x != s.neighbor && kernel::same_surface(t.face(x).surface, s.surface, 1e-9, tol);
+        if (x != s.neighbor && !own) continue;
         for (const vt::ALoop& l : t.face(x).loops)
           for (const AOrientedEdge& oe : l.edges) {
             const Vec3 q = t.vertex(t.edge(oe.edge).start).point;
             const double h = depth(p, q);
-            if (h > tol && h < p.d - tol && kernel::distance_to_loop({s.a, s.b}, p.frame.to2(q)) <= tol) return true;
+            if (!(h > tol && h < p.d - tol && kernel::distance_to_loop({s.a, s.b}, p.frame.to2(q)) <= tol)) continue;
+            if (!own || covers_strip(tr, p, s, x, q)) return true;
           }
+      }
     }
   return false;
 }
@@ -567,7 +583,7 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
     for (const Pair& c : candidates) {
       rings = classify(t, tr, c, tol);
       const std::string who = reasoner + ": faces " + std::to_string(c.f.value()) + " and " + std::to_string(c.g.value());
-      if (reaches_into_slab(t, c, rings, tol)) {
+      if (reaches_into_slab(t, tr, c, rings, tol)) {
         waiting.push_back(who + ": a side face reaches into the slab between them; left residual");
         continue;
       }
