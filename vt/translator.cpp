@@ -117,18 +117,20 @@ std::vector<Translator::EdgeTwin> Translator::translated_edges(AFaceId from, AFa
       const AEdge& a = t_.edge(of.edge);
       const kernel::Vec3 mid = edge_midpoint(of.edge) + shift;
       // The midpoints of two polylines of one curve (the sides of a hole cut at two levels,
-      // whose facets were split at different points) can differ by more than tol.
-      double best = std::max(tol, kMidpointSlack * edge_length(of.edge));
+      // whose facets were split at different points) can differ by more than tol, and so can
+      // ends that a split put on the other polyline (split_edge takes its closest point).
+      const double slack = std::max(tol, kMidpointSlack * edge_length(of.edge));
+      double best = slack;
       std::optional<EdgeTwin> twin;
       for (const ALoop& lt : t_.face(to).loops)
         for (const AOrientedEdge& ot : lt.edges) {
           const AEdge& b = t_.edge(ot.edge);
           const double d = kernel::distance(mid, edge_midpoint(ot.edge));
           if (ot.edge == of.edge || d > best) continue;
-          const bool same = kernel::distance(point(a.start) + shift, point(b.start)) <= tol &&
-                            kernel::distance(point(a.end) + shift, point(b.end)) <= tol;
-          const bool opposite = kernel::distance(point(a.start) + shift, point(b.end)) <= tol &&
-                                kernel::distance(point(a.end) + shift, point(b.start)) <= tol;
+          const bool same = kernel::distance(point(a.start) + shift, point(b.start)) <= slack &&
+                            kernel::distance(point(a.end) + shift, point(b.end)) <= slack;
+          const bool opposite = kernel::distance(point(a.start) + shift, point(b.end)) <= slack &&
+                                kernel::distance(point(a.end) + shift, point(b.start)) <= slack;
           if (!same && !opposite) continue;
           best = d;
           twin = EdgeTwin{of.edge, ot.edge, same && (!opposite || closed_same_sense(of.edge, ot.edge, shift))};

@@ -41,10 +41,11 @@ class Translator {
   kernel::Vec3 project(AFaceId f, kernel::Vec3 p) const;
 
   /// An edge of face `from` and its image on face `to` under a translation (the edge of a
-  /// sweep's target that its source edge is moved onto): ends match within tol and the
-  /// arc-length midpoints within tol or kMidpointSlack of the edge's length, whichever is
-  /// larger (two polylines of one curve need not pass through the same points: a hole's
-  /// side split at two levels at different facet points); `same_sense` when start goes onto
+  /// sweep's target that its source edge is moved onto): the ends and the arc-length
+  /// midpoints match within tol or kMidpointSlack of the edge's length, whichever is larger
+  /// (two polylines of one curve need not pass through the same points: a hole's side split
+  /// at two levels at different facet points, a vertex that split_edge put on the closest
+  /// point of the other level's polyline, off the exact image); `same_sense` when start goes onto
   /// start (for a closed edge, whose ends say nothing, when its quarter point goes onto the
   /// image's). At most one image per edge: the one with the closest midpoint.
   static constexpr double kMidpointSlack = 1e-4;

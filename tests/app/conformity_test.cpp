@@ -592,3 +592,28 @@ difference() {
 }
 )");
 }
+
+TEST_CASE("app/conformity: a sweep's ends are twinned where a split put a vertex off the exact image", "[app][property]") {
+  // Seed 107001222: a bottom pocket that a round hole cuts into. The columns cut the slab
+  // above the pocket's floor; the floor's vertex where the pocket's edge meets the hole was
+  // copied onto the top face's hole edge by split_edge, which takes the closest point of that
+  // polyline: the top's arc passes through other facet points, so the vertex lay 1.5e-5 off
+  // the floor vertex's exact image. The sweep's end edges were not twinned (ends matched
+  // within the mesher's tolerance only), the top was paved apart from the floor, and the
+  // sweep between two different meshes was an internal error (exit 4). Ends now match within
+  // the slack the midpoints had (Translator::translated_edges).
+  require_valid("s107001222", R"(rotate([0, 90, 0])
+difference() {
+  union() {
+    difference() {
+      cube([50.99, 69.55, 2.34]);
+      translate([27.43, -1.00, -1.00]) cube([10.57, 8.95, 4.34]);
+    }
+    translate([15.05, 22.39, 1.93]) cube([35.94, 2.37, 8.40]);
+    translate([33.02, 22.39, 2.34]) cylinder(r = 4.51, h = 14.87, $fn = 27);
+  }
+  translate([16.97, 35.32, -1.00]) cylinder(r = 7.14, h = 4.34, $fn = 30);
+  translate([3.14, 35.89, -1.00]) cube([11.96, 18.76, 1.90]);
+}
+)");
+}
