@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <tuple>
 
 #include "kernel/build_model.h"
 #include "reasoners/sheet_geometry.h"
@@ -30,6 +31,23 @@ bool has_overlapping_edges(const vt::AnalysisTopology& t, vt::AFaceId f) {
   return false;
 }
 
+/// The L-bracket's front face (y = 0), an L with its inner corner at (5, 0, 5), with vertices
+/// split in at the foot (5, 0, 0) and the top (5, 0, 8) of the wall's inner side; the
+/// topology checks itself after every operator.
+struct FrontFace {
+  kernel::Model m = kernel::build_model(test::kLBracketCsg, "part.csg").model;
+  vt::AnalysisTopology t = checked(vt::AnalysisTopology::from_design(m));
+  vt::AVertexId foot = t.split_edge(test::edge_through(t, {5, 0, 0}), {5, 0, 0}).vertex;
+  vt::AVertexId top = t.split_edge(test::edge_through(t, {5, 0, 8}), {5, 0, 8}).vertex;
+  vt::AVertexId corner = test::vertex_at(t, {5, 0, 5});
+  vt::AFaceId front = test::face_with(t, foot, top, {0, -1, 0});
+
+  static vt::AnalysisTopology checked(vt::AnalysisTopology t) {
+    t.set_checking(true);
+    return t;
+  }
+};
+
 }  // namespace
 
 TEST_CASE("reasoners/sheet_geometry: a cut through a corner of the face, on along its edge, is refused", "[reasoners][unit]") {
@@ -37,13 +55,9 @@ TEST_CASE("reasoners/sheet_geometry: a cut through a corner of the face, on alon
   // (5, 0, 0) up the wall's inner side to (5, 0, 8) passes that corner and runs on along the
   // edge from it: the piece beside the plate's end would go out along that edge and come
   // back (seed 101000517's plate top, cut so by a lateral edge).
-  const kernel::Model m = kernel::build_model(test::kLBracketCsg, "part.csg").model;
-  auto t = vt::AnalysisTopology::from_design(m);
-  t.set_checking(true);
-  const vt::AVertexId foot = t.split_edge(test::edge_through(t, {5, 0, 0}), {5, 0, 0}).vertex;
-  const vt::AVertexId top = t.split_edge(test::edge_through(t, {5, 0, 8}), {5, 0, 8}).vertex;
-  const vt::AVertexId corner = test::vertex_at(t, {5, 0, 5});
-  const vt::AFaceId front = test::face_with(t, foot, top, {0, -1, 0});
+  FrontFace ff;
+  vt::AnalysisTopology& t = ff.t;
+  const auto [foot, top, corner, front] = std::tuple(ff.foot, ff.top, ff.corner, ff.front);
   const std::size_t faces_before = t.faces().size();
   try {
     split_or_refuse(t, front, foot, top);
@@ -81,13 +95,9 @@ TEST_CASE("reasoners/sheet_geometry: a cut across the face between two of its ed
 TEST_CASE("reasoners/sheet_geometry: straight_path stops at the corner and takes the edge on from there", "[reasoners][unit]") {
   // The same course as above through straight_path: a new edge from (5, 0, 0) to the corner,
   // then the edge already there up the wall's side to (5, 0, 8).
-  const kernel::Model m = kernel::build_model(test::kLBracketCsg, "part.csg").model;
-  auto t = vt::AnalysisTopology::from_design(m);
-  t.set_checking(true);
-  const vt::AVertexId foot = t.split_edge(test::edge_through(t, {5, 0, 0}), {5, 0, 0}).vertex;
-  const vt::AVertexId top = t.split_edge(test::edge_through(t, {5, 0, 8}), {5, 0, 8}).vertex;
-  const vt::AVertexId corner = test::vertex_at(t, {5, 0, 5});
-  const vt::AFaceId front = test::face_with(t, foot, top, {0, -1, 0});
+  FrontFace ff;
+  vt::AnalysisTopology& t = ff.t;
+  const auto [foot, top, corner, front] = std::tuple(ff.foot, ff.top, ff.corner, ff.front);
   const vt::AEdgeId along_wall = test::edge_between(t, corner, top);
   REQUIRE(t.bodies().size() == 1);
   const auto path = straight_path(t, t.bodies()[0], t.face(front).surface, foot, top, 1e-6);
