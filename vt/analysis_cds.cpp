@@ -123,6 +123,7 @@ void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopolog
   cds = sorted(std::move(cds));
   const DesignIds d(cds);
   const auto parts = t.parts();
+  const std::uint32_t stored_last = cds.last_id;  // every id above it is new in this store
   const AnalysisIds ids = assign_ids(cds, t, parts);
   // Loops and shells of the analysis topology are rebuilt; each keeps the id of the one it
   // replaces at the same (face or body, position).
@@ -139,21 +140,26 @@ void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopolog
     return it != kept_boundary.end() ? it->second : issue_entity_id(cds);
   };
   const Translator tr(design, t);
+  // A stored entity is updated in place (the entities stay sorted by id); new ones, and the
+  // loops and shells erased above, are gathered and put back at the end, in one sort.
+  std::vector<Entity> fresh;
   auto put = [&](Entity e) {
-    const auto it = std::lower_bound(cds.entities.begin(), cds.entities.end(), e.id,
-                                     [](const Entity& x, EntityId id) { return x.id < id; });
+    const auto it = e.id.value() > stored_last
+                        ? cds.entities.end()
+                        : std::lower_bound(cds.entities.begin(), cds.entities.end(), e.id,
+                                           [](const Entity& x, EntityId id) { return x.id < id; });
     if (it != cds.entities.end() && it->id == e.id) *it = std::move(e);
-    else cds.entities.insert(it, std::move(e));
+    else fresh.push_back(std::move(e));
   };
   // An entity the CDS does not hold yet is a new virtual one.
   auto is_virtual = [&](int dim, std::uint32_t k) {
     const EntityId id = ids(dim, k);
-    return !has_entity(cds, id) || entity(cds, id).origin == Origin::Analysis;
+    return id.value() > stored_last || entity(cds, id).origin == Origin::Analysis;
   };
   // The kernel entity of an analysis entity that is still its design entity, if it is one.
   auto design_of = [&](int dim, std::uint32_t k) -> std::optional<std::uint32_t> {
     const EntityId id = ids(dim, k);
-    if (!has_entity(cds, id)) return std::nullopt;
+    if (id.value() > stored_last) return std::nullopt;
     const Entity& e = entity(cds, id);
     return e.origin == Origin::Design ? std::optional(e.design_index) : std::nullopt;
   };
@@ -245,6 +251,7 @@ void store_analysis(Cds& cds, const kernel::Model& design, const AnalysisTopolog
     for (std::uint32_t i = 0; i < shell_ids.size(); ++i)
       rows.push_back({cell, shell_ids[i], +1, i == 0 ? Role::Outer : Role::Inner, i});
   }
+  cds.entities.insert(cds.entities.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
   cds.analysis_topology = std::move(rows);
   cds.vt_relation.clear();
   for (const VtRecord& r : t.history())
