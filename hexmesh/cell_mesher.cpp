@@ -37,8 +37,18 @@ struct Unpaved {
 
 class Mesher {
  public:
-  Mesher(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a, double tol)
-      : t_(t), tr_(tr), a_(a), nodes_(tol), tol_(tol) {}
+  Mesher(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a, double tol,
+         const MeshNumbering& numbering)
+      : t_(t), tr_(tr), a_(a), nodes_(tol), tol_(tol), numbering_(numbering) {
+    // The frozen nodes first: registry ids 1..f are theirs, so the meshers meet them.
+    for (std::size_t i = 0; i < numbering.frozen.size(); ++i) {
+      const Node& n = numbering.frozen[i];
+      VTM_REQUIRE(n.id < numbering.first_node && (i == 0 || numbering.frozen[i - 1].id < n.id),
+                  "mesh_cells: frozen node " + std::to_string(n.id) + " is out of order or not below the first new id");
+      VTM_REQUIRE(nodes_.at(n.point) == i + 1, "mesh_cells: frozen node " + std::to_string(n.id) +
+                                                   " lies on another frozen node");
+    }
+  }
 
   /// Edges that climb along a sweep take their nodes at the cell's layer heights (each band
   /// divided evenly), so that the sweep's layers meet them; other edges are divided evenly.
@@ -221,9 +231,8 @@ class Mesher {
       out.volume.elements.reserve(hexes);
       out.scaled_jacobian.reserve(hexes);
       for (std::size_t c = 0; c < a_.sweeps.size(); ++c) sweep_cell(a_.sweeps[c], static_cast<std::uint32_t>(c + 1), out);
-      out.volume.nodes.reserve(nodes_.points().size());
-      for (std::uint32_t id = 1; id <= nodes_.points().size(); ++id) out.volume.nodes.push_back({id, nodes_.points()[id - 1]});
       for (const auto& [f, fm] : faces_) out.faces.push_back({f, fm.quads});
+      renumber(out);
       return out;
     } catch (const Unpaved& u) {
       return u.diagnostic;
@@ -670,11 +679,32 @@ class Mesher {
     out.cells.push_back(s.cell);
   }
 
+  /// Registry ids to the numbering's: frozen nodes keep theirs, new ones count from
+  /// first_node; elements from first_element. The nodes are those the elements use.
+  void renumber(CellMeshes& out) const {
+    const std::size_t f = numbering_.frozen.size();
+    std::vector<std::uint32_t> id(nodes_.points().size() + 1, 0);
+    for (std::uint32_t r = 1; r < id.size(); ++r)
+      id[r] = r <= f ? numbering_.frozen[r - 1].id : numbering_.first_node + static_cast<std::uint32_t>(r - f - 1);
+    std::vector<char> used(id.size(), 0);
+    for (Element& e : out.volume.elements) {
+      e.id += numbering_.first_element - 1;
+      for (std::uint32_t& n : e.nodes) used[n] = 1, n = id[n];
+    }
+    for (auto& [face, quads] : out.faces)
+      for (auto& q : quads)
+        for (std::uint32_t& n : q) used[n] = 1, n = id[n];
+    out.volume.nodes.reserve(nodes_.points().size());
+    for (std::uint32_t r = 1; r < id.size(); ++r)  // registry order: frozen ids, then ascending new ones
+      if (used[r] || r > f) out.volume.nodes.push_back({id[r], r <= f ? numbering_.frozen[r - 1].point : nodes_.points()[r - 1]});
+  }
+
   const vt::AnalysisTopology& t_;
   const vt::Translator& tr_;
   const vt::MeshAttributes& a_;
   NodeRegistry nodes_;
   double tol_;
+  const MeshNumbering& numbering_;
   std::map<vt::AFaceId, FaceMesh> faces_;
   std::map<vt::AEdgeId, std::vector<double>> climbing_;
   std::set<vt::ABodyId> translated_;  // cells whose target is their source moved (a copy)
@@ -682,10 +712,11 @@ class Mesher {
 
 }  // namespace
 
-Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a) {
+Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
+                                const MeshNumbering& numbering) {
   std::vector<Vec3> pts;
   for (vt::AVertexId v : t.vertices()) pts.push_back(t.vertex(v).point);
-  return Mesher(t, tr, a, 1e-9 * std::max(kernel::diagonal(pts), 1e-300)).run();
+  return Mesher(t, tr, a, 1e-9 * std::max(kernel::diagonal(pts), 1e-300), numbering).run();
 }
 
 }  // namespace vtm::hexmesh

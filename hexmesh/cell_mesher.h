@@ -44,6 +44,23 @@ struct CellMeshes {
 ///      is the analysis face id.
 ///      Every other failure (a folded sweep, a wall that is not four-sided along the sweep)
 ///      throws ContractError.
-Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a);
+/// Numbering (§5.3, the re-mesh of an update):
+///   frozen         nodes of an earlier mesh the new one must meet under their ids (the
+///                  interfaces shared with cells that are not re-meshed), ascending ids; a
+///                  node the meshers reach at a frozen node's position (within the registry's
+///                  tolerance) is that node, with its id and its coordinates exactly
+///   first_node     the id of the first new node; the others follow in registration order
+///   first_element  the id of the first element
+/// Pre: frozen ids strictly ascending, every one below first_node, no two frozen nodes within
+///      the tolerance of each other (else ContractError).
+/// Post: the nodes are those the elements use, ascending ids; the default numbering gives
+///      nodes 1..n and elements 1..m, as before numbering existed.
+struct MeshNumbering {
+  std::vector<Node> frozen;
+  std::uint32_t first_node = 1;
+  std::uint32_t first_element = 1;
+};
+Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
+                                const MeshNumbering& numbering = {});
 
 }  // namespace vtm::hexmesh
