@@ -20,6 +20,7 @@
 #include "io/atomic_write.h"
 #include "io/bdf.h"
 #include "io/cds_store.h"
+#include "io/file_hash.h"
 #include "io/openscad.h"
 #include "io/run_folder.h"
 #include "io/stl.h"
@@ -39,9 +40,6 @@ namespace {
 const std::set<std::string> kRunFiles = {"mesh.bdf",    "interfaces.bdf", "mesh.vtu",     "model.stl",
                                          "cds.sqlite",  "report.json",    "timings.json", "mesh.png"};
 
-void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
-  io::write_text_atomically(file, j.dump(2) + "\n", "vtmesh mesh");
-}
 
 /// interfaces.bdf: the face meshes, one PSHELL per face, with only the GRIDs their quads use
 /// (under the ids they have in mesh.bdf).
@@ -66,10 +64,12 @@ hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfP
   return faces;
 }
 
-/// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.
-/// "size": the element size used, and where it came from ("--size", "default", or "finer
-/// than the default" with the default and the face it was too coarse for). "reasoners": the
-/// sequence that made the decomposition (the default, its fallback, or --reasoners).
+}  // namespace
+
+void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
+  io::write_text_atomically(file, j.dump(2) + "\n", "vtmesh mesh");
+}
+
 nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
                                    const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
                                    const MeshVerdict* check) {
@@ -94,11 +94,14 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
   return report;
 }
 
+namespace {
+
 /// Every file of the run but timings.json, into the open run folder (`check`: see mesh_report).
 /// `progress` may be null (the files written on a thread of their own).
 void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
                const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q, Progress* progress,
-               const MeshVerdict* check = nullptr) {
+               const MeshVerdict* check = nullptr, const UpdateRecord* update = nullptr) {
+  if (update) copy_previous(run, update->previous);
   if (progress) progress->stage(fmt::format("writing mesh.bdf ({} hexes)", cm.volume.elements.size()));
   // mesh.bdf: one PSOLID per analysis cell (the mesh collectors of §5).
   std::vector<io::BdfProperty> props;
@@ -124,8 +127,11 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
   vt::Cds cds = pipeline_cds(p);
   store_mesh(cds, cm, faces, attrs);
+  cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
   io::write_cds(run.file("cds.sqlite"), cds);
-  write_json(run.file("report.json"), mesh_report(cl, p, cm, attrs, q, check));
+  nlohmann::ordered_json report = mesh_report(cl, p, cm, attrs, q, check);
+  if (update) report.update(update->report);
+  write_json(run.file("report.json"), report);
 }
 
 /// The refusal of a model with residual cells: the region no strategy covers, cell by cell.
@@ -223,7 +229,7 @@ CheckedWrite check_while_writing(io::RunFolder& run, const CommandLine& cl, cons
   run.start();
   const auto t0 = std::chrono::steady_clock::now();
   auto files = std::async(std::launch::async, [&] {
-    write_run(run, cl, m.pipeline, m.meshes, m.attributes, q, nullptr);
+    write_run(run, cl, m.pipeline, m.meshes, m.attributes, q, nullptr, nullptr, m.update);
     return seconds_since(t0);
   });
   try {
@@ -240,6 +246,16 @@ CheckedWrite check_while_writing(io::RunFolder& run, const CommandLine& cl, cons
 }  // namespace
 
 const std::set<std::string>& mesh_run_files() { return kRunFiles; }
+
+void copy_previous(io::RunFolder& run, const std::filesystem::path& from) {
+  namespace fs = std::filesystem;
+  for (const std::string& name : kRunFiles) {
+    std::error_code ec;
+    if (!fs::is_regular_file(from / name, ec)) continue;
+    fs::copy_file(from / name, run.previous_file(name), fs::copy_options::overwrite_existing, ec);
+    if (ec) throw IoError("cannot copy " + (from / name).string() + " into " + run.previous_file(name).string() + ": " + ec.message());
+  }
+}
 
 int run_mesh(const CommandLine& cl) {
   if (cl.run.empty()) throw UsageError("vtmesh mesh: -o RUN is required");
@@ -280,7 +296,7 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
                                         {"write_s", w.write_s}});
   const bool replaced = run.commit();
   progress.finish();
-  if (replaced) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
+  if (replaced && !m.update) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
   std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
                            cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
                            cl.run);

@@ -22,14 +22,18 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 
 #include "app/commands.h"
 #include "app/pipeline.h"
+#include "app/mesh_verification.h"
 #include "app/progress.h"
 #include "hexmesh/cell_mesher.h"
+#include "hexmesh/quality.h"
 #include "io/run_folder.h"
 #include "vt/mesh_attributes.h"
 
@@ -40,6 +44,27 @@ int run_mesh(const CommandLine& cl);
 /// The files a mesh run folder may hold (io/run_folder.h).
 const std::set<std::string>& mesh_run_files();
 
+/// What `vtmesh update` adds to a run it writes whole (app/update_command.h): the files of the
+/// run it started from, copied into RUN/previous/, and its fields of report.json.
+struct UpdateRecord {
+  std::filesystem::path previous;   // the run folder being updated
+  nlohmann::ordered_json report;    // added to report.json, after the fields of a mesh run
+};
+
+/// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.
+/// "size": the element size used, and where it came from ("--size", "default", or "finer
+/// than the default" with the default and the face it was too coarse for). "reasoners": the
+/// sequence that made the decomposition (the default, its fallback, or --reasoners).
+/// Pre: cm's properties are 1..cm.cells.size(), cm.cells[i] the cell of attrs.sweeps[i].
+nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
+                                   const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
+                                   const MeshVerdict* check);
+/// Writes `j` (indented by 2, a final newline) atomically.
+void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j);
+
+/// Copies the run files of `from` (not its previous/) into run's RUN.tmp/previous/.
+void copy_previous(io::RunFolder& run, const std::filesystem::path& from);
+
 /// A meshed pipeline, as run_mesh has it before the self-check.
 struct MeshedRun {
   const Pipeline& pipeline;
@@ -47,6 +72,7 @@ struct MeshedRun {
   const hexmesh::CellMeshes& meshes;
   double mesh_s = 0;
   std::chrono::steady_clock::time_point started;  // for total_s
+  const UpdateRecord* update = nullptr;           // an update meshed afresh (its fallback)
 };
 
 /// The second half of run_mesh: the self-check, and RUN.tmp written meanwhile on a second

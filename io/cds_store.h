@@ -8,7 +8,8 @@
 ///   meta(key PRIMARY KEY, value)   'application' = 'vtmesh-cds', 'schema_version' = '2',
 ///                                  'source_hash' = Cds::source_hash,
 ///                                  'last_id' = Cds::last_id (decimal),
-///                                  'size' = Cds::size (the shortest decimal that reads back)
+///                                  'size' = Cds::size (the shortest decimal that reads back),
+///                                  'hash <file>' = the hash of each of Cds::files
 ///   parameter(name PRIMARY KEY, value)
 ///   reasoner(position PRIMARY KEY, name)
 ///   entity(id PRIMARY KEY, type, name, kind, origin,          -- enum words of vt/cds.h

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "io/openscad.h"
+#include "io/file_hash.h"
 
 #include <stdlib.h>
 
@@ -243,25 +244,17 @@ Override parse_override(std::string_view text) {
 }
 
 std::string model_source_hash(std::string_view file_bytes, const std::vector<Override>& overrides) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
-  const auto feed = [&h](std::string_view bytes) {
-    for (const char c : bytes) {
-      h ^= static_cast<unsigned char>(c);
-      h *= 0x100000001b3ULL;  // FNV-1a 64 prime
-    }
-  };
-  feed(file_bytes);
+  Fnv1a64 h;
+  h.feed(file_bytes);
   std::vector<Override> sorted = overrides;
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const Override& a, const Override& b) { return a.name < b.name; });
   for (const Override& o : sorted) {
-    feed(o.name);
-    feed("=");
-    feed(o.value);
+    h.feed(o.name);
+    h.feed("=");
+    h.feed(o.value);
   }
-  std::array<char, 17> hex{};
-  std::snprintf(hex.data(), hex.size(), "%016llx", static_cast<unsigned long long>(h));
-  return std::string(hex.data(), 16);
+  return h.hex();
 }
 
 ModelSource load_model(const std::filesystem::path& model, const std::vector<Override>& overrides,

@@ -60,6 +60,14 @@ void remove_folder(const fs::path& p) {
   if (ec) throw IoError("cannot remove the folder " + p.string() + ": " + ec.message());
 }
 
+/// RUN/previous: regular run files only.
+bool is_previous_folder(const fs::path& dir, const std::set<std::string>& files) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.symlink_status().type() != fs::file_type::regular || !is_run_file(e.path().filename().string(), files)) return false;
+  return !ec;
+}
+
 }  // namespace
 
 bool is_run_folder(const fs::path& dir, const std::set<std::string>& files) {
@@ -68,6 +76,10 @@ bool is_run_folder(const fs::path& dir, const std::set<std::string>& files) {
   bool marker = false;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
+    if (name == kPreviousFolder && e.symlink_status().type() == fs::file_type::directory) {
+      if (!is_previous_folder(e.path(), files)) return false;
+      continue;
+    }
     if (e.symlink_status().type() != fs::file_type::regular) return false;
     if (name == kRunMarker) marker = true;
     else if (!is_run_file(name, files)) return false;
@@ -128,6 +140,14 @@ fs::path RunFolder::file(const std::string& name) const {
   VTM_REQUIRE(started_ && !committed_, "RunFolder::file: the folder is not open");
   VTM_REQUIRE(files_.count(name), "RunFolder::file: " + name + " is not a run file");
   return tmp_ / name;
+}
+
+fs::path RunFolder::previous_file(const std::string& name) const {
+  const fs::path dir = file(name).parent_path() / kPreviousFolder;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw IoError("cannot create the folder " + dir.string());
+  return dir / name;
 }
 
 bool RunFolder::commit() {

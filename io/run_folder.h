@@ -6,8 +6,9 @@
 /// every run), or — a run written before the marker existed — a report.json whose top-level
 /// object has "model" and "elements"; and when, besides, every entry in it is a regular file
 /// whose name the caller lists as a run file (or such a file's leftover of an interrupted
-/// atomic write, "NAME.tmp" or "NAME.tmp-journal"). Anything else in it (a user's notes, a
-/// subfolder) makes it a user's folder.
+/// atomic write, "NAME.tmp" or "NAME.tmp-journal"), or the folder `previous` holding only run
+/// files (the run an update started from, `vtmesh update`). Anything else in it (a user's
+/// notes, another subfolder) makes it a user's folder.
 ///
 ///   RUN        absent, an empty folder, or a vtmesh run (replaced: "replacing" on stderr)
 ///   RUN.tmp    the new run while it is written; renamed to RUN by commit()
@@ -30,6 +31,8 @@ namespace vtm::io {
 
 /// The name of the marker file, and its contents (the same bytes in every run).
 inline constexpr const char* kRunMarker = ".vtmesh-run";
+/// The subfolder of a run that holds the files of the run it was updated from.
+inline constexpr const char* kPreviousFolder = "previous";
 
 /// Whether `dir` is a vtmesh run folder holding only names from `files` (and the marker), as
 /// defined above. False for a missing path, a file, an empty folder or a user's folder.
@@ -51,6 +54,9 @@ class RunFolder {
   void start();
   /// The path of one run file inside RUN.tmp. Pre: start() was called; `name` is in `files`.
   std::filesystem::path file(const std::string& name) const;
+  /// The path of one run file inside RUN.tmp/previous (created on the first call).
+  /// Pre: as for file(). Throws IoError if the folder cannot be created.
+  std::filesystem::path previous_file(const std::string& name) const;
   /// Puts RUN.tmp in place of RUN. Returns true if an earlier run was replaced.
   /// Pre: start() was called. Throws IoError if a rename fails (RUN is then the earlier run,
   /// or RUN.old holds it and the next start() puts it back).

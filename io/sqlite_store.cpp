@@ -23,6 +23,7 @@ using vt::EntityId;
 
 constexpr std::int64_t kApplicationId = 0x56544D43;  // "VTMC"
 constexpr std::string_view kApplicationName = "vtmesh-cds";
+constexpr const char* kFileHashKey = "hash ";  // meta key of a RunFile: "hash mesh.bdf"
 
 constexpr const char* kSchema[] = {
     "CREATE TABLE meta(key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)",
@@ -238,6 +239,11 @@ void write_meta(Database& db, const vt::Cds& cds) {
     s.bind(2, value);
     s.run();
   }
+  for (const vt::RunFile& f : cds.files) {  // 'hash <file>' sorts after the keys above
+    s.bind(1, std::string(kFileHashKey) + f.name);
+    s.bind(2, f.hash);
+    s.run();
+  }
 }
 
 void write_run_info(Database& db, const vt::Cds& cds) {
@@ -412,6 +418,7 @@ struct Identity {
   std::string source_hash;
   std::uint32_t last_id = 0;
   double size = 0;
+  std::vector<vt::RunFile> files;
 };
 
 // Application id, schema version, tables and meta.
@@ -454,7 +461,10 @@ Identity read_identity(Database& db) {
   const auto [end, ec] = std::from_chars(size_text.data(), size_text.data() + size_text.size(), size);
   if (size_text.empty() || ec != std::errc() || end != size_text.data() + size_text.size())
     db.invalid("meta 'size' is '" + size_text + "', not a number");
-  return {meta["source_hash"], static_cast<std::uint32_t>(std::stoull(last)), size};
+  std::vector<vt::RunFile> files;
+  for (const auto& [key, value] : meta)
+    if (key.rfind(kFileHashKey, 0) == 0) files.push_back({key.substr(std::string_view(kFileHashKey).size()), value});
+  return {meta["source_hash"], static_cast<std::uint32_t>(std::stoull(last)), size, std::move(files)};
 }
 
 std::vector<vt::Parameter> read_parameters(Database& db) {
@@ -585,6 +595,7 @@ vt::Cds read_cds(const fs::path& file) {
   cds.source_hash = identity.source_hash;
   cds.last_id = identity.last_id;
   cds.size = identity.size;
+  cds.files = identity.files;
   cds.parameters = read_parameters(db);
   cds.reasoners = read_reasoners(db);
   cds.entities = read_entities(db);

@@ -19,4 +19,9 @@ namespace vtm::reasoners {
 /// Pre: store_analysis(cds, ...) ran for the topology the decomposition refers to.
 void store_strategies(vt::Cds& cds, const Decomposition& d, const std::vector<std::string>& sequence);
 
+/// The inverse of store_strategies: the sweeps the CDS records, in analysis ids (entities'
+/// analysis_index), sorted by cell; walls ascending.
+/// Throws InputError naming the cell when its rows are incomplete or name no analysis face.
+std::vector<SweepPlan> load_sweeps(const vt::Cds& cds);
+
 }  // namespace vtm::reasoners

@@ -260,6 +260,7 @@ bool canonical_less(const CollectorRow& a, const CollectorRow& b) { return a.cel
 bool canonical_less(const BandRow& a, const BandRow& b) {
   return std::tie(a.cell, a.position) < std::tie(b.cell, b.position);
 }
+bool canonical_less(const RunFile& a, const RunFile& b) { return a.name < b.name; }
 
 Cds sorted(Cds cds) {
   sort_canonical(cds.parameters);
@@ -270,6 +271,7 @@ Cds sorted(Cds cds) {
   sort_canonical(cds.recipe);
   sort_canonical(cds.collectors);
   sort_canonical(cds.bands);
+  sort_canonical(cds.files);
   return cds;
 }
 

@@ -51,7 +51,7 @@
 /// Canonical order (checked by check_valid; the SQLite store reads rows back in this order):
 ///   parameters by name; reasoners in run order; entities by id; topology rows by
 ///   (bounded, position); vt_relation by (operation, virtual_entity, host, no host last);
-///   recipe by (entity, key); collectors by cell; bands by (cell, position).
+///   recipe by (entity, key); collectors by cell; bands by (cell, position); files by name.
 ///
 /// Source: paper §3.1 (relations), §3.3 (virtual entity kinds), §3.4 (recipe), §4.1 (name and
 /// geometric attributes), §5 (mesh collectors). Deviations: geometry that the paper keeps in
@@ -230,6 +230,14 @@ struct Parameter {
   friend bool operator==(const Parameter&, const Parameter&) = default;
 };
 
+/// A deck of the run and the hash of its bytes as written (io/file_hash.h): `vtmesh update`
+/// splices only into a deck that still has that hash (one edited by hand is left alone).
+struct RunFile {
+  std::string name;                     // "mesh.bdf", "interfaces.bdf"
+  std::string hash;
+  friend bool operator==(const RunFile&, const RunFile&) = default;
+};
+
 struct Cds {
   int schema_version = kSchemaVersion;
   std::string source_hash;                  // hash of the model source and its parameters
@@ -244,6 +252,7 @@ struct Cds {
   std::vector<CollectorRow> collectors;
   std::vector<BandRow> bands;
   double size = 0;                          // the element size of the mesh (0: no mesh)
+  std::vector<RunFile> files;               // the decks written with this CDS, by name
   friend bool operator==(const Cds&, const Cds&) = default;
 };
 
@@ -271,6 +280,7 @@ bool canonical_less(const VtRow& a, const VtRow& b);
 bool canonical_less(const RecipeRow& a, const RecipeRow& b);
 bool canonical_less(const CollectorRow& a, const CollectorRow& b);
 bool canonical_less(const BandRow& a, const BandRow& b);
+bool canonical_less(const RunFile& a, const RunFile& b);
 
 /// `cds` with every relation (but the reasoner sequence) sorted into canonical order, for
 /// code that appends rows. Stable: rows with equal keys keep their relative order.

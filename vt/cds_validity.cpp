@@ -15,6 +15,7 @@ std::string id_text(EntityId id) {
 }
 
 std::string key_text(const Parameter& p) { return "name '" + p.name + "'"; }
+std::string key_text(const RunFile& f) { return "name '" + f.name + "'"; }
 std::string key_text(const Entity& e) { return "id " + id_text(e.id); }
 std::string key_text(const TopologyRow& r) {
   return "(bounded " + id_text(r.bounded) + ", position " + std::to_string(r.position) + ")";
@@ -97,6 +98,11 @@ class Checker {
     check_order(cds_.parameters, "parameters");
     for (const Parameter& p : cds_.parameters)
       if (p.name.empty()) fail("parameters: a parameter has an empty name");
+    check_order(cds_.files, "files");
+    for (std::size_t i = 0; i < cds_.files.size(); ++i)
+      if (cds_.files[i].name.empty() || cds_.files[i].name.find(' ') != std::string::npos ||
+          (i > 0 && cds_.files[i - 1].name == cds_.files[i].name))
+        fail("files: the name '" + cds_.files[i].name + "' is empty, has a blank or is repeated");
     for (std::size_t i = 0; i < cds_.reasoners.size(); ++i)
       if (cds_.reasoners[i].empty()) fail("reasoners: entry " + std::to_string(i) + " is empty");
     check_entities();

@@ -158,3 +158,20 @@ TEST_CASE("app/run_folder: what a crash left beside RUN", "[app][unit]") {
     }
   }
 }
+
+TEST_CASE("app/run_folder: a run's previous/ folder of run files is part of the run; anything else in it is not", "[app][unit]") {
+  test::TempDir dir;
+  const fs::path model = plate(dir.path());
+  const fs::path run = dir.path() / "run";
+  REQUIRE(mesh(model, run).exit_code == 0);
+  write_file(run / "previous" / "mesh.bdf", "an earlier deck\n");
+  write_file(run / "previous" / "report.json", "{}\n");
+  CHECK(mesh(model, run).exit_code == 0);  // still a run: replaced
+  require_run(run);
+  CHECK_FALSE(fs::exists(run / "previous"));  // a mesh run has no previous run
+  write_file(run / "previous" / "notes.txt", "mine\n");
+  const auto before = snapshot(dir.path());
+  const auto r = mesh(model, run);
+  CHECK(r.exit_code == 2);  // a user's file in previous/: the folder is not ours
+  CHECK(snapshot(dir.path()) == before);
+}

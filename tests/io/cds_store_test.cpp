@@ -103,6 +103,7 @@ vt::Cds sample_cds() {
   cds.collectors = {{EntityId(34), 1, 1, 100, 100, {1, 2, 7, 4000000000u}}, {EntityId(36), 2, 0, 0, 0, {}}};
   cds.bands = {{EntityId(34), 0, 0, 0.1, 1}, {EntityId(34), 1, 0.1, 1.0 / 3, 7}};
   cds.size = 0.1 + 0.2;  // not a short decimal: it must read back exactly
+  cds.files = {{"interfaces.bdf", "0123456789abcdef"}, {"mesh.bdf", "fedcba9876543210"}};
   return vt::sorted(std::move(cds));
 }
 
@@ -118,6 +119,7 @@ void check_same(const vt::Cds& a, const vt::Cds& b) {
   CHECK(a.vt_relation == b.vt_relation);
   CHECK(a.recipe == b.recipe);
   CHECK(a.collectors == b.collectors);
+  CHECK(a.files == b.files);
   CHECK(a == b);
 }
 

@@ -195,6 +195,12 @@ TEST_CASE("reasoners/decompose: the decomposition and its strategies persist in 
   const vt::AnalysisTopology back = vt::load_analysis(cds);
   test::require_valid(back);
   CHECK(back.bodies() == t.bodies());
+  // load_sweeps reads the sweeps back, in analysis ids.
+  CHECK(load_sweeps(cds) == d.sweeps);
+  // A sweep row that names no face is refused, naming the cell.
+  for (vt::RecipeRow& r : cds.recipe)
+    if (r.key == "source") r.value = std::string("99999");
+  CHECK_THROWS_WITH(load_sweeps(cds), Catch::Contains("entity 99999 is not an analysis face"));
 }
 
 TEST_CASE("reasoners/decompose: the decomposition holds over the parameter ranges", "[reasoners][property]") {
