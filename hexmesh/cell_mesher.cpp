@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hexmesh/fan_quad.h"
+#include "hexmesh/frozen_face.h"
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
@@ -38,8 +39,8 @@ struct Unpaved {
 class Mesher {
  public:
   Mesher(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a, double tol,
-         const MeshNumbering& numbering)
-      : t_(t), tr_(tr), a_(a), nodes_(tol), tol_(tol), numbering_(numbering) {
+         const MeshNumbering& numbering, const MeshSelection& selection)
+      : t_(t), tr_(tr), a_(a), nodes_(tol), tol_(tol), numbering_(numbering), selection_(selection) {
     // The frozen nodes first: registry ids 1..f are theirs, so the meshers meet them.
     for (std::size_t i = 0; i < numbering.frozen.size(); ++i) {
       const Node& n = numbering.frozen[i];
@@ -47,6 +48,55 @@ class Mesher {
                   "mesh_cells: frozen node " + std::to_string(n.id) + " is out of order or not below the first new id");
       VTM_REQUIRE(nodes_.at(n.point) == i + 1, "mesh_cells: frozen node " + std::to_string(n.id) +
                                                    " lies on another frozen node");
+    }
+    choose_cells();
+  }
+
+  /// The sweeps of the selected cells, in the order of a_.sweeps (all of them by default).
+  void choose_cells() {
+    std::set<vt::ABodyId> wanted(selection_.cells.begin(), selection_.cells.end());
+    VTM_REQUIRE(wanted.size() == selection_.cells.size(), "mesh_cells: a cell is selected twice");
+    const bool all = wanted.empty();
+    for (const auto& s : a_.sweeps)
+      if (all || wanted.erase(s.cell)) chosen_.push_back(&s);
+    VTM_REQUIRE(wanted.empty(), "mesh_cells: selected cell " +
+                                    (wanted.empty() ? std::string() : std::to_string(wanted.begin()->value())) +
+                                    " is not swept by the recipe");
+  }
+
+  /// The frozen faces (§5.3) as meshed faces over the frozen nodes' registry ids (1..f), and
+  /// their edges' nodes fixed: edge_points gives them, whatever the planning says. (The
+  /// planning itself is left as it is: the twins of a frozen edge keep their planned nodes, so
+  /// that an unchanged recipe reproduces the earlier mesh bit for bit; where they disagree
+  /// with the frozen ones, the copy of mesh_sources does not fit and the face is morphed.)
+  void install_frozen() {
+    const auto& fz = numbering_.frozen;
+    for (const FrozenFace& ff : selection_.frozen) {
+      const std::string face = "mesh_cells: frozen face " + std::to_string(ff.face.value());
+      VTM_REQUIRE(ff.face.value() < t_.face_count() && t_.face(ff.face).alive, face + " is not a face of the topology");
+      VTM_REQUIRE(!faces_.count(ff.face), face + " is given twice");
+      FaceMesh fm;
+      for (const auto& q : ff.quads) {
+        std::array<std::uint32_t, 4> r{};
+        for (int c = 0; c < 4; ++c) {
+          const auto it = std::lower_bound(fz.begin(), fz.end(), q[c], [](const Node& n, std::uint32_t id) { return n.id < id; });
+          VTM_REQUIRE(it != fz.end() && it->id == q[c], face + ": node " + std::to_string(q[c]) + " is not a frozen node");
+          r[c] = static_cast<std::uint32_t>(it - fz.begin()) + 1;
+        }
+        fm.quads.push_back(r);
+      }
+      for (const FrozenEdge& fe : frozen_edges(t_, ff.face, fm.quads, nodes_.points(), a_.edge_divisions, 1e3 * tol_)) {
+        std::vector<Vec3> pts;
+        for (std::uint32_t id : fe.nodes) pts.push_back(nodes_.points()[id - 1]);
+        if (const auto it = frozen_edges_.find(fe.edge); it != frozen_edges_.end()) {
+          VTM_REQUIRE(it->second == pts, face + ": edge " + std::to_string(fe.edge.value()) +
+                                             " carries other frozen nodes than on another frozen face");
+          continue;
+        }
+        frozen_edges_[fe.edge] = std::move(pts);
+      }
+      frozen_faces_.insert(ff.face);
+      faces_[ff.face] = std::move(fm);
     }
   }
 
@@ -217,21 +267,23 @@ class Mesher {
   }
 
   Expected<CellMeshes> run() {
+    install_frozen();
     plan_climbing_edges();
     for (const auto& s : a_.sweeps)
       VTM_REQUIRE(heights(s).size() >= 2, "mesh_cells: cell " + std::to_string(s.cell.value()) + " has no layers");
     try {
-      for (const auto& s : a_.sweeps)
-        for (vt::AFaceId w : s.walls)
-          if (!faces_.count(w)) mesh_wall(s, w);
+      for (const auto* s : chosen_)
+        for (vt::AFaceId w : s->walls)
+          if (!faces_.count(w)) mesh_wall(*s, w);
       mesh_sources();
       CellMeshes out;
       std::size_t hexes = 0;
-      for (const auto& s : a_.sweeps) hexes += faces_.at(s.source).quads.size() * (heights(s).size() - 1);
+      for (const auto* s : chosen_) hexes += faces_.at(s->source).quads.size() * (heights(*s).size() - 1);
       out.volume.elements.reserve(hexes);
       out.scaled_jacobian.reserve(hexes);
-      for (std::size_t c = 0; c < a_.sweeps.size(); ++c) sweep_cell(a_.sweeps[c], static_cast<std::uint32_t>(c + 1), out);
-      for (const auto& [f, fm] : faces_) out.faces.push_back({f, fm.quads});
+      for (std::size_t c = 0; c < chosen_.size(); ++c) sweep_cell(*chosen_[c], static_cast<std::uint32_t>(c + 1), out);
+      for (const auto& [f, fm] : faces_)
+        if (!frozen_faces_.count(f)) out.faces.push_back({f, fm.quads});
       renumber(out);
       return out;
     } catch (const Unpaved& u) {
@@ -261,6 +313,7 @@ class Mesher {
   std::vector<Vec3> edge_points(vt::AEdgeId e) const {
     const int n = a_.edge_divisions.at(e.value());
     VTM_REQUIRE(n > 0, "mesh_cells: edge " + std::to_string(e.value()) + " has no divisions");
+    if (const auto it = frozen_edges_.find(e); it != frozen_edges_.end()) return it->second;  // exactly the frozen nodes
     std::vector<Vec3> pts;
     const auto& poly = t_.edge(e).polyline;
     const auto corners = kernel::polyline_corners(poly);
@@ -471,7 +524,8 @@ class Mesher {
     };
     for (;;) {
       bool changed = false;
-      for (const auto& s : a_.sweeps) {
+      for (const auto* sp : chosen_) {
+        const vt::SweepAttributes& s = *sp;
         const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
         const Vec3 shift = s.length * s.direction;
         if (!src && tgt) {
@@ -487,18 +541,18 @@ class Mesher {
         }
       }
       if (changed) continue;
-      const auto next = std::find_if(a_.sweeps.begin(), a_.sweeps.end(), [&](const auto& s) { return !faces_.count(s.source); });
-      if (next == a_.sweeps.end()) break;
-      mesh_paved(next->source);
+      const auto next = std::find_if(chosen_.begin(), chosen_.end(), [&](const auto* s) { return !faces_.count(s->source); });
+      if (next == chosen_.end()) break;
+      mesh_paved((*next)->source);
       // A source paved on its own sweeps by translation unless its target was meshed apart.
-      if (!faces_.count(next->target)) translated_.insert(next->cell);
+      if (!faces_.count((*next)->target)) translated_.insert((*next)->cell);
     }
     // A target left to the sweep whose edges do not carry the source's nodes moved (see
     // copy_fits) is meshed on its own; the sweep blends onto it.
-    for (const auto& s : a_.sweeps)
-      if (!faces_.count(s.target) && !copy_fits(s.source, s.target, s.length * s.direction)) {
-        mesh_apart(s.source, s.target, s.length * s.direction);
-        translated_.erase(s.cell);
+    for (const auto* s : chosen_)
+      if (!faces_.count(s->target) && !copy_fits(s->source, s->target, s->length * s->direction)) {
+        mesh_apart(s->source, s->target, s->length * s->direction);
+        translated_.erase(s->cell);
       }
   }
 
@@ -705,6 +759,10 @@ class Mesher {
   NodeRegistry nodes_;
   double tol_;
   const MeshNumbering& numbering_;
+  const MeshSelection& selection_;
+  std::vector<const vt::SweepAttributes*> chosen_;  // the sweeps of the selected cells
+  std::set<vt::AFaceId> frozen_faces_;
+  std::map<vt::AEdgeId, std::vector<Vec3>> frozen_edges_;  // the frozen nodes on a frozen face's edge
   std::map<vt::AFaceId, FaceMesh> faces_;
   std::map<vt::AEdgeId, std::vector<double>> climbing_;
   std::set<vt::ABodyId> translated_;  // cells whose target is their source moved (a copy)
@@ -713,10 +771,10 @@ class Mesher {
 }  // namespace
 
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
-                                const MeshNumbering& numbering) {
+                                const MeshNumbering& numbering, const MeshSelection& selection) {
   std::vector<Vec3> pts;
   for (vt::AVertexId v : t.vertices()) pts.push_back(t.vertex(v).point);
-  return Mesher(t, tr, a, 1e-9 * std::max(kernel::diagonal(pts), 1e-300), numbering).run();
+  return Mesher(t, tr, a, 1e-9 * std::max(kernel::diagonal(pts), 1e-300), numbering, selection).run();
 }
 
 }  // namespace vtm::hexmesh

@@ -30,9 +30,25 @@ namespace vtm::hexmesh {
 
 struct CellMeshes {
   Mesh volume;                                  // CHEXA, property = index in cells + 1
-  std::vector<vt::ABodyId> cells;               // the analysis cell of each property
+  std::vector<vt::ABodyId> cells;               // the analysis cell of each property: the cells meshed
   std::vector<std::pair<vt::AFaceId, std::vector<std::array<std::uint32_t, 4>>>> faces;  // face quads (node ids)
   std::vector<double> scaled_jacobian;          // per volume element
+};
+
+/// The face mesh of a cell that is not re-meshed (the paper §5.3: an interface's nodes read
+/// back from the mesh files and frozen), its quads over the ids of MeshNumbering::frozen.
+struct FrozenFace {
+  vt::AFaceId face;
+  std::vector<std::array<std::uint32_t, 4>> quads;
+};
+
+/// What mesh_cells meshes (the re-mesh of an update, the paper §5.3).
+///   cells   the cells to mesh, each the cell of one sweep of the attributes; empty: every one
+///   frozen  face meshes kept as they are: the interfaces with the cells that are not re-meshed
+/// The default (everything, nothing frozen) is the mesh of the whole model.
+struct MeshSelection {
+  std::vector<vt::ABodyId> cells;
+  std::vector<FrozenFace> frozen;
 };
 
 /// Pre: every sweep has a band of at least one layer; the divisions fit the topology (the
@@ -60,7 +76,26 @@ struct MeshNumbering {
   std::uint32_t first_node = 1;
   std::uint32_t first_element = 1;
 };
+/// Selection (§5.3): the edges are planned over every sweep and band of `a` (climbing edges,
+/// twins, split images), so that an edge shared with a cell that is not re-meshed gets the
+/// nodes it had. A frozen face is used as is, and every edge of it takes the frozen nodes on it
+/// (hexmesh/frozen_face.h), in order along it, so that a re-meshed neighbour meets them even
+/// where the planning would put its nodes elsewhere (the planning itself is not changed: a
+/// twin of a frozen edge keeps its planned nodes, and a sweep whose ends then differ is
+/// morphed between them). Then only the walls, sources and targets of the selected cells
+/// that are not frozen are meshed (a frozen source or target counts as meshed: it is copied
+/// or morphed from, never meshed again), and only the selected cells are swept.
+///   CellMeshes::cells   the selected cells in the order of a.sweeps (its size: the cells
+///                       meshed); a cell's hexes have property = its index there + 1, which
+///                       the caller maps to its own collectors
+///   CellMeshes::faces   the faces meshed now (never a frozen one), ascending face id
+/// Pre: every selected cell is the cell of a sweep of `a`, none twice; a frozen face is a face
+///      of t, none twice, its quads' ids are ids of numbering.frozen; every edge of a frozen
+///      face carries its divisions + 1 frozen nodes, from its start to its end (else
+///      ContractError naming the face and the edge: the caller's recipe must keep them).
+/// Complexity: the planning runs over every sweep (cheap next to meshing); faces and hexes
+///      only for the selected cells.
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
-                                const MeshNumbering& numbering = {});
+                                const MeshNumbering& numbering = {}, const MeshSelection& selection = {});
 
 }  // namespace vtm::hexmesh

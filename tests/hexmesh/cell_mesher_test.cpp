@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// hexmesh/cell_mesher.h's numbering: the mesh of a re-mesh meets the frozen nodes of an
-// earlier mesh under their ids and coordinates, and numbers everything else from the starts it
-// is given; the default numbering is the mesh of before.
+// hexmesh/cell_mesher.h's numbering and selection: the mesh of a re-mesh meets the frozen nodes
+// of an earlier mesh under their ids and coordinates, and numbers everything else from the
+// starts it is given; the default numbering is the mesh of before. A selection re-meshes some
+// cells against the frozen face meshes of their neighbours and gives back their hexes of the
+// whole mesh, conformal with the kept ones (the paper §5.3).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <set>
 
 #include "hexmesh/cell_mesher.h"
+#include "hexmesh/mesh_check.h"
+#include "hexmesh/node_registry.h"
 #include "kernel/build_model.h"
 #include "kernel/error.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
+#include "tests/support/corpus.h"
 #include "tests/support/vt_fixtures.h"
 
 using namespace vtm;
@@ -25,13 +32,172 @@ struct Meshed {
   vt::MeshAttributes attributes;
 };
 
-Meshed decomposed_bracket() {
+Meshed decomposed(kernel::Model model) {
   Meshed m;
-  m.model = kernel::build_model(test::kLBracketCsg, "l.csg").model;
+  m.model = std::move(model);
   m.t = vt::AnalysisTopology::from_design(m.model);
   m.d = reasoners::decompose(m.model, m.t, {});
   m.attributes = reasoners::make_recipe(m.model, m.t, m.d, {}).value().attributes(m.d);
   return m;
+}
+
+Meshed decomposed_bracket() { return decomposed(kernel::build_model(test::kLBracketCsg, "l.csg").model); }
+
+Meshed decomposed_corpus(const std::string& name) {
+  for (const test::CorpusModel& cm : test::corpus())
+    if (cm.name == name) return decomposed(test::build_corpus_model(cm));
+  FAIL("no model " << name << " in models/");
+  return {};
+}
+
+/// The faces of every swept cell: source, target, walls.
+std::map<vt::ABodyId, std::vector<vt::AFaceId>> faces_of_cells(const vt::MeshAttributes& a) {
+  std::map<vt::ABodyId, std::vector<vt::AFaceId>> out;
+  for (const auto& s : a.sweeps) {
+    auto& fs = out[s.cell];
+    fs = s.walls;
+    fs.push_back(s.source);
+    fs.push_back(s.target);
+  }
+  return out;
+}
+
+std::set<vt::AVertexId> vertices_of(const vt::AnalysisTopology& t, vt::AFaceId f) {
+  std::set<vt::AVertexId> out;
+  for (const vt::ALoop& l : t.face(f).loops)
+    for (const auto& oe : l.edges) out.insert({t.edge(oe.edge).start, t.edge(oe.edge).end});
+  return out;
+}
+
+/// What an update hands the mesher to re-mesh `cells` of `full` (ids 1..n, 1..m): every face
+/// mesh of the other cells that touches one of `cells` (shares a vertex with its faces) frozen,
+/// the nodes of those faces frozen, new ids above the maxima.
+struct Remesh {
+  hexmesh::MeshNumbering numbering;
+  hexmesh::MeshSelection selection;
+};
+
+Remesh remesh_of(const Meshed& m, const hexmesh::CellMeshes& full, const std::vector<vt::ABodyId>& cells) {
+  const auto faces_of = faces_of_cells(m.attributes);
+  const std::set<vt::ABodyId> chosen(cells.begin(), cells.end());
+  std::set<vt::AVertexId> touched;
+  std::set<vt::AFaceId> others;  // faces of cells that are not re-meshed
+  for (const auto& [c, fs] : faces_of)
+    for (vt::AFaceId f : fs) {
+      if (chosen.count(c)) touched.merge(vertices_of(m.t, f));
+      else others.insert(f);
+    }
+  Remesh r;
+  std::set<std::uint32_t> frozen;
+  for (const auto& [f, quads] : full.faces) {
+    if (!others.count(f)) continue;
+    const auto vs = vertices_of(m.t, f);
+    if (std::none_of(vs.begin(), vs.end(), [&](vt::AVertexId v) { return touched.count(v) > 0; })) continue;
+    r.selection.frozen.push_back({f, quads});
+    for (const auto& q : quads) frozen.insert(q.begin(), q.end());
+  }
+  for (std::uint32_t id : frozen) r.numbering.frozen.push_back(full.volume.nodes[id - 1]);
+  r.numbering.first_node = static_cast<std::uint32_t>(full.volume.nodes.size()) + 1;
+  r.numbering.first_element = static_cast<std::uint32_t>(full.volume.elements.size()) + 1;
+  r.selection.cells = cells;
+  return r;
+}
+
+std::uint32_t property_of(const hexmesh::CellMeshes& cm, vt::ABodyId c) {
+  const auto it = std::find(cm.cells.begin(), cm.cells.end(), c);
+  REQUIRE(it != cm.cells.end());
+  return static_cast<std::uint32_t>(it - cm.cells.begin()) + 1;
+}
+
+/// Re-meshes `cells` of m against the frozen faces around them and checks the result against
+/// the mesh of the whole model: the same hexes (as point sets), the frozen nodes under their
+/// ids, new ids above the maxima, and the kept and the new hexes conformal together.
+void check_remesh(const Meshed& m, const vt::Translator& tr, const hexmesh::CellMeshes& full,
+                  const std::vector<vt::ABodyId>& cells) {
+  INFO("cells " << cells.front().value() << (cells.size() > 1 ? " and " + std::to_string(cells.back().value()) : ""));
+  const Remesh r = remesh_of(m, full, cells);
+  const hexmesh::CellMeshes part = hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, r.selection).value();
+  REQUIRE(part.cells.size() == cells.size());
+  const std::uint32_t n = r.numbering.first_node - 1, e = r.numbering.first_element - 1;
+  std::set<std::uint32_t> frozen;
+  for (const auto& node : r.numbering.frozen) frozen.insert(node.id);
+  std::set<vt::AFaceId> frozen_faces;
+  for (const auto& ff : r.selection.frozen) frozen_faces.insert(ff.face);
+  for (const auto& [f, quads] : part.faces) CHECK(!frozen_faces.count(f));  // frozen faces are not meshed again
+
+  // Every node of the re-mesh at a node of the whole mesh (within 1e-9 of the model's size).
+  const auto [lo, hi] = m.model.bounding_box();
+  hexmesh::NodeRegistry old(1e-9 * kernel::distance(lo, hi));
+  for (const auto& node : full.volume.nodes) REQUIRE(old.at(node.point) == node.id);
+  std::map<std::uint32_t, std::uint32_t> to_old;
+  for (const auto& node : part.volume.nodes) {
+    const std::uint32_t o = old.at(node.point);
+    if (o > n) {  // say how far off it is
+      double off = 1e300;
+      for (const auto& fn : full.volume.nodes) off = std::min(off, kernel::distance(fn.point, node.point));
+      UNSCOPED_INFO("new node " << node.id << " at (" << node.point.x << ", " << node.point.y << ", " << node.point.z
+                                << ") is " << off << " from the nearest node of the whole mesh");
+    }
+    REQUIRE(o <= n);  // no node where the whole mesh has none
+    to_old[node.id] = o;
+    if (frozen.count(o)) CHECK(node.id == o);   // a frozen node keeps its id ...
+    else CHECK(node.id > n);                     // ... any other is new, above the maximum
+    if (node.id <= n) CHECK(node.point == full.volume.nodes[node.id - 1].point);  // exactly where it was
+  }
+  // The same hexes, cell by cell, as sets of whole-mesh nodes.
+  for (vt::ABodyId c : cells) {
+    std::multiset<std::array<std::uint32_t, 8>> want, got;
+    for (const auto& h : full.volume.elements)
+      if (h.property == property_of(full, c)) {
+        auto k = h.nodes;
+        std::sort(k.begin(), k.end());
+        want.insert(k);
+      }
+    for (const auto& h : part.volume.elements) {
+      CHECK(h.id > e);
+      if (h.property != property_of(part, c)) continue;
+      std::array<std::uint32_t, 8> k{};
+      for (int i = 0; i < 8; ++i) k[i] = to_old.at(h.nodes[i]);
+      std::sort(k.begin(), k.end());
+      got.insert(k);
+    }
+    CHECK(!want.empty());
+    CHECK(got == want);
+  }
+  // The kept hexes and the new ones together: one conformal, valid mesh.
+  hexmesh::Mesh united;
+  united.nodes = full.volume.nodes;
+  for (const auto& node : part.volume.nodes)
+    if (node.id > n) united.nodes.push_back(node);
+  std::set<std::uint32_t> remeshed;
+  for (vt::ABodyId c : cells) remeshed.insert(property_of(full, c));
+  for (const auto& h : full.volume.elements)
+    if (!remeshed.count(h.property)) united.elements.push_back(h);
+  for (const auto& h : part.volume.elements) united.elements.push_back(h);
+  const hexmesh::MeshCheck mc = hexmesh::check_mesh(united, {});
+  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
+  CHECK(mc.solids() == full.volume.elements.size());
+}
+
+/// The message of the ContractError that f throws ("" if it throws none).
+template <class F>
+std::string contract_message(F f) {
+  try {
+    f();
+  } catch (const ContractError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Two cells with a face in common (the first pair in sweep order), if the model has one.
+std::vector<vt::ABodyId> adjacent_pair(const vt::MeshAttributes& a) {
+  const auto faces_of = faces_of_cells(a);
+  for (auto i = faces_of.begin(); i != faces_of.end(); ++i)
+    for (auto j = std::next(i); j != faces_of.end(); ++j)
+      for (vt::AFaceId f : i->second)
+        if (std::find(j->second.begin(), j->second.end(), f) != j->second.end()) return {i->first, j->first};
+  return {};
 }
 
 }  // namespace
@@ -90,4 +256,68 @@ TEST_CASE("hexmesh/cell_mesher: a frozen node at or above the first new id is re
   numbering.first_node = 8;
   numbering.frozen.push_back({6, {1, 0, 0}});  // out of order
   CHECK_THROWS_AS(hexmesh::mesh_cells(m.t, tr, m.attributes, numbering), ContractError);
+}
+
+TEST_CASE("hexmesh/cell_mesher: a cell re-meshed against its frozen neighbours is its part of the whole mesh",
+          "[hexmesh][unit]") {
+  for (const char* name : {"l_bracket", "box_stiffened", "rib", "plate_bosses"}) {
+    INFO(name);
+    const Meshed m = std::string(name) == "l_bracket" ? decomposed_bracket() : decomposed_corpus(name);
+    const vt::Translator tr(m.model, m.t);
+    const hexmesh::CellMeshes full = hexmesh::mesh_cells(m.t, tr, m.attributes).value();
+    REQUIRE(full.cells.size() >= 2);
+    // Every cell alone, then a pair of neighbours.
+    for (const auto& s : m.attributes.sweeps) check_remesh(m, tr, full, {s.cell});
+    const auto pair = adjacent_pair(m.attributes);
+    REQUIRE(pair.size() == 2);
+    check_remesh(m, tr, full, pair);
+  }
+}
+
+TEST_CASE("hexmesh/cell_mesher: the selection meshes only what it is given", "[hexmesh][unit]") {
+  const Meshed m = decomposed_bracket();
+  const vt::Translator tr(m.model, m.t);
+  const hexmesh::CellMeshes full = hexmesh::mesh_cells(m.t, tr, m.attributes).value();
+  REQUIRE(full.cells.size() >= 2);
+  const vt::ABodyId c = m.attributes.sweeps.back().cell;
+  const Remesh r = remesh_of(m, full, {c});
+  REQUIRE(!r.selection.frozen.empty());
+  const hexmesh::CellMeshes part = hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, r.selection).value();
+  CHECK(part.cells == std::vector<vt::ABodyId>{c});
+  CHECK(part.volume.elements.size() < full.volume.elements.size());
+  for (const auto& h : part.volume.elements) CHECK(h.property == 1);
+  // Only faces of c are meshed now.
+  const auto faces_of = faces_of_cells(m.attributes);
+  const auto& mine = faces_of.at(c);
+  for (const auto& [f, quads] : part.faces) CHECK(std::find(mine.begin(), mine.end(), f) != mine.end());
+  // Selected twice, or a cell no sweep meshes: refused.
+  hexmesh::MeshSelection twice = r.selection;
+  twice.cells.push_back(c);
+  CHECK_THROWS_AS(hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, twice), ContractError);
+  hexmesh::MeshSelection unknown = r.selection;
+  unknown.cells = {vt::ABodyId(static_cast<std::uint32_t>(m.t.body_count() + 5))};
+  CHECK_THROWS_AS(hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, unknown), ContractError);
+}
+
+TEST_CASE("hexmesh/cell_mesher: a frozen face whose edge lacks nodes, or with a node that is not frozen, is refused",
+          "[hexmesh][unit]") {
+  const Meshed m = decomposed_bracket();
+  const vt::Translator tr(m.model, m.t);
+  const hexmesh::CellMeshes full = hexmesh::mesh_cells(m.t, tr, m.attributes).value();
+  const Remesh r = remesh_of(m, full, {m.attributes.sweeps.front().cell});
+  REQUIRE(!r.selection.frozen.empty());
+  // The recipe gives an edge of a frozen face one division more than its frozen nodes make.
+  const vt::AFaceId f = r.selection.frozen.front().face;
+  const vt::AEdgeId edge = m.t.face(f).loops.front().edges.front().edge;
+  vt::MeshAttributes changed = m.attributes;
+  ++changed.edge_divisions.at(edge.value());
+  const std::string where = "frozen face " + std::to_string(f.value()) + ", edge " + std::to_string(edge.value());
+  const std::string lacking = contract_message([&] { (void)hexmesh::mesh_cells(m.t, tr, changed, r.numbering, r.selection); });
+  CHECK_THAT(lacking, Catch::Matchers::Contains(where) && Catch::Matchers::Contains("divisions"));
+  // A quad over a node id the numbering does not freeze.
+  hexmesh::MeshSelection stray = r.selection;
+  stray.frozen.front().quads.front()[0] = r.numbering.first_node + 7;
+  const std::string not_frozen = contract_message([&] { (void)hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, stray); });
+  CHECK_THAT(not_frozen, Catch::Matchers::Contains("frozen face " + std::to_string(f.value())) &&
+                             Catch::Matchers::Contains("not a frozen node"));
 }
