@@ -321,3 +321,43 @@ TEST_CASE("hexmesh/cell_mesher: a frozen face whose edge lacks nodes, or with a 
   CHECK_THAT(not_frozen, Catch::Matchers::Contains("frozen face " + std::to_string(f.value())) &&
                              Catch::Matchers::Contains("not a frozen node"));
 }
+
+TEST_CASE("hexmesh/cell_mesher: a cell meets its frozen neighbours' nodes where the planning would put them elsewhere",
+          "[hexmesh][unit]") {
+  // The recipe of the update gives a kept neighbour other bands (same layer count, other
+  // heights): the edges climbing that neighbour are planned elsewhere now, but a re-meshed
+  // cell must meet the nodes its frozen faces have.
+  const Meshed m = decomposed_bracket();
+  const vt::Translator tr(m.model, m.t);
+  const hexmesh::CellMeshes full = hexmesh::mesh_cells(m.t, tr, m.attributes).value();
+  std::size_t tried = 0;
+  for (const auto& s : m.attributes.sweeps)
+    for (const auto& o : m.attributes.sweeps) {
+      if (o.cell == s.cell) continue;
+      vt::MeshAttributes changed = m.attributes;
+      std::vector<vt::Band> bands;
+      for (const vt::Band& b : changed.bands)
+        if (b.cell == o.cell && b.layers >= 2 && bands.size() == 0) {  // split o's first band unevenly
+          const double cut = b.from + (b.to - b.from) * 0.6 / b.layers;
+          bands.push_back({b.cell, b.from, cut, 1});
+          bands.push_back({b.cell, cut, b.to, b.layers - 1});
+        } else bands.push_back(b);
+      if (bands.size() == changed.bands.size()) continue;
+      changed.bands = bands;
+      ++tried;
+      INFO("cell " << s.cell.value() << " re-meshed, neighbour " << o.cell.value() << " with other bands");
+      const Remesh r = remesh_of(m, full, {s.cell});
+      const hexmesh::CellMeshes part = hexmesh::mesh_cells(m.t, tr, changed, r.numbering, r.selection).value();
+      hexmesh::Mesh united;
+      united.nodes = full.volume.nodes;
+      for (const auto& node : part.volume.nodes)
+        if (node.id > full.volume.nodes.size()) united.nodes.push_back(node);
+      const std::uint32_t pid = property_of(full, s.cell);
+      for (const auto& h : full.volume.elements)
+        if (h.property != pid) united.elements.push_back(h);
+      for (const auto& h : part.volume.elements) united.elements.push_back(h);
+      const hexmesh::MeshCheck mc = hexmesh::check_mesh(united, {});
+      for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
+    }
+  CHECK(tried > 0);
+}
