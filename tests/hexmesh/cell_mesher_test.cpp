@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -32,20 +33,22 @@ struct Meshed {
   vt::MeshAttributes attributes;
 };
 
-Meshed decomposed(kernel::Model model) {
+Meshed decomposed(kernel::Model model, double size = 0) {
   Meshed m;
   m.model = std::move(model);
   m.t = vt::AnalysisTopology::from_design(m.model);
   m.d = reasoners::decompose(m.model, m.t, {});
-  m.attributes = reasoners::make_recipe(m.model, m.t, m.d, {}).value().attributes(m.d);
+  reasoners::RecipeOptions options;
+  options.size = size;
+  m.attributes = reasoners::make_recipe(m.model, m.t, m.d, options).value().attributes(m.d);
   return m;
 }
 
 Meshed decomposed_bracket() { return decomposed(kernel::build_model(test::kLBracketCsg, "l.csg").model); }
 
-Meshed decomposed_corpus(const std::string& name) {
+Meshed decomposed_corpus(const std::string& name, double size = 0) {
   for (const test::CorpusModel& cm : test::corpus())
-    if (cm.name == name) return decomposed(test::build_corpus_model(cm));
+    if (cm.name == name) return decomposed(test::build_corpus_model(cm), size);
   FAIL("no model " << name << " in models/");
   return {};
 }
@@ -360,4 +363,33 @@ TEST_CASE("hexmesh/cell_mesher: a cell meets its frozen neighbours' nodes where 
       for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
     }
   CHECK(tried > 0);
+}
+
+// A measurement, not a check (hidden; run `hexmesh_tests "[cell_mesher_bench]"`): the time of
+// meshing every cell against that of one cell re-meshed against its frozen neighbours.
+TEST_CASE("hexmesh/cell_mesher: time of a whole mesh and of one cell", "[.][cell_mesher_bench]") {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  for (const auto& [name, size] : {std::pair{"box_stiffened", 0.0}, std::pair{"box_stiffened", 1.0}, std::pair{"rib", 0.0},
+                                   std::pair{"rib", 1.5}}) {
+    const Meshed m = decomposed_corpus(name, size);
+    const vt::Translator tr(m.model, m.t);
+    auto t0 = Clock::now();
+    const hexmesh::CellMeshes full = hexmesh::mesh_cells(m.t, tr, m.attributes).value();
+    const double whole = ms(t0);
+    std::vector<std::pair<double, std::size_t>> one;  // ms, hexes
+    for (const auto& s : m.attributes.sweeps) {
+      const Remesh r = remesh_of(m, full, {s.cell});
+      t0 = Clock::now();
+      const auto part = hexmesh::mesh_cells(m.t, tr, m.attributes, r.numbering, r.selection).value();
+      one.push_back({ms(t0), part.volume.elements.size()});
+    }
+    std::sort(one.begin(), one.end());
+    std::cout << name << " size " << (size > 0 ? std::to_string(size) : std::string("default")) << ": " << full.cells.size()
+              << " cells, " << full.volume.elements.size() << " hexes in " << whole << " ms; one cell: min "
+              << one.front().first << " ms (" << one.front().second << " hexes), median " << one[one.size() / 2].first
+              << " ms (" << one[one.size() / 2].second << "), max " << one.back().first << " ms (" << one.back().second
+              << ")\n";
+  }
+  SUCCEED();
 }
