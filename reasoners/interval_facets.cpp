@@ -48,8 +48,8 @@ std::vector<int> parity_conflict(const IntervalProblem& p, const std::vector<int
     std::set<int> odd;  // free variables counted an odd number of times
     for (int v : vars) {
       const auto u = static_cast<std::size_t>(v);
-      if (facets[u] > 1) row.parity ^= (k[static_cast<std::size_t>(root[u])] * facets[u]) & 1;
-      else if (p.vars[u].fixed) row.parity ^= *p.vars[u].fixed & 1;
+      if (p.vars[u].fixed) row.parity ^= *p.vars[u].fixed & 1;
+      else if (facets[u] > 1) row.parity ^= (k[static_cast<std::size_t>(root[u])] * facets[u]) & 1;
       else if (!odd.insert(v).second) odd.erase(v);
     }
     row.columns.assign(odd.begin(), odd.end());
@@ -66,6 +66,22 @@ std::vector<int> parity_conflict(const IntervalProblem& p, const std::vector<int
   return out;
 }
 
+/// Classes with a faceted member fixed before (a frozen curve of an update, §5.1) are locked
+/// at that member's multiplier (its value / facets, the first such member in variable order):
+/// the other curves tied to it follow it, and the loops do not double it.
+std::vector<bool> lock_fixed_classes(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<int>& root,
+                                     std::vector<int>& k) {
+  std::vector<bool> locked(p.vars.size(), false);
+  for (std::size_t v = 0; v < p.vars.size(); ++v) {
+    const auto r = static_cast<std::size_t>(root[v]);
+    if (facets[v] <= 1 || !p.vars[v].fixed || locked[r]) continue;
+    const int n = *p.vars[v].fixed;
+    locked[r] = true;
+    k[r] = n % facets[v] == 0 && n / facets[v] == 2 ? 2 : 1;
+  }
+  return locked;
+}
+
 }  // namespace
 
 std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six) {
@@ -73,30 +89,35 @@ std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<i
   VTM_REQUIRE(six.size() == p.even_sums.size(), "facet_multipliers: one flag per even sum");
   const std::vector<int> root = classes_of(p);
   std::vector<int> k(p.vars.size(), 1);  // by class root
+  const std::vector<bool> locked = lock_fixed_classes(p, facets, root, k);
+  auto grow = [&](int v) {
+    const auto r = static_cast<std::size_t>(root[static_cast<std::size_t>(v)]);
+    if (locked[r] || k[r] != 1) return false;
+    k[r] = 2;
+    return true;
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t s = 0; s < p.even_sums.size(); ++s) {
       const auto& vars = p.even_sums[s].vars;
       long nodes = 0;
-      bool all_faceted = !vars.empty();
+      bool all_faceted = !vars.empty();  // faceted or fixed: the loop's parity is decided
       for (int v : vars) {
         VTM_REQUIRE(v >= 0 && static_cast<std::size_t>(v) < facets.size(), "facet_multipliers: variable out of range");
-        all_faceted = all_faceted && facets[static_cast<std::size_t>(v)] > 1;
-        nodes += static_cast<long>(k[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])]) * facets[static_cast<std::size_t>(v)];
+        const auto u = static_cast<std::size_t>(v);
+        all_faceted = all_faceted && (facets[u] > 1 || p.vars[u].fixed);
+        nodes += p.vars[u].fixed ? *p.vars[u].fixed : static_cast<long>(k[static_cast<std::size_t>(root[u])]) * facets[u];
       }
       if (!all_faceted || (nodes % 2 == 0 && (!six[s] || nodes >= 6))) continue;
-      for (int v : vars) {
-        int& kc = k[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
-        if (kc == 1) kc = 2, changed = true;
-      }
+      for (int v : vars)
+        if (!p.vars[static_cast<std::size_t>(v)].fixed) changed = grow(v) || changed;
     }
     if (changed) continue;
     // Then the parities all loops and equalities must hold together: the odd faceted curves
     // of a contradiction's rows take k = 2 (their classes), until none is left or none changes.
-    for (int v : parity_conflict(p, facets, root, k)) {
-      int& kc = k[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
-      if (facets[static_cast<std::size_t>(v)] % 2 == 1 && kc == 1) kc = 2, changed = true;
-    }
+    for (int v : parity_conflict(p, facets, root, k))
+      if (facets[static_cast<std::size_t>(v)] % 2 == 1 && !p.vars[static_cast<std::size_t>(v)].fixed)
+        changed = grow(v) || changed;
   }
   std::vector<int> out(p.vars.size(), 0);
   for (std::size_t v = 0; v < out.size(); ++v)
@@ -107,7 +128,7 @@ std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<i
 void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six) {
   const std::vector<int> k = facet_multipliers(p, facets, six);
   for (std::size_t v = 0; v < k.size(); ++v)
-    if (k[v] > 0) p.vars[v].fixed = k[v] * facets[v];
+    if (k[v] > 0 && !p.vars[v].fixed) p.vars[v].fixed = k[v] * facets[v];
 }
 
 }  // namespace vtm::reasoners

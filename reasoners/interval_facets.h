@@ -17,6 +17,12 @@
 /// and equalities together cannot all hold mod 2 with the current k (two paved loops sharing
 /// one free edge, 10 + 7 facets on one side of it and 9 + 3 on the other): then the odd
 /// faceted curves of the contradiction (GF(2) elimination, interval_elimination.h) take k = 2.
+/// Fixed before. A variable fixed before the call (a frozen curve of an update, paper §5.1)
+/// keeps its value: in a loop's parity it counts with that value, a loop of faceted and fixed
+/// curves only is decided as one of faceted curves only, and a class with a fixed faceted
+/// member is locked at that member's multiplier (value / facets; 1 unless that is 2), so
+/// the curves tied to it follow it and are never doubled. A contradiction left is the
+/// reduction's to report. Without such variables the multipliers are as they were.
 /// Classes: union-find over every variable of every equality (both sides), free variables
 /// included, so that two curves tied through a band or a free edge share k too.
 /// Determinism: k depends only on the problem, not on the order of unions.
@@ -37,8 +43,9 @@ namespace vtm::reasoners {
 /// that become 2 (usually 0 or a few).
 std::vector<int> facet_multipliers(const IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six);
 
-/// Sets p.vars[v].fixed = k_v * facets[v] for every faceted variable (facet_multipliers).
-/// Pre: as facet_multipliers. Post: the faceted variables are fixed, the others unchanged.
+/// Sets p.vars[v].fixed = k_v * facets[v] for every faceted variable (facet_multipliers) not
+/// fixed before. Pre: as facet_multipliers. Post: the faceted variables are fixed (those fixed
+/// before unchanged), the others unchanged.
 void fix_faceted(IntervalProblem& p, const std::vector<int>& facets, const std::vector<bool>& six);
 
 }  // namespace vtm::reasoners

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "reasoners/interval_facets.h"
+#include "reasoners/recipe_fixed.h"
 #include "reasoners/sheet_geometry.h"
 #include "vt/translator.h"
 
@@ -33,7 +34,9 @@ class Builder {
   }
 
   Expected<Recipe> run() {
+    if (auto conflict = unswept_fixed_cells()) return *conflict;
     plan_levels();
+    if (!band_conflicts_.empty()) return fixed_conflict_diagnostic(band_conflict_text_, band_conflicts_);
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
@@ -42,7 +45,7 @@ class Builder {
     Recipe r;
     r.size = size_;
     auto solved = solve_intervals(p_, opt_.intervals);
-    if (!solved) return solved.error();
+    if (!solved) return fixed_.name_conflict(solved.error());
     r.solution = std::move(solved).value();
     r.edge_divisions.assign(t_.edge_count(), 0);
     for (const auto& [e, var] : edge_var_) r.edge_divisions[e.value()] = r.solution.divisions[static_cast<std::size_t>(var)];
@@ -58,7 +61,8 @@ class Builder {
   int edge_var(vt::AEdgeId e) {
     if (auto it = edge_var_.find(e); it != edge_var_.end()) return it->second;
     const double len = tr_.edge_length(e);
-    IntervalVariable v{"edge " + std::to_string(e.value()), len, std::max(len / size_, 1e-3), {}, 1, 1 << 20};
+    IntervalVariable v{edge_entity(e), len, std::max(len / size_, 1e-3), {}, 1, 1 << 20};
+    if (const auto it = opt_.fixed_divisions.find(e); it != opt_.fixed_divisions.end()) freeze(v, it->second, v.name);
     // A curved edge is the polygon OpenSCAD made of it: divided at its corners, the mesh's
     // boundary is the model's boundary exactly (no chord cutting across facets). Fixed to k x
     // its facets once the problem is built (fix_facets).
@@ -115,6 +119,8 @@ class Builder {
       const SweepPlan& s = d_.sweeps[i];
       const Axis ax = axis_of(s);
       for (double h : wall_levels(s)) pos[i].push_back(ax.base + ax.sign * h);
+      if (const auto it = opt_.fixed_bands.find(s.cell); it != opt_.fixed_bands.end())
+        for (double h : fixed_levels(it->second, tol_)) pos[i].push_back(ax.base + ax.sign * h);
       for (vt::AFaceId w : s.walls) cells_of_wall[w].push_back(i);
     }
     for (const auto& [w, cs] : cells_of_wall)
@@ -160,7 +166,40 @@ class Builder {
       out.front() = 0;
       out.back() = s.length;
       levels_[s.cell] = out;
+      check_fixed_levels(s);
     }
+  }
+
+  /// A frozen variable (§5.1): the value of the kept mesh, its bounds widened to admit it.
+  void freeze(IntervalVariable& v, int value, const std::string& entity) {
+    v.fixed = value;
+    v.min = std::min(v.min, value);
+    v.max = std::max(v.max, value);
+    fixed_.add(v.name, entity);
+  }
+
+  /// A fixed cell that is not swept here cannot keep its bands.
+  std::optional<Diagnostic> unswept_fixed_cells() const {
+    std::set<std::string> cells;
+    for (const auto& [cell, bands] : opt_.fixed_bands)
+      if (std::none_of(d_.sweeps.begin(), d_.sweeps.end(), [&](const SweepPlan& s) { return s.cell == cell; }))
+        cells.insert(cell_entity(cell));
+    if (cells.empty()) return std::nullopt;
+    return fixed_conflict_diagnostic("cells with fixed bands that the decomposition does not sweep", cells);
+  }
+
+  /// A fixed cell's planned levels must be its fixed ones; then they are those heights exactly.
+  void check_fixed_levels(const SweepPlan& s) {
+    const auto it = opt_.fixed_bands.find(s.cell);
+    if (it == opt_.fixed_bands.end()) return;
+    const std::vector<double> fixed = fixed_levels(it->second, tol_);
+    if (const auto why = level_mismatch(levels_[s.cell], fixed, tol_)) {
+      band_conflicts_.insert(cell_entity(s.cell));
+      band_conflict_text_ += (band_conflict_text_.empty() ? "" : "; ") + cell_entity(s.cell) + " (length " +
+                             std::to_string(s.length) + "): " + *why;
+      return;
+    }
+    levels_[s.cell] = fixed;
   }
 
   /// Two cells swept along one axis whose walls do not meet, but whose climbing edges lie in
@@ -296,6 +335,8 @@ class Builder {
       // At least that many layers, more only where a neighbour's layers force them (a sheet
       // meeting two thinner ones, stacked, along one climbing edge).
       if (sheet) v.min = std::max(opt_.min_layers, static_cast<int>(std::lround(h / size_)));
+      if (const auto it = opt_.fixed_bands.find(s.cell); it != opt_.fixed_bands.end())
+        freeze(v, it->second[j - 1].layers, cell_entity(s.cell));
       p_.vars.push_back(v);
       band_var_[{s.cell, {lv[j - 1], lv[j]}}] = static_cast<int>(p_.vars.size() - 1);
     }
@@ -496,6 +537,9 @@ class Builder {
   std::vector<SharedWall> shared_;
   std::set<vt::AFaceId> walls_of_, paved_, slit_walls_;
   std::optional<std::string> unmappable_;  // the first wall the meshers cannot map
+  FixedEntities fixed_;                    // the frozen variables' entities (§5.1)
+  std::set<std::string> band_conflicts_;   // fixed cells whose levels changed
+  std::string band_conflict_text_;
 };
 
 }  // namespace
@@ -509,6 +553,8 @@ vt::MeshAttributes Recipe::attributes(const Decomposition& d) const {
 
 Expected<Recipe> make_recipe(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d,
                              const RecipeOptions& options) {
+  for (const auto& [e, n] : options.fixed_divisions)
+    VTM_REQUIRE(n > 0, "make_recipe: fixed divisions of edge " + std::to_string(e.value()) + " are " + std::to_string(n));
   // Four-sided sources mapped if the problem stays feasible with them; else paved as they are.
   if (auto r = Builder(design, t, d, options, true).run()) return r;
   return Builder(design, t, d, options, false).run();

@@ -31,8 +31,32 @@
 ///    equalities, 2 only where a paved loop of such curves alone would be odd (a hole of 23
 ///    facets) or short of 6 nodes (reasoners/interval_facets.h), so that a ring whole on one
 ///    side of a wall and cut into arcs on the other gets equal sums.
+///
+/// Update (paper §5.1: "a new integer program over the modified region only", with "the
+/// divisions of every interface shared with an unmodified cell fixed"). RecipeOptions can
+/// freeze what the kept cells of an earlier mesh have:
+///  - fixed_divisions: an analysis edge's divisions (hard goals; the bounds widen to admit
+///    them, since the mesh exists). A faceted curve fixed at 1 or 2 x its facets locks that
+///    multiplier for the curves tied to it (interval_facets.h).
+///  - fixed_bands: a cell's bands (from, to, layers) as the kept cell had them. Its levels
+///    start from the fixed heights (with its walls' heights) and reach its neighbours through
+///    the shared walls as any level does; the bands then come out exactly so. A fixed cell
+///    whose levels end up other than the fixed ones (its walls changed, a neighbour's level now
+///    falls inside it, its length changed) is a conflict.
+/// The fixed classes never reach lp_solve: the reduction (interval_reduction.h) moves them to
+/// the right-hand sides, checks and drops the rows left without a free class and splits the
+/// rest into components over the free classes only, so the integer programs are those of
+/// the modified region (Recipe::solution.stats: free_classes, columns, rows).
+/// Conflicts: a Diagnostic{"fixed_conflict"} whose `entities` are the fixed entities
+/// involved, "edge N" (analysis edge id) and "cell N" (analysis body id), ascending, read back
+/// by fixed_conflict(); the caller grows the re-meshed region by them and tries again. A
+/// contradiction within the free region only keeps its own code ("infeasible", ...).
+/// Size: the goals read only RecipeOptions::size when it is given (> 0); the bounding box
+/// still sets the geometric tolerance (1e-6 x its diagonal) that merges levels.
 #pragma once
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,9 +71,20 @@ struct RecipeOptions {
   double size = 0;       // target element size; 0: the model's bounding-box diagonal / 40
   int min_layers = 2;    // layers through a thin sheet, at least
   IntervalOptions intervals;
+  std::map<vt::AEdgeId, int> fixed_divisions;             // §5.1: frozen edges (> 0); edges of no cell are ignored
+  std::map<vt::ABodyId, std::vector<vt::Band>> fixed_bands;  // §5.1: frozen cells, bands by height
 };
 
 using vt::Band;
+
+/// The fixed entities named by a Diagnostic{"fixed_conflict"} of make_recipe.
+struct FixedConflict {
+  std::vector<vt::AEdgeId> edges;   // ascending
+  std::vector<vt::ABodyId> cells;   // ascending
+};
+
+/// Reads a fixed_conflict Diagnostic's entities back; nullopt for any other Diagnostic.
+std::optional<FixedConflict> fixed_conflict(const Diagnostic& d);
 
 struct Recipe {
   double size = 0;
@@ -64,8 +99,10 @@ struct Recipe {
   vt::MeshAttributes attributes(const Decomposition& d) const;
 };
 
-/// Pre: d.sweeps refer to alive cells of t. Returns a Diagnostic (naming the constraints) when
-/// the divisions cannot satisfy every constraint.
+/// Pre: d.sweeps refer to alive cells of t; every fixed value > 0; every fixed cell's bands
+/// non-empty. Returns a Diagnostic (naming the constraints) when the divisions cannot satisfy
+/// every constraint: "fixed_conflict" naming the fixed edges and cells involved (see above;
+/// also a fixed cell that is not swept in d), else "infeasible" or "unmappable".
 Expected<Recipe> make_recipe(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d,
                              const RecipeOptions& options = {});
 

@@ -16,7 +16,7 @@ TEST_CASE("reasoners/recipe: the L-bracket's divisions", "[reasoners][golden]") 
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
   vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
   const Decomposition d = decompose(m, t);
-  const auto r = make_recipe(m, t, d, {.size = 2.5, .min_layers = 2, .intervals = {}});
+  const auto r = make_recipe(m, t, d, {.size = 2.5, .min_layers = 2, .intervals = {}, .fixed_divisions = {}, .fixed_bands = {}});
   REQUIRE(r.has_value());
   CHECK(check_solution(r.value().problem, r.value().solution.divisions).empty());
   // Thickness 5 at size 2.5: two layers in each sheet.
