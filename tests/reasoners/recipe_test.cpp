@@ -3,6 +3,13 @@
 // holds, sheets get their layers through the thickness, and mapped walls match.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
 #include "kernel/build_model.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
@@ -68,4 +75,261 @@ TEST_CASE("reasoners/recipe: every loop of a paved face with holes gets >= 6 div
     }
   }
   CHECK(holed == 2);  // the plate's top and bottom
+}
+
+// ---- The update's recipe (paper §5.1): fixed divisions and bands of kept cells ----------
+
+namespace {
+
+struct Solved {
+  kernel::Model m;
+  vt::AnalysisTopology t;
+  Decomposition d;
+  Recipe r;
+};
+
+/// A corpus model decomposed with its default recipe (box_stiffened: 20 swept cells, six with
+/// more than one band, walls shared by cells swept along one axis).
+const Solved& solved(const std::string& name) {
+  static std::map<std::string, Solved> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  for (const test::CorpusModel& cm : test::corpus()) {
+    if (cm.name != name) continue;
+    kernel::Model m = test::build_corpus_model(cm);
+    vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+    Decomposition d = decompose(m, t);
+    auto r = make_recipe(m, t, d);
+    REQUIRE(r.has_value());
+    return cache.emplace(name, Solved{std::move(m), std::move(t), std::move(d), std::move(r).value()}).first->second;
+  }
+  FAIL("no corpus model " << name);
+  throw;
+}
+
+std::map<vt::ABodyId, std::vector<Band>> bands_by_cell(const std::vector<Band>& bands) {
+  std::map<vt::ABodyId, std::vector<Band>> out;
+  for (const Band& b : bands) out[b.cell].push_back(b);
+  return out;
+}
+
+/// Every edge (with divisions) and every cell fixed as `r` has them, except the cells in
+/// `free_cells` and the edges of their faces.
+RecipeOptions frozen(const Solved& s, const std::set<vt::ABodyId>& free_cells) {
+  std::set<vt::AEdgeId> free_edges;
+  for (vt::ABodyId c : free_cells)
+    for (const vt::AOrientedFace& of : s.t.body(c).faces)
+      for (const vt::ALoop& l : s.t.face(of.face).loops)
+        for (const vt::AOrientedEdge& oe : l.edges) free_edges.insert(oe.edge);
+  RecipeOptions o;
+  for (vt::AEdgeId e : s.t.edges())
+    if (s.r.edge_divisions[e.value()] > 0 && !free_edges.count(e)) o.fixed_divisions[e] = s.r.edge_divisions[e.value()];
+  for (const auto& [cell, bands] : bands_by_cell(s.r.bands))
+    if (!free_cells.count(cell)) o.fixed_bands[cell] = bands;
+  return o;
+}
+
+/// Variables of the problem that are not fixed (hard goals before the solve).
+int unfixed_variables(const IntervalProblem& p) {
+  int n = 0;
+  for (const IntervalVariable& v : p.vars) n += !v.fixed;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("reasoners/recipe: everything fixed to a solution gives that solution back", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  const auto r = make_recipe(s.m, s.t, s.d, frozen(s, {}));
+  if (!r) FAIL(r.error().message);
+  CHECK(r.value().edge_divisions == s.r.edge_divisions);
+  CHECK(r.value().bands == s.r.bands);
+  CHECK(r.value().paved == s.r.paved);
+  CHECK(check_solution(r.value().problem, r.value().solution.divisions).empty());
+  // Nothing is left to lp_solve: every class is fixed by a frozen value or by propagation.
+  CHECK(r.value().solution.stats.free_classes == 0);
+  CHECK(r.value().solution.stats.lp_components == 0);
+  CHECK(r.value().solution.stats.columns == 0);
+  CHECK(s.r.solution.stats.free_classes > 0);
+}
+
+TEST_CASE("reasoners/recipe: all but one cell fixed keeps the kept cells' values exactly", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  const IntervalStats& full = s.r.solution.stats;
+  for (const SweepPlan& free : s.d.sweeps) {
+    INFO("free cell " << free.cell.value());
+    const RecipeOptions o = frozen(s, {free.cell});
+    const auto r = make_recipe(s.m, s.t, s.d, o);
+    if (!r) FAIL(r.error().message);
+    CHECK(check_solution(r.value().problem, r.value().solution.divisions).empty());
+    for (const auto& [e, n] : o.fixed_divisions) CHECK(r.value().edge_divisions[e.value()] == n);
+    const auto bands = bands_by_cell(r.value().bands);
+    for (const auto& [cell, fixed] : o.fixed_bands) CHECK(bands.at(cell) == fixed);
+    // The solver sees the free region only: no more free classes than the variables left
+    // unfixed (the free cell's edges and bands, its faces' across layers), fewer than in the
+    // whole problem, and no larger integer programs.
+    const IntervalStats& local = r.value().solution.stats;
+    CHECK(local.variables == full.variables);
+    CHECK(local.free_classes <= unfixed_variables(r.value().problem));
+    CHECK(local.free_classes < full.free_classes);
+    CHECK(local.columns <= full.columns);
+    CHECK(local.rows <= full.rows);
+  }
+}
+
+TEST_CASE("reasoners/recipe: a fixed value against a sweep's equality names both edges", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  // A source edge and its twin on the target: equal divisions. Fix them one apart.
+  const SideEquality* twin = nullptr;
+  for (const SideEquality& eq : s.r.problem.equalities)
+    if (eq.reason.find("= target edge") != std::string::npos && eq.a.size() == 1 && eq.b.size() == 1 && eq.a != eq.b) {
+      twin = &eq;
+      break;
+    }
+  REQUIRE(twin);
+  auto edge_of = [&](int var) {
+    const std::string& name = s.r.problem.vars[static_cast<std::size_t>(var)].name;
+    REQUIRE(name.rfind("edge ", 0) == 0);
+    return vt::AEdgeId(static_cast<std::uint32_t>(std::stoul(name.substr(5))));
+  };
+  const vt::AEdgeId a = edge_of(twin->a[0]), b = edge_of(twin->b[0]);
+  RecipeOptions o;
+  o.fixed_divisions[a] = s.r.edge_divisions[a.value()];
+  o.fixed_divisions[b] = s.r.edge_divisions[b.value()] + 1;
+  const auto r = make_recipe(s.m, s.t, s.d, o);
+  REQUIRE_FALSE(r.has_value());
+  CHECK(r.error().code == "fixed_conflict");
+  const auto c = fixed_conflict(r.error());
+  REQUIRE(c);
+  CHECK(c->edges == std::vector<vt::AEdgeId>{std::min(a, b), std::max(a, b)});
+  CHECK(c->cells.empty());
+  CHECK(r.error().message.find("edge " + std::to_string(a.value())) != std::string::npos);
+  // The same values unfixed by one: no conflict.
+  o.fixed_divisions[b] = s.r.edge_divisions[b.value()];
+  CHECK(make_recipe(s.m, s.t, s.d, o).has_value());
+}
+
+TEST_CASE("reasoners/recipe: fixed layers against a fixed climbing edge name the cell and the edge", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  RecipeOptions o = frozen(s, {});
+  // One band more in the first cell: its climbing edges, fixed, no longer add up.
+  auto& bands = o.fixed_bands.begin()->second;
+  const vt::ABodyId cell = o.fixed_bands.begin()->first;
+  bands.front().layers += 1;
+  const auto r = make_recipe(s.m, s.t, s.d, o);
+  REQUIRE_FALSE(r.has_value());
+  const auto c = fixed_conflict(r.error());
+  REQUIRE(c);
+  CHECK(std::find(c->cells.begin(), c->cells.end(), cell) != c->cells.end());
+  CHECK_FALSE(c->edges.empty());
+}
+
+TEST_CASE("reasoners/recipe: a kept cell whose walls no longer fit its fixed bands is named", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  // Its walls make several levels; fixed as one band, the cell's band structure changed.
+  RecipeOptions o = frozen(s, {});
+  vt::ABodyId cell;
+  for (auto& [c, bands] : o.fixed_bands) {
+    if (bands.size() < 2) continue;
+    int layers = 0;
+    for (const Band& b : bands) layers += b.layers;
+    bands = {Band{c, bands.front().from, bands.back().to, layers}};
+    cell = c;
+    break;
+  }
+  REQUIRE(cell.valid());
+  const auto r = make_recipe(s.m, s.t, s.d, o);
+  REQUIRE_FALSE(r.has_value());
+  CHECK(r.error().code == "fixed_conflict");
+  CHECK(r.error().entities == std::vector<std::string>{"cell " + std::to_string(cell.value())});
+  CHECK(r.error().message.find("inside a fixed band") != std::string::npos);
+
+  // A cell fixed with another length than it has now (its source or target moved).
+  o = frozen(s, {});
+  auto& first = o.fixed_bands.begin()->second;
+  first.back().to += 1;
+  const auto longer = make_recipe(s.m, s.t, s.d, o);
+  REQUIRE_FALSE(longer.has_value());
+  CHECK(longer.error().entities == std::vector<std::string>{"cell " + std::to_string(o.fixed_bands.begin()->first.value())});
+
+  // A fixed cell the decomposition does not sweep.
+  o = frozen(s, {});
+  const vt::ABodyId stray(static_cast<std::uint32_t>(s.t.body_count() + 5));
+  o.fixed_bands[stray] = {Band{stray, 0, 1, 1}};
+  const auto unswept = make_recipe(s.m, s.t, s.d, o);
+  REQUIRE_FALSE(unswept.has_value());
+  CHECK(fixed_conflict(unswept.error())->cells == std::vector<vt::ABodyId>{stray});
+}
+
+TEST_CASE("reasoners/recipe: a kept cell's extra level reaches its neighbours", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  // Split a band of one kept cell in two: the new level must reach the cells swept along the
+  // same axis that share a wall with it there. A kept neighbour then has a level inside one of
+  // its fixed bands (a conflict naming the neighbour, not the cell); a free neighbour takes the
+  // level and the split cell keeps its bands exactly.
+  int named_neighbours = 0, followed = 0;
+  for (const auto& [cell, bands] : bands_by_cell(s.r.bands)) {
+    INFO("split cell " << cell.value());
+    RecipeOptions o = frozen(s, {});
+    auto& split = o.fixed_bands[cell];
+    const Band b = split.front();
+    if (b.layers < 2) continue;
+    const double mid = 0.5 * (b.from + b.to);  // the layers as they were: its edges still fit
+    split.front() = Band{cell, b.from, mid, b.layers / 2};
+    split.insert(split.begin() + 1, Band{cell, mid, b.to, b.layers - b.layers / 2});
+    const auto r = make_recipe(s.m, s.t, s.d, o);
+    if (r) {  // no cell shares a wall with it there: its bands come out split
+      CHECK(bands_by_cell(r.value().bands).at(cell) == split);
+      continue;
+    }
+    const auto c = fixed_conflict(r.error());
+    REQUIRE(c);
+    CHECK(c->edges.empty());
+    CHECK(std::find(c->cells.begin(), c->cells.end(), cell) == c->cells.end());
+    if (c->cells.empty()) continue;
+    ++named_neighbours;
+    // Free the neighbours named, and grow the free region by what the next conflicts name
+    // (as the update does): the split level goes into the neighbours instead.
+    std::set<vt::ABodyId> region(c->cells.begin(), c->cells.end());
+    const std::set<vt::ABodyId> neighbours = region;
+    std::optional<Expected<Recipe>> r2;
+    for (int round = 0; round < 10; ++round) {
+      RecipeOptions o2 = frozen(s, region);
+      o2.fixed_bands[cell] = split;
+      r2 = make_recipe(s.m, s.t, s.d, o2);
+      if (r2->has_value()) break;
+      const auto more = fixed_conflict(r2->error());
+      REQUIRE(more);
+      INFO(r2->error().message);
+      REQUIRE(std::find(more->cells.begin(), more->cells.end(), cell) == more->cells.end());
+      const std::size_t before = region.size();
+      region.insert(more->cells.begin(), more->cells.end());
+      for (vt::AEdgeId e : more->edges)
+        for (vt::AFaceId f : s.t.faces_of(e))
+          for (vt::ABodyId b : s.t.face(f).cells)
+            if (b.valid() && b != cell) region.insert(b);
+      REQUIRE(region.size() > before);
+    }
+    REQUIRE(r2);
+    if (!r2->has_value()) FAIL(r2->error().message);
+    const Recipe& grown = r2->value();
+    CHECK(bands_by_cell(grown.bands).at(cell) == split);
+    CHECK(check_solution(grown.problem, grown.solution.divisions).empty());
+    for (vt::ABodyId n : neighbours) CHECK(bands_by_cell(grown.bands).at(n).size() > bands_by_cell(s.r.bands).at(n).size());
+    ++followed;
+  }
+  WARN("split cells whose neighbours were named: " << named_neighbours);
+  CHECK(named_neighbours > 0);
+  CHECK(followed == named_neighbours);
+}
+
+TEST_CASE("reasoners/recipe: a given size sets the goals, whatever the bounding box", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  const double size = 3.7;
+  const auto r = make_recipe(s.m, s.t, s.d, {.size = size, .min_layers = 2, .intervals = {}, .fixed_divisions = {}, .fixed_bands = {}});
+  REQUIRE(r.has_value());
+  CHECK(r.value().size == size);
+  for (const IntervalVariable& v : r.value().problem.vars) {
+    INFO(v.name);
+    CHECK(v.goal == Approx(std::max(v.length / size, 1e-3)).epsilon(1e-12));
+  }
 }
