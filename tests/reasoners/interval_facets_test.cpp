@@ -97,3 +97,28 @@ TEST_CASE("reasoners/interval_facets: loops whose parities hold together keep k 
   p.even_sums.push_back({{2, 4, 3}, "other side"});
   CHECK(facet_multipliers(p, {10, 7, 9, 4, 1}, {false, false}) == std::vector<int>{1, 1, 1, 1, 0});
 }
+
+TEST_CASE("reasoners/interval_facets: a curve fixed before locks its class's multiplier (an update)", "[reasoners][unit]") {
+  // The ring of 23 + its arcs 9 + 14 as above, the ring frozen by an update at 2 x 23: the arcs
+  // follow with k = 2 though no loop asks for it, and the frozen value is kept.
+  IntervalProblem p = problem_of(3);
+  p.equalities.push_back({{0}, {1, 2}, "bottom = top"});
+  p.vars[0].fixed = 46;
+  const std::vector<int> facets{23, 9, 14};
+  CHECK(facet_multipliers(p, facets, {}) == std::vector<int>{2, 2, 2});
+  fix_faceted(p, facets, {});
+  CHECK(*p.vars[0].fixed == 46);
+  CHECK(*p.vars[1].fixed + *p.vars[2].fixed == 46);
+  // Frozen at 1 x: a loop that would double the class cannot; the contradiction is left to the
+  // solve, which names the loop.
+  IntervalProblem q = problem_of(3);
+  q.equalities.push_back({{0}, {1, 2}, "bottom = top"});
+  q.even_sums.push_back({{0}, "hole"});
+  q.vars[0].fixed = 23;
+  CHECK(facet_multipliers(q, facets, {false}) == std::vector<int>{1, 1, 1});
+  fix_faceted(q, facets, {false});
+  CHECK(*q.vars[0].fixed == 23);
+  const auto r = solve_intervals(q);
+  REQUIRE_FALSE(r.has_value());
+  CHECK(r.error().message.find("hole") != std::string::npos);
+}

@@ -333,3 +333,42 @@ TEST_CASE("reasoners/recipe: a given size sets the goals, whatever the bounding 
     CHECK(v.goal == Approx(std::max(v.length / size, 1e-3)).epsilon(1e-12));
   }
 }
+
+TEST_CASE("reasoners/recipe: a paved loop of fixed and free edges that cannot be even names its fixed edges", "[reasoners][update]") {
+  const Solved& s = solved("box_stiffened");
+  const IntervalProblem& p = s.r.problem;
+  auto edge_of = [&](int var) {
+    return vt::AEdgeId(static_cast<std::uint32_t>(std::stoul(p.vars[static_cast<std::size_t>(var)].name.substr(5))));
+  };
+  // A paved loop with an edge e whose twin on the target is e': e left free, e' fixed, every
+  // other edge of the loop fixed, one of them one division more than before. e must equal e',
+  // so the loop's sum is odd.
+  for (const EvenSum& loop : p.even_sums) {
+    int e = -1, twin = -1;
+    for (int v : loop.vars)
+      for (const SideEquality& eq : p.equalities)
+        if (e < 0 && eq.a.size() == 1 && eq.b.size() == 1 && eq.a[0] == v && eq.b[0] != v &&
+            eq.reason.find("= target edge") != std::string::npos)
+          e = v, twin = eq.b[0];
+    if (e < 0 || std::count(loop.vars.begin(), loop.vars.end(), e) != 1) continue;
+    const auto bumped = std::find_if(loop.vars.begin(), loop.vars.end(), [&](int v) { return v != e; });
+    if (bumped == loop.vars.end()) continue;
+    RecipeOptions o;
+    for (int v : loop.vars)
+      if (v != e) o.fixed_divisions[edge_of(v)] = s.r.edge_divisions[edge_of(v).value()];
+    o.fixed_divisions[edge_of(twin)] = s.r.edge_divisions[edge_of(twin).value()];
+    o.fixed_divisions[edge_of(*bumped)] += 1;
+    INFO(loop.reason << ", free edge " << edge_of(e).value() << ", one more in edge " << edge_of(*bumped).value());
+    const auto r = make_recipe(s.m, s.t, s.d, o);
+    REQUIRE_FALSE(r.has_value());
+    const auto c = fixed_conflict(r.error());
+    REQUIRE(c);
+    CHECK(std::binary_search(c->edges.begin(), c->edges.end(), edge_of(*bumped)));
+    CHECK_FALSE(std::binary_search(c->edges.begin(), c->edges.end(), edge_of(e)));  // free: not named
+    // Without the extra division the same fixed values hold.
+    o.fixed_divisions[edge_of(*bumped)] -= 1;
+    CHECK(make_recipe(s.m, s.t, s.d, o).has_value());
+    return;
+  }
+  FAIL("no paved loop with a source edge and its twin");
+}
