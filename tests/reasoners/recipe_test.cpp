@@ -4,16 +4,22 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "io/openscad.h"
 #include "kernel/build_model.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
 #include "tests/support/corpus.h"
+#include "tests/support/test_paths.h"
 #include "tests/support/vt_fixtures.h"
 
 using namespace vtm;
@@ -371,4 +377,81 @@ TEST_CASE("reasoners/recipe: a paved loop of fixed and free edges that cannot be
     return;
   }
   FAIL("no paved loop with a source edge and its twin");
+}
+
+// Not in ctest (hidden): the update's integer program against the whole one, on a grid of
+// crossing ribs with a hole in every bay (26 cells, 610 variables) and box_stiffened (20 cells),
+// at sizes 5 and 1. Run: reasoners_tests "[.bench]". Measured (session 10, loaded machine):
+// the solve takes about 0.4-1 ms whatever is fixed; with one cell free the free classes drop
+// from 118 to 0-97 (grid; 97 when the plate cell with every hole is the free one) and from 18
+// to 0-1 (box_stiffened, whose 30-column MILP disappears); what is left is the reduction's
+// linear pass over the whole problem, which dominates.
+TEST_CASE("reasoners/recipe: bench of the local problem", "[.bench]") {
+  const char* grid =
+      "n = 4; pitch = 50; t = 4; rib_h = 20; hole_d = 12; L = (n + 1) * pitch;\n"
+      "difference() {\n  union() {\n    cube([L, L, t]);\n"
+      "    for (i = [1:n]) translate([i * pitch - t / 2, 0, 0]) cube([t, L, rib_h]);\n"
+      "    for (j = [1:n]) translate([0, j * pitch - t / 2, 0]) cube([L, t, rib_h]);\n  }\n"
+      "  for (i = [0:n], j = [0:n]) translate([(i + 0.5) * pitch, (j + 0.5) * pitch, -1]) cylinder(h = t + 2, d = hole_d, $fn = 16);\n}\n";
+  const test::TempDir dir("vtm-recipe-bench");
+  {
+    std::ofstream(dir.path() / "grid.scad") << grid;
+  }
+  for (const std::filesystem::path& file : {dir.path() / "grid.scad", test::models_dir() / "box_stiffened.scad"})
+  for (double size : {5.0, 1.0}) {
+  const io::ModelSource src = io::load_model(file, {});
+  Solved s{kernel::build_model(src.csg_text, file.string()).model, {}, {}, {}};
+  s.t = vt::AnalysisTopology::from_design(s.m);
+  s.d = decompose(s.m, s.t);
+    RecipeOptions base;
+    base.size = size;
+    auto timed = [&](const RecipeOptions& o) {
+      std::vector<double> ts, solve;
+      std::optional<Expected<Recipe>> r;
+      for (int i = 0; i < 5; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        r = make_recipe(s.m, s.t, s.d, o);
+        ts.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (!r->has_value()) FAIL(r->error().message);
+        solve.push_back(r->value().solution.stats.seconds);
+      }
+      std::sort(ts.begin(), ts.end());
+      std::sort(solve.begin(), solve.end());
+      Recipe out = std::move(*r).value();
+      out.solution.stats.seconds = solve[2];  // the median of 5
+      return std::pair{std::move(out), ts[2]};
+    };
+    auto [full, full_s] = timed(base);
+    s.r = full;
+    auto line = [](const char* what, const Recipe& r, double total) {
+      const IntervalStats& st = r.solution.stats;
+      return fmt::format("bench {}: {} variables, {} equalities, {} even sums; {} free classes, {} MILP, {} columns, "
+                         "{} rows, {} removed; solve {:.3f} ms, make_recipe {:.1f} ms",
+                         what, r.problem.vars.size(), r.problem.equalities.size(), r.problem.even_sums.size(),
+                         st.free_classes, st.lp_components, st.columns, st.rows, r.solution.removed_constraints.size(),
+                         1e3 * st.seconds, 1e3 * total);
+    };
+    WARN(file.filename().string() << ", size " << size << ", " << s.d.sweeps.size() << " cells\n" << line("all free", full, full_s));
+    double worst_solve = 0, sum_solve = 0, sum_total = 0;
+    int worst_classes = 0;
+    for (const SweepPlan& c : s.d.sweeps) {
+      RecipeOptions o = frozen(s, {c.cell});
+      o.size = size;
+      auto [local, local_s] = timed(o);
+      CHECK(check_solution(local.problem, local.solution.divisions).empty());
+      worst_solve = std::max(worst_solve, local.solution.stats.seconds);
+      worst_classes = std::max(worst_classes, local.solution.stats.free_classes);
+      sum_solve += local.solution.stats.seconds, sum_total += local_s;
+      if (c.cell == s.d.sweeps.front().cell) WARN(line("one cell free", local, local_s));
+    }
+    const double n = static_cast<double>(s.d.sweeps.size());
+    WARN(fmt::format("bench one cell free, over {} cells: solve mean {:.3f} ms, max {:.3f} ms; make_recipe mean {:.1f} ms; "
+                     "free classes max {}",
+                     s.d.sweeps.size(), 1e3 * sum_solve / n, 1e3 * worst_solve, 1e3 * sum_total / n, worst_classes));
+    RecipeOptions all = frozen(s, {});
+    all.size = size;
+    auto [fixed, fixed_s] = timed(all);
+    CHECK(fixed.edge_divisions == full.edge_divisions);
+    WARN(line("all fixed", fixed, fixed_s));
+  }
 }
