@@ -5,6 +5,7 @@
 #include "app/fuzz_command.h"
 #include "app/mesh_command.h"
 #include "app/render_command.h"
+#include "app/update_command.h"
 
 #include <fmt/format.h>
 
@@ -130,6 +131,7 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   mesh->add_option("--keep-invalid", cl.keep_invalid,
                    "if the mesh fails its self-check, write it into this run folder (still exit 4)");
   mesh->callback([&cl] { cl.command = "mesh"; });
+  add_update_command(app, cl);
   add_diff_command(app, cl);
   add_fuzz_command(app, cl);
   // vtmesh check
@@ -142,6 +144,7 @@ int run(const CommandLine& cl) {
   if (cl.command == "inspect") return run_inspect(cl);
   if (cl.command == "decompose") return run_decompose(cl);
   if (cl.command == "mesh") return run_mesh(cl);
+  if (cl.command == "update") return run_update(cl);
   if (cl.command == "diff") return run_diff(cl);
   if (cl.command == "fuzz") return run_fuzz(cl);
   if (cl.command == "check") return run_check(cl.check);

@@ -6,6 +6,8 @@
 ///   vtmesh decompose MODEL [-D NAME=VALUE]... [--reasoners LIST] [--size H] [--json] [--cds FILE]
 ///                                                         cells, strategies, meshing recipe
 ///   vtmesh check DECK [--ref STL] [--tol T] [--json FILE]   verify a deck (app/check_command.h)
+///   vtmesh update RUN MODEL [-D NAME=VALUE]... [--full] [--json]
+///                                                         re-mesh what a design change touched
 ///   vtmesh render RUN [-o PICTURE.png] [--color cell|quality] [--view iso|x|y|z] [--size WxH]
 ///                                                         a picture of RUN/mesh.vtu
 #pragma once
@@ -45,6 +47,9 @@ struct CommandLine {
     double timeout_s = 600;
     std::string check_command;      // hidden: the program run as `vtmesh check` (tests)
   } fuzz;
+  struct Update {                   // update RUN MODEL ... (app/update_command.h; RUN in run)
+    bool full = false;              // --full: mesh the variant afresh
+  } update;
   struct Render {                   // render RUN (in run above), app/render_command.h
     std::string picture;            // -o PICTURE.png ("" : RUN/mesh.png)
     std::string color = "cell";     // --color cell|quality

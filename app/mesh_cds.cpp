@@ -9,20 +9,22 @@
 
 namespace vtm::app {
 
-std::vector<vt::CollectorRow> collectors_of(const hexmesh::Mesh& mesh, const std::vector<std::uint32_t>& owners, int dim,
+std::vector<vt::CollectorRow> collectors_of(const hexmesh::Mesh& mesh, const OwnerOfPid& owners, int dim,
                                             const vt::AnalysisIds& ids) {
-  std::vector<vt::CollectorRow> rows(owners.size());
-  for (std::size_t i = 0; i < owners.size(); ++i) {
-    rows[i].cell = ids(dim, owners[i]);
-    rows[i].property_id = static_cast<std::uint32_t>(i + 1);
+  std::vector<vt::CollectorRow> rows;
+  std::map<std::uint32_t, std::size_t> row_of;  // property id -> its row
+  for (const auto& [pid, owner] : owners) {
+    row_of[pid] = rows.size();
+    rows.push_back({ids(dim, owner), pid, 0, 0, 0, {}});
   }
   std::uint32_t max_node = 0;
   for (const hexmesh::Node& n : mesh.nodes) max_node = std::max(max_node, n.id);
   std::vector<std::uint32_t> listed_in(max_node + 1, 0);  // node -> the last property it was listed in
   for (const hexmesh::Element& e : mesh.elements) {
-    VTM_REQUIRE(e.property >= 1 && e.property <= owners.size(),
+    const auto row = row_of.find(e.property);
+    VTM_REQUIRE(row != row_of.end(),
                 "collectors_of: element " + std::to_string(e.id) + " has property " + std::to_string(e.property));
-    vt::CollectorRow& r = rows[e.property - 1];
+    vt::CollectorRow& r = rows[row->second];
     r.first_element = r.element_count == 0 ? e.id : std::min(r.first_element, e.id);
     r.last_element = std::max(r.last_element, e.id);
     ++r.element_count;
@@ -40,13 +42,22 @@ std::vector<vt::CollectorRow> collectors_of(const hexmesh::Mesh& mesh, const std
   return rows;
 }
 
-void store_mesh(vt::Cds& cds, const hexmesh::CellMeshes& cm, const hexmesh::Mesh& interfaces,
-                const vt::MeshAttributes& a) {
+OwnerOfPid cell_owners(const hexmesh::CellMeshes& cm) {
+  OwnerOfPid out;
+  for (std::size_t i = 0; i < cm.cells.size(); ++i) out[static_cast<std::uint32_t>(i + 1)] = cm.cells[i].value();
+  return out;
+}
+
+OwnerOfPid face_owners(const hexmesh::CellMeshes& cm) {
+  OwnerOfPid out;
+  for (std::size_t i = 0; i < cm.faces.size(); ++i) out[static_cast<std::uint32_t>(i + 1)] = cm.faces[i].first.value();
+  return out;
+}
+
+void store_mesh(vt::Cds& cds, const hexmesh::Mesh& volume, const OwnerOfPid& cells, const hexmesh::Mesh& interfaces,
+                const OwnerOfPid& faces, const vt::MeshAttributes& a) {
   const vt::AnalysisIds ids(cds);
-  std::vector<std::uint32_t> cells, faces;
-  for (vt::ABodyId c : cm.cells) cells.push_back(c.value());
-  for (const auto& f : cm.faces) faces.push_back(f.first.value());
-  cds.collectors = collectors_of(cm.volume, cells, 3, ids);
+  cds.collectors = collectors_of(volume, cells, 3, ids);
   const auto face_rows = collectors_of(interfaces, faces, 2, ids);
   cds.collectors.insert(cds.collectors.end(), face_rows.begin(), face_rows.end());
   cds.bands.clear();

@@ -5,6 +5,7 @@
 /// the paved faces (recipe key "paved") and the element size.
 #pragma once
 
+#include <map>
 #include <vector>
 
 #include "hexmesh/cell_mesher.h"
@@ -15,17 +16,25 @@
 
 namespace vtm::app {
 
-/// One collector per property of `mesh`: property p holds the elements of `owners[p - 1]`
-/// (analysis dimension `dim`: 3 for cells, 2 for faces), mapped to CDS entities by `ids`.
-/// Pre: every element's property is in 1..owners.size() (else ContractError).
-std::vector<vt::CollectorRow> collectors_of(const hexmesh::Mesh& mesh, const std::vector<std::uint32_t>& owners, int dim,
+/// The analysis entity (index) whose elements each property id of a deck holds.
+using OwnerOfPid = std::map<std::uint32_t, std::uint32_t>;
+
+/// One collector per property of `owners`: property p holds the elements of analysis entity
+/// owners[p] (dimension `dim`: 3 for cells, 2 for faces), mapped to CDS entities by `ids`.
+/// Pre: every element's property is a key of `owners` (else ContractError).
+std::vector<vt::CollectorRow> collectors_of(const hexmesh::Mesh& mesh, const OwnerOfPid& owners, int dim,
                                             const vt::AnalysisIds& ids);
 
-/// Adds the mesh to `cds` (replacing any mesh it held): the cells of `cm.volume`, the faces of
-/// `interfaces` (property i + 1 = cm.faces[i], as interfaces.bdf numbers them), the bands,
-/// paved faces and size of `a`.
+/// Adds the mesh to `cds` (replacing any mesh it held): the cells of `volume` (mesh.bdf, a
+/// property per cell: `cells`), the faces of `interfaces` (interfaces.bdf: `faces`), the
+/// bands, paved faces and size of `a`.
 /// Pre: store_analysis has run on cds for the topology that was meshed.
-void store_mesh(vt::Cds& cds, const hexmesh::CellMeshes& cm, const hexmesh::Mesh& interfaces,
-                const vt::MeshAttributes& a);
+void store_mesh(vt::Cds& cds, const hexmesh::Mesh& volume, const OwnerOfPid& cells, const hexmesh::Mesh& interfaces,
+                const OwnerOfPid& faces, const vt::MeshAttributes& a);
+
+/// The owners of a fresh mesh (hexmesh::mesh_cells): property i + 1 is cm.cells[i] in
+/// mesh.bdf and cm.faces[i] in interfaces.bdf.
+OwnerOfPid cell_owners(const hexmesh::CellMeshes& cm);
+OwnerOfPid face_owners(const hexmesh::CellMeshes& cm);
 
 }  // namespace vtm::app

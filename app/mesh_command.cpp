@@ -126,7 +126,7 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
   vt::Cds cds = pipeline_cds(p);
-  store_mesh(cds, cm, faces, attrs);
+  store_mesh(cds, cm.volume, cell_owners(cm), faces, face_owners(cm), attrs);
   cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
   io::write_cds(run.file("cds.sqlite"), cds);
   nlohmann::ordered_json report = mesh_report(cl, p, cm, attrs, q, check);

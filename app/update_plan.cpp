@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "kernel/error.h"
@@ -78,23 +79,124 @@ bool same_polyline(const std::vector<kernel::Vec3>& a, const std::vector<kernel:
 
 /// Why cell s of the variant has another mesh than the stored one ("" if it has the same).
 std::string moved(const AnalysisTopology& stored, const AnalysisTopology& fresh, const reasoners::SweepPlan& s,
-                  const reasoners::SweepPlan* before, double tol) {
-  if (!before) return "it had no sweep";
-  if (before->source != s.source || before->target != s.target || before->walls != s.walls || before->reasoner != s.reasoner)
+                  const reasoners::SweepPlan* before, const Correspondence& c, double tol) {
+  if (!before) return "it is a new cell";
+  auto stored_face = [&](vt::AFaceId f) {
+    const auto it = c.faces.find(f);
+    return it == c.faces.end() ? vt::AFaceId() : it->second;
+  };
+  std::vector<vt::AFaceId> walls;
+  for (vt::AFaceId w : s.walls) walls.push_back(stored_face(w));
+  std::sort(walls.begin(), walls.end());
+  if (before->source != stored_face(s.source) || before->target != stored_face(s.target) || before->walls != walls ||
+      before->reasoner != s.reasoner)
     return "its sweep has other faces";
   if (!close(before->direction, s.direction, 1e-9) || std::abs(before->length - s.length) > tol) return "its sweep moved";
   for (const vt::AOrientedFace& of : fresh.body(s.cell).faces)
     for (const vt::ALoop& l : fresh.face(of.face).loops)
       for (const vt::AOrientedEdge& oe : l.edges) {
-        const vt::AEdge &e = fresh.edge(oe.edge), &o = stored.edge(oe.edge);
-        if (!close(fresh.vertex(e.start).point, stored.vertex(o.start).point, tol) ||
-            !close(fresh.vertex(e.end).point, stored.vertex(o.end).point, tol) || !same_polyline(e.polyline, o.polyline, tol))
-          return fmt::format("its edge {} moved", oe.edge.value());
+        const auto it = c.edges.find(oe.edge);
+        if (it == c.edges.end()) return fmt::format("its edge {} is new", oe.edge.value());
+        const vt::AEdge &e = fresh.edge(oe.edge), &o = stored.edge(it->second);
+        const bool same = same_polyline(e.polyline, o.polyline, tol) ||
+                          same_polyline(e.polyline, {o.polyline.rbegin(), o.polyline.rend()}, tol);
+        if (!same) return fmt::format("its edge {} moved", oe.edge.value());
       }
   return {};
 }
 
+/// Stored alive edges by the grid cell of their ends' midpoint.
+class EdgeGrid {
+ public:
+  EdgeGrid(const AnalysisTopology& t, double cell) : t_(t), cell_(cell) {
+    for (vt::AEdgeId e : t.edges()) grid_[key(mid(t, e))].push_back(e);
+  }
+  /// The stored edge with polyline p (either way), if any.
+  std::optional<vt::AEdgeId> find(const std::vector<kernel::Vec3>& p, kernel::Vec3 m, double tol) const {
+    const auto k = key(m);
+    const std::vector<kernel::Vec3> reversed(p.rbegin(), p.rend());
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid_.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid_.end()) continue;
+          for (vt::AEdgeId e : it->second)
+            if (same_polyline(t_.edge(e).polyline, p, tol) || same_polyline(t_.edge(e).polyline, reversed, tol)) return e;
+        }
+    return std::nullopt;
+  }
+  static kernel::Vec3 mid(const AnalysisTopology& t, vt::AEdgeId e) {
+    return 0.5 * (t.vertex(t.edge(e).start).point + t.vertex(t.edge(e).end).point);
+  }
+
+ private:
+  std::array<long, 3> key(kernel::Vec3 p) const {
+    return {std::lround(std::floor(p.x / cell_)), std::lround(std::floor(p.y / cell_)), std::lround(std::floor(p.z / cell_))};
+  }
+  const AnalysisTopology& t_;
+  double cell_;
+  std::map<std::array<long, 3>, std::vector<vt::AEdgeId>> grid_;
+};
+
+/// The one stored entity bounded by exactly the stored entities `parts` (one of `candidates`).
+template <class Id, class PartsOf>
+std::optional<Id> bounded_by(const std::vector<Id>& candidates, std::vector<std::uint32_t> parts, PartsOf parts_of) {
+  std::sort(parts.begin(), parts.end());
+  for (Id c : candidates) {
+    std::vector<std::uint32_t> mine = parts_of(c);
+    std::sort(mine.begin(), mine.end());
+    if (mine == parts) return c;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+Correspondence same_indices(const AnalysisTopology& fresh) {
+  Correspondence c;
+  c.by_index = true;
+  for (vt::AEdgeId e : fresh.edges()) c.edges[e] = e;
+  for (vt::AFaceId f : fresh.faces()) c.faces[f] = f;
+  for (vt::ABodyId b : fresh.bodies()) c.cells[b] = b;
+  return c;
+}
+
+Correspondence same_geometry(const AnalysisTopology& stored, const AnalysisTopology& fresh, double tol) {
+  Correspondence c;
+  const EdgeGrid grid(stored, std::max(1e3 * tol, 1e-300));
+  for (vt::AEdgeId e : fresh.edges())
+    if (const auto s = grid.find(fresh.edge(e).polyline, EdgeGrid::mid(fresh, e), tol)) c.edges[e] = *s;
+  auto edges_of = [](const AnalysisTopology& t, vt::AFaceId f) {
+    std::vector<std::uint32_t> out;
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) out.push_back(oe.edge.value());
+    return out;
+  };
+  for (vt::AFaceId f : fresh.faces()) {
+    std::vector<std::uint32_t> mapped;
+    for (std::uint32_t e : edges_of(fresh, f))
+      if (const auto it = c.edges.find(vt::AEdgeId(e)); it != c.edges.end()) mapped.push_back(it->second.value());
+    if (mapped.empty() || mapped.size() != edges_of(fresh, f).size()) continue;
+    const auto s = bounded_by(stored.faces_of(vt::AEdgeId(mapped[0])), mapped, [&](vt::AFaceId g) { return edges_of(stored, g); });
+    if (s) c.faces[f] = *s;
+  }
+  for (vt::ABodyId b : fresh.bodies()) {
+    std::vector<std::uint32_t> mapped;
+    for (const vt::AOrientedFace& of : fresh.body(b).faces)
+      if (const auto it = c.faces.find(of.face); it != c.faces.end()) mapped.push_back(it->second.value());
+    if (mapped.size() != fresh.body(b).faces.size()) continue;
+    std::vector<vt::ABodyId> candidates;
+    for (vt::ABodyId s : stored.face(vt::AFaceId(mapped[0])).cells)
+      if (s.valid()) candidates.push_back(s);
+    const auto s = bounded_by(candidates, mapped, [&](vt::ABodyId g) {
+      std::vector<std::uint32_t> out;
+      for (const vt::AOrientedFace& of : stored.body(g).faces) out.push_back(of.face.value());
+      return out;
+    });
+    if (s) c.cells[b] = *s;
+  }
+  return c;
+}
 
 std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored, const kernel::Model& design,
                              const AnalysisTopology& fresh) {
@@ -108,13 +210,15 @@ std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored,
 }
 
 std::vector<CellFate> cell_fates(const AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,
-                                 const AnalysisTopology& fresh, const reasoners::Decomposition& decomposition, double tol) {
+                                 const AnalysisTopology& fresh, const reasoners::Decomposition& decomposition,
+                                 const Correspondence& c, double tol) {
   std::map<vt::ABodyId, const reasoners::SweepPlan*> before;
   for (const auto& s : stored_sweeps) before[s.cell] = &s;
   std::vector<CellFate> out;
   for (const auto& s : decomposition.sweeps) {
-    const auto it = before.find(s.cell);
-    out.push_back({s.cell, moved(stored, fresh, s, it == before.end() ? nullptr : it->second, tol)});
+    const auto cell = c.cells.find(s.cell);
+    const auto it = cell == c.cells.end() ? before.end() : before.find(cell->second);
+    out.push_back({s.cell, moved(stored, fresh, s, it == before.end() ? nullptr : it->second, c, tol)});
   }
   return out;
 }

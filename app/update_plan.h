@@ -16,6 +16,7 @@
 /// every interface they share).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,26 @@ namespace vtm::app {
 std::string continuation_gap(const vt::Cds& cds, const vt::AnalysisTopology& stored, const kernel::Model& design,
                              const vt::AnalysisTopology& fresh);
 
+/// The variant's analysis entities that are stored entities (§4.1): a cell, face or edge of
+/// the variant -> the stored entity it is.
+struct Correspondence {
+  bool by_index = false;  // the decomposition continues the stored one (every entity is the stored one of its index)
+  std::map<vt::ABodyId, vt::ABodyId> cells;
+  std::map<vt::AFaceId, vt::AFaceId> faces;
+  std::map<vt::AEdgeId, vt::AEdgeId> edges;
+};
+
+/// By index: every alive entity of `fresh` is the stored entity of its index.
+/// Pre: continuation_gap(...) is empty.
+Correspondence same_indices(const vt::AnalysisTopology& fresh);
+
+/// By geometry, for a decomposition that does not continue the stored one (a feature added or
+/// removed): an alive edge of `fresh` is the stored alive edge with the same polyline (either
+/// way, every point within tol); a face, the stored face whose edges are its edges' (as many
+/// of them); a cell, the stored cell whose faces are its faces'. Entities that moved have no
+/// stored counterpart. O((edges + faces + cells) log n) through a grid on edge midpoints.
+Correspondence same_geometry(const vt::AnalysisTopology& stored, const vt::AnalysisTopology& fresh, double tol);
+
 /// One cell of the variant and why it is re-meshed ("" when kept).
 struct CellFate {
   vt::ABodyId cell;
@@ -42,10 +63,12 @@ struct CellFate {
   bool kept() const { return remesh_because.empty(); }
 };
 
-/// Pre: continuation_gap(...) is empty. `stored_sweeps` from the CDS (reasoners::load_sweeps),
-/// `fresh` the variant's decomposition. `tol`: the distance below which a point has not moved.
-/// Post: one CellFate per sweep of `fresh`, in its order.
+/// A cell keeps its mesh when it is a stored cell (`c`), its sweep is the stored sweep of that
+/// cell (the same faces through `c`, direction and length) and none of its points moved
+/// farther than `tol`. `stored_sweeps` from the CDS (reasoners::load_sweeps).
+/// Post: one CellFate per sweep of `decomposition`, in its order.
 std::vector<CellFate> cell_fates(const vt::AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,
-                                 const vt::AnalysisTopology& fresh, const reasoners::Decomposition& decomposition, double tol);
+                                 const vt::AnalysisTopology& fresh, const reasoners::Decomposition& decomposition,
+                                 const Correspondence& c, double tol);
 
 }  // namespace vtm::app

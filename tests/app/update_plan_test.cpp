@@ -49,7 +49,7 @@ TEST_CASE("app/update_plan: the same part continues itself and keeps every cell"
   const vt::AnalysisTopology stored = vt::load_analysis(a.cds);
   INFO(app::continuation_gap(a.cds, stored, b.model, b.t));
   CHECK(app::continuation_gap(a.cds, stored, b.model, b.t).empty());
-  const auto fates = app::cell_fates(stored, reasoners::load_sweeps(a.cds), b.t, b.d, 1e-9);
+  const auto fates = app::cell_fates(stored, reasoners::load_sweeps(a.cds), b.t, b.d, app::same_indices(b.t), 1e-9);
   REQUIRE(fates.size() == b.d.sweeps.size());
   for (const auto& f : fates) CHECK(f.kept());
 }
@@ -58,7 +58,7 @@ TEST_CASE("app/update_plan: a taller rib re-meshes the cells it bounds, not the 
   const Run a = decomposed(3, 10), b = decomposed(3, 14);
   const vt::AnalysisTopology stored = vt::load_analysis(a.cds);
   REQUIRE(app::continuation_gap(a.cds, stored, b.model, b.t).empty());
-  const auto fates = app::cell_fates(stored, reasoners::load_sweeps(a.cds), b.t, b.d, 1e-9);
+  const auto fates = app::cell_fates(stored, reasoners::load_sweeps(a.cds), b.t, b.d, app::same_indices(b.t), 1e-9);
   std::size_t kept = 0;
   for (const auto& f : fates) {
     INFO("cell " << f.cell.value() << ": " << f.remesh_because);

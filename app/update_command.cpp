@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "app/update_command.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <iostream>
+#include <numeric>
+
+#include "app/mesh_command.h"
+#include "app/pipeline.h"
+#include "app/stored_run.h"
+#include "app/update_local.h"
+#include "app/update_plan.h"
+#include "hexmesh/cell_mesher.h"
+#include "io/run_folder.h"
+#include "kernel/error.h"
+#include "reasoners/strategy_cds.h"
+#include "vt/analysis_cds.h"
+#include "vt/translator.h"
+
+namespace vtm::app {
+namespace {
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : ",") + w;
+  return out;
+}
+
+}  // namespace
+
+void add_update_command(CLI::App& app, CommandLine& cl) {
+  auto* update = app.add_subcommand("update", "re-mesh only what a design change touched, in an existing run folder");
+  update->add_option("RUN", cl.run, "the run folder to update (written by vtmesh mesh or vtmesh update)")->required();
+  update->add_option("MODEL", cl.model, "the model's variant: an OpenSCAD model (.scad) or a CSG tree (.csg)")->required();
+  update->add_option("-D", cl.defines, "override a top-level parameter of the model: -D NAME=VALUE")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+  update->add_flag("--full", cl.update.full, "mesh the variant afresh (the fallback) instead of re-meshing what changed");
+  update->add_flag("--json", cl.json, "print the update's report as one JSON object");
+  update->callback([&cl] { cl.command = "update"; });
+}
+
+int run_update(const CommandLine& cl) {
+  io::RunFolder run(cl.run, mesh_run_files());  // refuses a user's folder before any work
+  const StoredRun stored = read_stored_run(cl.run, mesh_run_files());
+  if (!cl.update.full && !stored.decks_changed.empty())
+    throw InputError(stored.decks_changed + "; vtmesh update splices only into decks as it wrote them: " +
+                     "run `vtmesh update --full " + cl.run + " " + cl.model + " ...` to mesh the variant afresh");
+  const auto t0 = std::chrono::steady_clock::now();
+  // The variant, decomposed as the stored run was: its sequence alone, at its size.
+  CommandLine variant = cl;
+  variant.reasoners = joined(stored.cds.reasoners);
+  variant.size = stored.cds.size;
+  Progress progress = Progress::on_terminal(8);
+  Pipeline p = decompose_model(variant, &progress);
+  if (!p.decomposition.residual.empty()) {
+    progress.finish();
+    throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
+                     variant.reasoners + "; meshing residual cells is not supported yet");
+  }
+  if (cl.update.full) return mesh_afresh(variant, run, stored, p, "--full", progress, t0);
+  const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
+  // §4.1: the variant's entities that are stored ones: by index when its decomposition
+  // continues the stored one, else by geometry (a feature added or removed elsewhere).
+  const auto box = p.model.bounding_box();
+  const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
+  const std::string gap = continuation_gap(stored.cds, before, p.model, p.analysis);
+  const Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
+  return update_locally(variant, run, stored, before, c, p, progress, t0);
+}
+
+}  // namespace vtm::app

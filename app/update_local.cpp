@@ -1,0 +1,454 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "app/update_local.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "app/cell_labels.h"
+#include "app/mesh_cds.h"
+#include "app/mesh_command.h"
+#include "app/mesh_verification.h"
+#include "app/update_plan.h"
+#include "hexmesh/cell_mesher.h"
+#include "hexmesh/quality.h"
+#include "io/bdf.h"
+#include "io/cds_store.h"
+#include "io/file_hash.h"
+#include "io/stl.h"
+#include "io/vtu.h"
+#include "kernel/error.h"
+#include "reasoners/recipe.h"
+#include "reasoners/strategy_cds.h"
+#include "vt/analysis_cds.h"
+#include "vt/translator.h"
+
+namespace vtm::app {
+namespace {
+
+std::size_t stored_elements(const vt::Cds& cds) {
+  std::size_t n = 0;
+  for (const vt::CollectorRow& c : cds.collectors)
+    if (vt::entity(cds, c.cell).type == vt::EntityType::Body) n += c.element_count;
+  return n;
+}
+
+/// What the stored run recorded, in its analysis ids: every edge's divisions, every cell's
+/// bands, the property id of every cell (mesh.bdf) and face (interfaces.bdf).
+struct StoredMesh {
+  std::map<vt::AEdgeId, int> divisions;
+  std::map<vt::ABodyId, std::vector<vt::Band>> bands;
+  std::map<vt::ABodyId, std::uint32_t> cell_pid;
+  std::map<vt::AFaceId, std::uint32_t> face_pid;
+  std::uint32_t max_cell_pid = 0, max_face_pid = 0;
+};
+
+StoredMesh stored_mesh(const vt::Cds& cds) {
+  StoredMesh m;
+  auto index = [&](vt::EntityId id) { return vt::entity(cds, id).analysis_index; };
+  for (const vt::RecipeRow& r : cds.recipe)
+    if (r.key == "divisions" && std::holds_alternative<std::int64_t>(r.value))
+      m.divisions[vt::AEdgeId(index(r.entity))] = static_cast<int>(std::get<std::int64_t>(r.value));
+  for (const vt::BandRow& b : cds.bands) {
+    const vt::ABodyId c(index(b.cell));
+    m.bands[c].push_back({c, b.from, b.to, static_cast<int>(b.layers)});
+  }
+  for (const vt::CollectorRow& c : cds.collectors) {
+    const vt::Entity& e = vt::entity(cds, c.cell);
+    if (e.type == vt::EntityType::Body) {
+      m.cell_pid[vt::ABodyId(e.analysis_index)] = c.property_id;
+      m.max_cell_pid = std::max(m.max_cell_pid, c.property_id);
+    } else {
+      m.face_pid[vt::AFaceId(e.analysis_index)] = c.property_id;
+      m.max_face_pid = std::max(m.max_face_pid, c.property_id);
+    }
+  }
+  return m;
+}
+
+template <class K, class V>
+std::optional<V> lookup(const std::map<K, V>& m, K k) {
+  const auto it = m.find(k);
+  if (it == m.end()) return std::nullopt;
+  return it->second;
+}
+
+std::set<vt::AVertexId> vertices_of(const vt::AnalysisTopology& t, vt::ABodyId b) {
+  std::set<vt::AVertexId> out;
+  for (const auto& of : t.body(b).faces)
+    for (const auto& l : t.face(of.face).loops)
+      for (const auto& oe : l.edges) out.insert(t.edge(oe.edge).start), out.insert(t.edge(oe.edge).end);
+  return out;
+}
+
+/// A step of the local update that cannot be done: the update falls back to a full re-mesh.
+struct NotLocal {
+  std::string why;
+};
+
+/// The update's plan: the cells re-meshed (the others keep their mesh), and what the stored
+/// run knew about the variant's entities.
+struct Plan {
+  const Pipeline& p;
+  const Correspondence& c;
+  const StoredMesh& sm;
+  std::set<vt::ABodyId> remesh;
+
+  bool kept(vt::ABodyId cell) const { return !remesh.count(cell); }
+  /// The stored property id of a kept cell's face, or of a variant face that is a stored face.
+  std::optional<std::uint32_t> stored_face_pid(vt::AFaceId f) const {
+    const auto s = lookup(c.faces, f);
+    return s ? lookup(sm.face_pid, *s) : std::nullopt;
+  }
+};
+
+/// §5.1: the recipe with the kept cells' values fixed; the region grows by the kept cells a
+/// conflict names (and the cells of the edges it names) until it is solved.
+reasoners::Recipe local_recipe(const CommandLine& variant, Plan& plan, Progress& progress) {
+  const Pipeline& p = plan.p;
+  for (;;) {
+    reasoners::RecipeOptions ropt;
+    ropt.size = variant.size;
+    for (const auto& s : p.decomposition.sweeps) {
+      if (!plan.kept(s.cell)) continue;
+      for (const auto& of : p.analysis.body(s.cell).faces)
+        for (const auto& l : p.analysis.face(of.face).loops)
+          for (const auto& oe : l.edges) {
+            const auto e = lookup(plan.c.edges, oe.edge);
+            const auto n = e ? lookup(plan.sm.divisions, *e) : std::nullopt;
+            if (!n) throw NotLocal{fmt::format("edge {} of kept cell {} has no stored divisions", oe.edge.value(), s.cell.value())};
+            ropt.fixed_divisions[oe.edge] = *n;
+          }
+      auto bands = lookup(plan.sm.bands, plan.c.cells.at(s.cell));
+      if (!bands) throw NotLocal{fmt::format("kept cell {} has no stored bands", s.cell.value())};
+      for (vt::Band& b : *bands) b.cell = s.cell;
+      ropt.fixed_bands[s.cell] = *bands;
+    }
+    auto recipe = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
+    if (recipe) return std::move(recipe).value();
+    const auto conflict = reasoners::fixed_conflict(recipe.error());
+    if (!conflict) throw NotLocal{"the recipe of the variant cannot be solved: " + recipe.error().message};
+    std::set<vt::ABodyId> grow(conflict->cells.begin(), conflict->cells.end());
+    for (vt::AEdgeId e : conflict->edges)
+      for (vt::AFaceId f : p.analysis.faces_of(e))
+        for (vt::ABodyId c : p.analysis.face(f).cells)
+          if (c.valid()) grow.insert(c);
+    std::string joined;
+    for (vt::ABodyId c : grow)
+      if (plan.remesh.insert(c).second) joined += (joined.empty() ? "" : ", ") + std::to_string(c.value());
+    if (joined.empty()) throw NotLocal{"the recipe conflicts with cells already re-meshed: " + recipe.error().message};
+    progress.finish();
+    std::cerr << fmt::format("vtmesh: {}: re-meshing cells {} too: the recipe conflicts with their kept divisions or bands\n",
+                             variant.run, joined);
+  }
+}
+
+/// §5.3: the face meshes of the kept cells that touch a re-meshed one, with their nodes.
+struct Frozen {
+  hexmesh::MeshNumbering numbering;
+  hexmesh::MeshSelection selection;
+};
+
+std::uint32_t max_element_id(const hexmesh::Mesh& m) {
+  std::uint32_t n = 0;
+  for (const hexmesh::Element& e : m.elements) n = std::max(n, e.id);
+  return n;
+}
+
+Frozen frozen_faces(const Plan& plan, const io::BdfDeck& volume, const io::BdfDeck& faces) {
+  const Pipeline& p = plan.p;
+  std::set<vt::AVertexId> touched;
+  for (vt::ABodyId c : plan.remesh)
+    for (vt::AVertexId v : vertices_of(p.analysis, c)) touched.insert(v);
+  std::map<std::uint32_t, vt::AFaceId> of_pid;
+  for (const auto& s : p.decomposition.sweeps) {
+    if (!plan.kept(s.cell)) continue;
+    for (const auto& of : p.analysis.body(s.cell).faces) {
+      bool touches = false;
+      for (const auto& l : p.analysis.face(of.face).loops)
+        for (const auto& oe : l.edges)
+          touches = touches || touched.count(p.analysis.edge(oe.edge).start) || touched.count(p.analysis.edge(oe.edge).end);
+      // A face without a stored mesh is a target its sweep made by translation (a boundary
+      // face): its edges are edges of the cell's walls, which are frozen.
+      if (!touches) continue;
+      if (const auto pid = plan.stored_face_pid(of.face)) of_pid[*pid] = of.face;
+    }
+  }
+  Frozen out;
+  std::map<vt::AFaceId, std::vector<std::array<std::uint32_t, 4>>> quads;
+  std::set<std::uint32_t> nodes;
+  for (const hexmesh::Element& e : faces.mesh.elements)
+    if (const auto it = of_pid.find(e.property); it != of_pid.end()) {
+      quads[it->second].push_back({e.nodes[0], e.nodes[1], e.nodes[2], e.nodes[3]});
+      nodes.insert(e.nodes.begin(), e.nodes.begin() + 4);
+    }
+  for (auto& [f, q] : quads) out.selection.frozen.push_back({f, std::move(q)});
+  for (const hexmesh::Node& n : volume.mesh.nodes)
+    if (nodes.count(n.id)) out.numbering.frozen.push_back(n);
+  if (out.numbering.frozen.size() != nodes.size()) throw NotLocal{"interfaces.bdf uses nodes that mesh.bdf lacks"};
+  std::uint32_t max_node = 0;
+  for (const hexmesh::Node& n : volume.mesh.nodes) max_node = std::max(max_node, n.id);
+  out.numbering.first_node = max_node + 1;
+  out.numbering.first_element = max_element_id(volume.mesh) + 1;
+  for (const auto& s : p.decomposition.sweeps)
+    if (!plan.kept(s.cell)) out.selection.cells.push_back(s.cell);
+  return out;
+}
+
+/// The property ids of the variant's collectors: a kept cell's and a kept face's are the
+/// stored ones; a re-meshed cell or face that is a stored one (the same index, when the
+/// decomposition continues the stored one) keeps its id; the others get new ids above the
+/// largest stored one. Stored collectors that no kept entity holds are replaced.
+struct Pids {
+  std::map<vt::ABodyId, std::uint32_t> cell;
+  std::map<vt::AFaceId, std::uint32_t> face;
+  std::set<std::uint32_t> replaced_cells, replaced_faces;
+};
+
+Pids assign_pids(const Plan& plan, const hexmesh::CellMeshes& meshed) {
+  Pids out;
+  const Pipeline& p = plan.p;
+  for (const auto& [c, pid] : plan.sm.cell_pid) out.replaced_cells.insert(pid);
+  for (const auto& [f, pid] : plan.sm.face_pid) out.replaced_faces.insert(pid);
+  std::uint32_t next_cell = plan.sm.max_cell_pid + 1, next_face = plan.sm.max_face_pid + 1;
+  for (const auto& s : p.decomposition.sweeps) {
+    const auto stored = lookup(plan.c.cells, s.cell);
+    const auto pid = stored ? lookup(plan.sm.cell_pid, *stored) : std::nullopt;
+    if (plan.kept(s.cell)) {
+      out.cell[s.cell] = pid.value();
+      out.replaced_cells.erase(*pid);
+      for (const auto& of : p.analysis.body(s.cell).faces)
+        if (const auto fp = plan.stored_face_pid(of.face)) out.face[of.face] = *fp, out.replaced_faces.erase(*fp);
+    }
+  }
+  for (const auto& s : p.decomposition.sweeps) {
+    if (plan.kept(s.cell)) continue;
+    const auto stored = lookup(plan.c.cells, s.cell);
+    const auto pid = plan.c.by_index && stored ? lookup(plan.sm.cell_pid, *stored) : std::nullopt;
+    out.cell[s.cell] = pid ? *pid : next_cell++;
+  }
+  for (const auto& [f, quads] : meshed.faces) {
+    const auto pid = plan.c.by_index ? plan.stored_face_pid(f) : std::nullopt;
+    out.face[f] = pid && out.replaced_faces.count(*pid) ? *pid : next_face++;
+  }
+  return out;
+}
+
+/// §5.4: mesh.bdf spliced: the re-meshed cells' collectors replaced, their new nodes added.
+io::BdfSpliceStats splice_volume(const StoredRun& stored, io::RunFolder& run, const hexmesh::CellMeshes& cm, const Frozen& fz,
+                                 const Pids& pids, const vt::MeshAttributes& attrs) {
+  io::BdfSplice sp;
+  sp.replaced_pids = pids.replaced_cells;
+  for (const auto& s : attrs.sweeps)
+    if (std::find(cm.cells.begin(), cm.cells.end(), s.cell) != cm.cells.end()) {
+      sp.replaced_pids.insert(pids.cell.at(s.cell));
+      sp.properties.push_back({pids.cell.at(s.cell), "PSOLID", fmt::format("cell {} ({})", s.cell.value(), s.reasoner)});
+    }
+  for (const hexmesh::Node& n : cm.volume.nodes)
+    if (n.id >= fz.numbering.first_node) sp.replacement.nodes.push_back(n);
+  for (hexmesh::Element e : cm.volume.elements) {
+    e.property = pids.cell.at(cm.cells[e.property - 1]);
+    sp.replacement.elements.push_back(e);
+  }
+  return io::splice_bdf(stored.folder / "mesh.bdf", run.file("mesh.bdf"), sp);
+}
+
+/// interfaces.bdf spliced: the faces meshed now in their collectors, their quads numbered
+/// above the deck's largest element id.
+void splice_faces(const StoredRun& stored, io::RunFolder& run, const hexmesh::CellMeshes& cm, const Frozen& fz, const Pids& pids,
+                  const io::BdfDeck& faces) {
+  io::BdfSplice sp;
+  sp.replaced_pids = pids.replaced_faces;
+  std::uint32_t next = max_element_id(faces.mesh) + 1;
+  std::set<std::uint32_t> used;
+  for (const auto& [f, quads] : cm.faces) {
+    const std::uint32_t pid = pids.face.at(f);
+    sp.replaced_pids.insert(pid);
+    sp.properties.push_back({pid, "PSHELL", fmt::format("face {}", f.value())});
+    for (const auto& q : quads) {
+      hexmesh::Element e;
+      e.id = next++;
+      e.type = hexmesh::ElementType::Quad4;
+      e.property = pid;
+      std::copy(q.begin(), q.end(), e.nodes.begin());
+      used.insert(q.begin(), q.end());
+      sp.replacement.elements.push_back(e);
+    }
+  }
+  for (const hexmesh::Node& n : cm.volume.nodes)
+    if (n.id >= fz.numbering.first_node && used.count(n.id)) sp.replacement.nodes.push_back(n);
+  io::splice_bdf(stored.folder / "interfaces.bdf", run.file("interfaces.bdf"), sp);
+}
+
+/// The whole spliced mesh as the meshers give theirs, for the self-check and the report:
+/// cells in the order of the sweeps, properties renumbered 1..n in that order (`dense`);
+/// `owners` maps the decks' property ids to cells and faces.
+struct Whole {
+  hexmesh::CellMeshes dense;
+  OwnerOfPid cell_owners, face_owners;
+  std::vector<std::uint32_t> pid;  // deck property id of dense.cells[i]
+};
+
+Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& faces, const Pids& pids, const vt::MeshAttributes& attrs) {
+  Whole w;
+  std::map<std::uint32_t, std::uint32_t> dense_of;
+  for (const auto& s : attrs.sweeps) {
+    const std::uint32_t pid = pids.cell.at(s.cell);
+    dense_of[pid] = static_cast<std::uint32_t>(w.dense.cells.size() + 1);
+    w.dense.cells.push_back(s.cell);
+    w.pid.push_back(pid);
+    w.cell_owners[pid] = s.cell.value();
+  }
+  for (const auto& [f, pid] : pids.face) w.face_owners[pid] = f.value();
+  w.dense.volume = volume.mesh;
+  for (hexmesh::Element& e : w.dense.volume.elements) {
+    const auto it = dense_of.find(e.property);
+    VTM_REQUIRE(it != dense_of.end(), fmt::format("update: element {} of the spliced deck has property {} of no cell", e.id, e.property));
+    e.property = it->second;
+  }
+  std::map<std::uint32_t, std::vector<std::array<std::uint32_t, 4>>> quads;
+  for (const hexmesh::Element& e : faces.mesh.elements) quads[e.property].push_back({e.nodes[0], e.nodes[1], e.nodes[2], e.nodes[3]});
+  for (const auto& [pid, f] : w.face_owners) w.dense.faces.push_back({vt::AFaceId(f), quads[pid]});
+  std::map<std::uint32_t, kernel::Vec3> point;
+  for (const hexmesh::Node& n : w.dense.volume.nodes) point[n.id] = n.point;
+  for (const hexmesh::Element& e : w.dense.volume.elements) {
+    std::array<kernel::Vec3, 8> c;
+    for (int k = 0; k < 8; ++k) c[k] = point.at(e.nodes[k]);
+    w.dense.scaled_jacobian.push_back(hexmesh::hex_scaled_jacobian(c));
+  }
+  return w;
+}
+
+/// The CDS of a variant that continues the stored decomposition, rebuilt by make_cds and
+/// store_analysis, gives every stored entity the id it had (the design's structure and the
+/// VT history are the same, so the numbering is); checked, since the update's claim that ids
+/// persist rests on it.
+void require_same_ids(const vt::Cds& stored, const vt::Cds& fresh) {
+  for (const vt::Entity& e : stored.entities) {
+    VTM_REQUIRE(vt::has_entity(fresh, e.id), "update: entity " + std::to_string(e.id.value()) + " lost its id");
+    const vt::Entity& f = vt::entity(fresh, e.id);
+    VTM_REQUIRE(f.type == e.type && f.design_index == e.design_index && f.analysis_index == e.analysis_index,
+                "update: entity " + std::to_string(e.id.value()) + " names another entity in the variant's CDS");
+  }
+}
+
+}  // namespace
+
+int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p, const std::string& why,
+                Progress& progress, std::chrono::steady_clock::time_point t0) {
+  solve_recipe(variant, p, &progress);
+  progress.stage(fmt::format("meshing all {} cells afresh", p.decomposition.sweeps.size()));
+  const auto t_mesh0 = std::chrono::steady_clock::now();
+  const vt::Translator tr(p.model, p.analysis);
+  const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
+  auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
+  if (!meshed) throw InputError(variant.model + ": meshing the variant: " + meshed.error().message);
+  UpdateRecord record{stored.folder, {}};
+  nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+  for (vt::ABodyId c : meshed.value().cells) cells.push_back(c.value());
+  record.report["update"] = {{"from", stored.cds.source_hash},
+                             {"cells_meshed", meshed.value().cells.size()},
+                             {"remeshed_cells", cells},
+                             {"elements_kept", 0},
+                             {"elements_removed", stored_elements(stored.cds)},
+                             {"elements_added", meshed.value().volume.elements.size()},
+                             {"fallback", why}};
+  std::optional<io::RunFolder> keep;
+  const int rc = write_verified_run(variant, run, keep, {p, attrs, meshed.value(), seconds_since(t_mesh0), t0, &record}, progress);
+  std::cerr << fmt::format("vtmesh: {}: meshed afresh: {}\n", variant.run, why);
+  return rc;
+}
+
+int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
+                   const Correspondence& c, Pipeline& p, Progress& progress, std::chrono::steady_clock::time_point t0) {
+  const auto box = p.model.bounding_box();
+  const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
+  const StoredMesh sm = stored_mesh(stored.cds);
+  Plan plan{p, c, sm, {}};
+  for (const CellFate& f : cell_fates(before, reasoners::load_sweeps(stored.cds), p.analysis, p.decomposition, c, tol))
+    if (!f.kept()) plan.remesh.insert(f.cell);
+  const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size();
+  if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash) {
+    progress.finish();
+    std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
+    return 0;
+  }
+  try {
+    const auto t_recipe0 = std::chrono::steady_clock::now();
+    p.recipe = local_recipe(variant, plan, progress);
+    p.recipe_s = seconds_since(t_recipe0);
+    progress.stage(fmt::format("re-meshing {} of {} cells", plan.remesh.size(), p.decomposition.sweeps.size()));
+    const auto t_mesh0 = std::chrono::steady_clock::now();
+    const io::BdfDeck old_volume = io::read_bdf(stored.folder / "mesh.bdf");
+    const io::BdfDeck old_faces = io::read_bdf(stored.folder / "interfaces.bdf");
+    const Frozen fz = frozen_faces(plan, old_volume, old_faces);
+    const vt::Translator tr(p.model, p.analysis);
+    const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
+    auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs, fz.numbering, fz.selection);
+    if (!meshed) throw NotLocal{"the re-meshed cells cannot be meshed against their frozen neighbours: " + meshed.error().message};
+    const double mesh_s = seconds_since(t_mesh0);
+    const Pids pids = assign_pids(plan, meshed.value());
+    // §5.4: the decks spliced into RUN.tmp, then the whole mesh read back and checked.
+    progress.stage("splicing mesh.bdf and interfaces.bdf");
+    const auto t_write0 = std::chrono::steady_clock::now();
+    run.start();
+    copy_previous(run, stored.folder);
+    const io::BdfSpliceStats stats = splice_volume(stored, run, meshed.value(), fz, pids, attrs);
+    splice_faces(stored, run, meshed.value(), fz, pids, old_faces);
+    const io::BdfDeck new_volume = io::read_bdf(run.file("mesh.bdf"));
+    const io::BdfDeck new_faces = io::read_bdf(run.file("interfaces.bdf"));
+    const Whole whole = whole_mesh(new_volume, new_faces, pids, attrs);
+    progress.stage(fmt::format("checking {} hexes", whole.dense.volume.elements.size()));
+    hexmesh::ReferenceSurface ref{p.model.points(), {}};
+    for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
+    const MeshVerdict verdict = verify_mesh(whole.dense, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+    if (!verdict.valid()) {
+      run.abandon();
+      throw NotLocal{"the spliced mesh fails its self-check:\n" + verdict.message};
+    }
+    // The rest of the run, from the spliced mesh.
+    std::vector<std::int64_t> cell_id;
+    for (const auto& e : whole.dense.volume.elements) cell_id.push_back(whole.dense.cells[e.property - 1].value());
+    io::write_vtu(run.file("mesh.vtu"), new_volume.mesh, {{"scaled_jacobian", whole.dense.scaled_jacobian}}, {{"cell_id", cell_id}});
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
+    io::write_stl(run.file("model.stl"), p.model.points(), tris);
+    vt::Cds cds = pipeline_cds(p);
+    if (c.by_index) require_same_ids(stored.cds, cds);
+    store_mesh(cds, new_volume.mesh, whole.cell_owners, new_faces.mesh, whole.face_owners, attrs);
+    cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
+    io::write_cds(run.file("cds.sqlite"), cds);
+    const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
+    nlohmann::ordered_json report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
+    for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
+    nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+    for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
+    report["update"] = {{"from", stored.cds.source_hash},
+                        {"correspondence", c.by_index ? "by index" : "by geometry"},
+                        {"cells_meshed", meshed.value().cells.size()},
+                        {"remeshed_cells", cells},
+                        {"elements_kept", stats.kept_elements},
+                        {"elements_removed", stats.removed_elements},
+                        {"elements_added", stats.added_elements},
+                        {"fallback", nlohmann::ordered_json()}};
+    write_json(run.file("report.json"), report);
+    write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
+                                          {"recipe_s", p.recipe_s}, {"mesh_s", mesh_s}, {"check_s", verdict.seconds},
+                                          {"write_s", seconds_since(t_write0)}});
+    run.commit();
+    progress.finish();
+    std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} hexes kept, {} removed, {} added\n", variant.model,
+                             variant.run, meshed.value().cells.size(), p.decomposition.sweeps.size(), stats.kept_elements,
+                             stats.removed_elements, stats.added_elements);
+    return 0;
+  } catch (const NotLocal& n) {
+    run.abandon();
+    progress.finish();
+    return mesh_afresh(variant, run, stored, p, n.why, progress, t0);
+  }
+}
+
+}  // namespace vtm::app

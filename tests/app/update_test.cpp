@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// vtmesh update (app/update_command.h) as a user runs it: a design change re-meshes only the
+// cells it touched, every other cell keeps its nodes, elements and cards byte for byte, the
+// result is a valid mesh of the variant, and a run that cannot be updated is left as it was.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/bdf.h"
+#include "io/bdf_diff.h"
+#include "tests/support/test_paths.h"
+
+using namespace vtm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string vtmesh(const std::string& args) { return quoted(test::vtmesh_binary()) + " " + args + " 2>&1"; }
+std::string model(const std::string& name) { return quoted(test::models_dir() / (name + ".scad")); }
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+/// Every file under `dir` (recursively) -> its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = test::read_bytes(e.path());
+  return out;
+}
+
+/// The card lines of each mesh collector of a deck: "$ Mesh collector PID p" to the next one.
+std::map<std::uint32_t, std::string> collector_lines(const fs::path& deck) {
+  std::map<std::uint32_t, std::string> out;
+  std::ifstream in(deck);
+  std::uint32_t pid = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("$ Mesh collector PID ", 0) == 0) {
+      pid = static_cast<std::uint32_t>(std::stoul(line.substr(21)));
+      continue;
+    }
+    if (line.rfind("ENDDATA", 0) == 0 || line.rfind("GRID", 0) == 0) pid = 0;
+    if (pid) out[pid] += line + "\n";
+  }
+  return out;
+}
+
+std::uint32_t max_id(const std::vector<hexmesh::Element>& es) {
+  std::uint32_t m = 0;
+  for (const auto& e : es) m = std::max(m, e.id);
+  return m;
+}
+
+/// What every successful local update must show (the acceptance): the variant's mesh
+/// is valid against its surface; every cell not in remeshed_cells keeps its elements (diff),
+/// its collector's card lines byte for byte; the mesher meshed exactly remeshed_cells; new ids
+/// lie above the old maxima; the counts of report.json are those of the diff.
+void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_most) {
+  const nlohmann::json report = read_json(run / "report.json");
+  INFO(report.dump(2));
+  const auto& u = report["update"];
+  REQUIRE(u["fallback"].is_null());
+  const std::size_t meshed = u["cells_meshed"].get<std::size_t>();
+  CHECK(meshed == u["remeshed_cells"].size());
+  CHECK(meshed >= 1);
+  CHECK(meshed <= expected_remeshed_at_most);
+  CHECK(meshed < report["cells"].size());
+  // Valid against the variant's own surface.
+  const auto check = test::run_command(vtmesh("check " + quoted(run / "mesh.bdf") + " --ref " + quoted(run / "model.stl")));
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  // Kept cells: their PIDs untouched in the diff, their card lines byte-identical.
+  std::set<std::uint32_t> remeshed_pids;
+  std::set<std::int64_t> remeshed(u["remeshed_cells"].begin(), u["remeshed_cells"].end());
+  for (const auto& c : report["cells"])
+    if (remeshed.count(c["id"].get<std::int64_t>())) remeshed_pids.insert(c["property_id"].get<std::uint32_t>());
+  REQUIRE(remeshed_pids.size() == meshed);
+  const io::BdfDiff d = io::diff_bdf(run / "previous" / "mesh.bdf", run / "mesh.bdf");
+  CHECK(d.elements.reused_id == 0);
+  CHECK(d.elements.kept == u["elements_kept"].get<std::size_t>());
+  CHECK(d.elements.removed == u["elements_removed"].get<std::size_t>());
+  CHECK(d.elements.added == u["elements_added"].get<std::size_t>());
+  const auto before = collector_lines(run / "previous" / "mesh.bdf"), after = collector_lines(run / "mesh.bdf");
+  std::size_t kept_pids = 0;
+  for (const auto& [pid, pd] : d.pids) {
+    INFO("PID " << pid);
+    if (remeshed_pids.count(pid)) continue;
+    ++kept_pids;
+    CHECK(pd.untouched());
+    CHECK(before.at(pid) == after.at(pid));
+  }
+  CHECK(kept_pids + meshed == report["cells"].size());
+  // New ids above the old maxima.
+  const io::BdfDeck old_deck = io::read_bdf(run / "previous" / "mesh.bdf"), new_deck = io::read_bdf(run / "mesh.bdf");
+  std::set<std::uint32_t> old_ids;
+  for (const auto& e : old_deck.mesh.elements) old_ids.insert(e.id);
+  const std::uint32_t old_max = max_id(old_deck.mesh.elements);
+  for (const auto& e : new_deck.mesh.elements)
+    if (!old_ids.count(e.id)) CHECK(e.id > old_max);
+}
+
+}  // namespace
+
+TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the hole only", "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole_d=8"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  require_local_update(run, 8);
+  // Within 10 % of a fresh mesh of the variant, element count and quality.
+  const fs::path fresh = dir.path() / "fresh";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -D hole_d=8 -o " + quoted(fresh))).exit_code == 0);
+  const auto a = read_json(run / "report.json"), b = read_json(fresh / "report.json");
+  const double na = a["elements"]["CHEXA"].get<double>(), nb = b["elements"]["CHEXA"].get<double>();
+  CHECK(std::abs(na - nb) <= 0.1 * nb);
+  CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
+  CHECK(a["quality"]["scaled_jacobian_min"].get<double>() > 0);
+
+  SECTION("and back: the earlier variant's mesh, every cell of it local again") {
+    const auto back = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket")));
+    INFO(back.output);
+    REQUIRE(back.exit_code == 0);
+    require_local_update(run, 8);
+  }
+}
+
+TEST_CASE("app/update: an update with no change changes nothing, byte for byte", "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("rib") + " -D hole_d=20 -o " + quoted(run))).exit_code == 0);
+  const auto before = snapshot(run);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("rib") + " -D hole_d=20"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("no change") != std::string::npos);
+  CHECK(snapshot(run) == before);
+}
+
+TEST_CASE("app/update: a deck edited since vtmesh wrote it is not spliced; --full meshes afresh", "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
+  { std::ofstream(run / "mesh.bdf", std::ios::app) << "$ a note of the user's\n"; }
+  const auto before = snapshot(run);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole_d=8"));
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("mesh.bdf was changed since vtmesh wrote it") != std::string::npos);
+  CHECK(r.output.find("--full") != std::string::npos);
+  CHECK(snapshot(run) == before);
+  const auto full = test::run_command(vtmesh("update --full " + quoted(run) + " " + model("l_bracket") + " -D hole_d=8"));
+  INFO(full.output);
+  REQUIRE(full.exit_code == 0);
+  const nlohmann::json report = read_json(run / "report.json");
+  CHECK(report["update"]["fallback"] == "--full");
+  CHECK(test::read_bytes(run / "previous" / "mesh.bdf") == before.at("mesh.bdf"));  // the user's deck, kept
+  CHECK(test::run_command(vtmesh("check " + quoted(run / "mesh.bdf") + " --ref " + quoted(run / "model.stl"))).exit_code == 0);
+}
+
+TEST_CASE("app/update: no run folder, or a folder that is not a run, is refused naming it", "[app][update]") {
+  test::TempDir dir;
+  const auto missing = test::run_command(vtmesh("update " + quoted(dir.path() / "nope") + " " + model("l_bracket")));
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.output.find("nope") != std::string::npos);
+  fs::create_directories(dir.path() / "mine");
+  { std::ofstream(dir.path() / "mine" / "notes.txt") << "mine\n"; }
+  const auto foreign = test::run_command(vtmesh("update " + quoted(dir.path() / "mine") + " " + model("l_bracket")));
+  CHECK(foreign.exit_code != 0);
+  CHECK(foreign.output.find("mine") != std::string::npos);
+  CHECK(test::read_bytes(dir.path() / "mine" / "notes.txt") == "mine\n");
+}
