@@ -84,15 +84,17 @@ std::set<vt::AVertexId> vertices_of(const vt::AnalysisTopology& t, vt::ABodyId b
   return out;
 }
 
-/// A step of the local update that cannot be done: the update falls back to a full re-mesh.
+/// A step of the local update that cannot be done: the update falls back to a full re-mesh,
+/// or, when `grow`, tries again with a ring of cells more (§5.1: "the region grows").
 struct NotLocal {
   std::string why;
+  bool grow = false;
 };
 
 /// The update's plan: the cells re-meshed (the others keep their mesh), and what the stored
 /// run knew about the variant's entities.
 struct Plan {
-  const Pipeline& p;
+  Pipeline& p;
   const Correspondence& c;
   const StoredMesh& sm;
   std::set<vt::ABodyId> remesh;
@@ -195,6 +197,42 @@ Frozen frozen_faces(const Plan& plan, const io::BdfDeck& volume, const io::BdfDe
   out.numbering.first_element = max_element_id(volume.mesh) + 1;
   for (const auto& s : p.decomposition.sweeps)
     if (!plan.kept(s.cell)) out.selection.cells.push_back(s.cell);
+  return out;
+}
+
+/// The kept cells whose frozen face is a wall of a re-meshed cell at other layer heights than
+/// its nodes (a kept neighbour meshed the face with its own layers; the re-meshed cell's bands
+/// moved: its layer nodes would miss the frozen ones). Such a cell must be re-meshed too.
+std::set<vt::ABodyId> misfit_walls(const Plan& plan, const vt::MeshAttributes& attrs, const Frozen& fz) {
+  const vt::AnalysisTopology& t = plan.p.analysis;
+  std::map<vt::AFaceId, const hexmesh::FrozenFace*> frozen;
+  for (const auto& f : fz.selection.frozen) frozen[f.face] = &f;
+  std::map<std::uint32_t, kernel::Vec3> point;
+  for (const hexmesh::Node& n : fz.numbering.frozen) point[n.id] = n.point;
+  const auto box = plan.p.model.bounding_box();
+  const double tol = 1e-6 * kernel::distance(box[0], box[1]);
+  std::set<vt::ABodyId> out;
+  for (const auto& s : attrs.sweeps) {
+    if (plan.kept(s.cell)) continue;
+    std::vector<double> heights;
+    for (const vt::Band& b : attrs.bands)
+      if (b.cell == s.cell)
+        for (int k = 0; k <= b.layers; ++k) heights.push_back(b.from + (b.to - b.from) * k / b.layers);
+    const kernel::Vec3 origin = t.vertex(t.edge(t.face(s.source).loops[0].edges[0].edge).start).point;
+    for (vt::AFaceId w : s.walls) {
+      const auto it = frozen.find(w);
+      if (it == frozen.end()) continue;
+      bool fits = true;
+      for (const auto& q : it->second->quads)
+        for (std::uint32_t n : q) {
+          const double h = kernel::dot(point.at(n) - origin, s.direction);
+          fits = fits && std::any_of(heights.begin(), heights.end(), [&](double x) { return std::abs(x - h) <= tol; });
+        }
+      if (fits) continue;
+      for (vt::ABodyId c : t.face(w).cells)
+        if (c.valid() && plan.kept(c)) out.insert(c);
+    }
+  }
   return out;
 }
 
@@ -362,6 +400,113 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   return rc;
 }
 
+namespace {
+
+/// One try of the local update with the region plan.remesh: RUN.tmp written and committed.
+/// Throws NotLocal when it cannot be done with this region.
+int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Plan& plan, const std::string& grown,
+                Progress& progress, std::chrono::steady_clock::time_point t0) {
+  Pipeline& p = plan.p;
+  const Correspondence& c = plan.c;
+  const io::BdfDeck old_volume = io::read_bdf(stored.folder / "mesh.bdf");
+  const io::BdfDeck old_faces = io::read_bdf(stored.folder / "interfaces.bdf");
+  const auto t_recipe0 = std::chrono::steady_clock::now();
+  Frozen fz;
+  for (;;) {
+    p.recipe = local_recipe(variant, plan, progress);
+    fz = frozen_faces(plan, old_volume, old_faces);
+    const std::set<vt::ABodyId> misfits = misfit_walls(plan, p.recipe.attributes(p.decomposition), fz);
+    if (misfits.empty()) break;
+    std::string cells;
+    for (vt::ABodyId cell : misfits) cells += (cells.empty() ? "" : ", ") + std::to_string(cell.value()), plan.remesh.insert(cell);
+    progress.finish();
+    std::cerr << fmt::format("vtmesh: {}: re-meshing cells {} too: a re-meshed neighbour's layers do not meet their wall meshes\n",
+                             variant.run, cells);
+  }
+  p.recipe_s = seconds_since(t_recipe0);
+  progress.stage(fmt::format("re-meshing {} of {} cells", plan.remesh.size(), p.decomposition.sweeps.size()));
+  const auto t_mesh0 = std::chrono::steady_clock::now();
+  const vt::Translator tr(p.model, p.analysis);
+  const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
+  auto meshed = plan.remesh.empty() ? Expected<hexmesh::CellMeshes>(hexmesh::CellMeshes{})
+                                    : hexmesh::mesh_cells(p.analysis, tr, attrs, fz.numbering, fz.selection);
+  if (!meshed) throw NotLocal{"the re-meshed cells cannot be meshed against their frozen neighbours: " + meshed.error().message, true};
+  const double mesh_s = seconds_since(t_mesh0);
+  const Pids pids = assign_pids(plan, meshed.value());
+  // §5.4: the decks spliced into RUN.tmp, then the whole mesh read back and checked.
+  progress.stage("splicing mesh.bdf and interfaces.bdf");
+  const auto t_write0 = std::chrono::steady_clock::now();
+  run.start();
+  copy_previous(run, stored.folder);
+  const io::BdfSpliceStats stats = splice_volume(stored, run, meshed.value(), fz, pids, attrs);
+  splice_faces(stored, run, meshed.value(), fz, pids, old_faces);
+  const io::BdfDeck new_volume = io::read_bdf(run.file("mesh.bdf"));
+  const io::BdfDeck new_faces = io::read_bdf(run.file("interfaces.bdf"));
+  const Whole whole = whole_mesh(new_volume, new_faces, pids, attrs);
+  progress.stage(fmt::format("checking {} hexes", whole.dense.volume.elements.size()));
+  hexmesh::ReferenceSurface ref{p.model.points(), {}};
+  for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
+  const MeshVerdict verdict = verify_mesh(whole.dense, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  if (!verdict.valid()) {
+    run.abandon();
+    throw NotLocal{"the spliced mesh fails its self-check:\n" + verdict.message, true};
+  }
+  // The rest of the run, from the spliced mesh.
+  std::vector<std::int64_t> cell_id;
+  for (const auto& e : whole.dense.volume.elements) cell_id.push_back(whole.dense.cells[e.property - 1].value());
+  io::write_vtu(run.file("mesh.vtu"), new_volume.mesh, {{"scaled_jacobian", whole.dense.scaled_jacobian}}, {{"cell_id", cell_id}});
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
+  io::write_stl(run.file("model.stl"), p.model.points(), tris);
+  vt::Cds cds = pipeline_cds(p);
+  if (c.by_index) require_same_ids(stored.cds, cds);
+  store_mesh(cds, new_volume.mesh, whole.cell_owners, new_faces.mesh, whole.face_owners, attrs);
+  cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
+  io::write_cds(run.file("cds.sqlite"), cds);
+  const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
+  nlohmann::ordered_json report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
+  for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
+  nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+  for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
+  report["update"] = {{"from", stored.cds.source_hash},
+                      {"correspondence", c.by_index ? "by index" : "by geometry"},
+                      {"cells_meshed", meshed.value().cells.size()},
+                      {"remeshed_cells", cells},
+                      {"elements_kept", stats.kept_elements},
+                      {"elements_removed", stats.removed_elements},
+                      {"elements_added", stats.added_elements},
+                      {"region_grown", grown.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(grown)},
+                      {"fallback", nlohmann::ordered_json()}};
+  write_json(run.file("report.json"), report);
+  write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", mesh_s}, {"check_s", verdict.seconds},
+                                        {"write_s", seconds_since(t_write0)}});
+  run.commit();
+  progress.finish();
+  std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} hexes kept, {} removed, {} added\n", variant.model,
+                           variant.run, meshed.value().cells.size(), p.decomposition.sweeps.size(), stats.kept_elements,
+                           stats.removed_elements, stats.added_elements);
+  return 0;
+}
+
+/// The ring of cells around the region: every swept cell sharing a vertex with it.
+std::set<vt::ABodyId> ring(const Pipeline& p, const std::set<vt::ABodyId>& region) {
+  std::set<vt::AVertexId> touched;
+  for (vt::ABodyId c : region)
+    for (vt::AVertexId v : vertices_of(p.analysis, c)) touched.insert(v);
+  std::set<vt::ABodyId> out;
+  for (const auto& s : p.decomposition.sweeps)
+    if (!region.count(s.cell))
+      for (vt::AVertexId v : vertices_of(p.analysis, s.cell))
+        if (touched.count(v)) {
+          out.insert(s.cell);
+          break;
+        }
+  return out;
+}
+
+}  // namespace
+
 int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
                    const Correspondence& c, Pipeline& p, Progress& progress, std::chrono::steady_clock::time_point t0) {
   const auto box = p.model.bounding_box();
@@ -376,78 +521,21 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
     std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
     return 0;
   }
-  try {
-    const auto t_recipe0 = std::chrono::steady_clock::now();
-    p.recipe = local_recipe(variant, plan, progress);
-    p.recipe_s = seconds_since(t_recipe0);
-    progress.stage(fmt::format("re-meshing {} of {} cells", plan.remesh.size(), p.decomposition.sweeps.size()));
-    const auto t_mesh0 = std::chrono::steady_clock::now();
-    const io::BdfDeck old_volume = io::read_bdf(stored.folder / "mesh.bdf");
-    const io::BdfDeck old_faces = io::read_bdf(stored.folder / "interfaces.bdf");
-    const Frozen fz = frozen_faces(plan, old_volume, old_faces);
-    const vt::Translator tr(p.model, p.analysis);
-    const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
-    auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs, fz.numbering, fz.selection);
-    if (!meshed) throw NotLocal{"the re-meshed cells cannot be meshed against their frozen neighbours: " + meshed.error().message};
-    const double mesh_s = seconds_since(t_mesh0);
-    const Pids pids = assign_pids(plan, meshed.value());
-    // §5.4: the decks spliced into RUN.tmp, then the whole mesh read back and checked.
-    progress.stage("splicing mesh.bdf and interfaces.bdf");
-    const auto t_write0 = std::chrono::steady_clock::now();
-    run.start();
-    copy_previous(run, stored.folder);
-    const io::BdfSpliceStats stats = splice_volume(stored, run, meshed.value(), fz, pids, attrs);
-    splice_faces(stored, run, meshed.value(), fz, pids, old_faces);
-    const io::BdfDeck new_volume = io::read_bdf(run.file("mesh.bdf"));
-    const io::BdfDeck new_faces = io::read_bdf(run.file("interfaces.bdf"));
-    const Whole whole = whole_mesh(new_volume, new_faces, pids, attrs);
-    progress.stage(fmt::format("checking {} hexes", whole.dense.volume.elements.size()));
-    hexmesh::ReferenceSurface ref{p.model.points(), {}};
-    for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
-    const MeshVerdict verdict = verify_mesh(whole.dense, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
-    if (!verdict.valid()) {
+  std::string grown;
+  for (;;) {
+    try {
+      return write_local(variant, run, stored, plan, grown, progress, t0);
+    } catch (const NotLocal& n) {
       run.abandon();
-      throw NotLocal{"the spliced mesh fails its self-check:\n" + verdict.message};
+      progress.finish();
+      const std::set<vt::ABodyId> more = n.grow ? ring(p, plan.remesh) : std::set<vt::ABodyId>{};
+      if (more.empty()) return mesh_afresh(variant, run, stored, p, n.why, progress, t0);
+      std::string cells;
+      for (vt::ABodyId cell : more) cells += (cells.empty() ? "" : ", ") + std::to_string(cell.value()), plan.remesh.insert(cell);
+      const std::string first_line = n.why.substr(0, n.why.find('\n'));
+      grown += (grown.empty() ? "" : "; ") + fmt::format("cells {} joined: {}", cells, first_line);
+      std::cerr << fmt::format("vtmesh: {}: re-meshing a ring of cells more ({}): {}\n", variant.run, cells, first_line);
     }
-    // The rest of the run, from the spliced mesh.
-    std::vector<std::int64_t> cell_id;
-    for (const auto& e : whole.dense.volume.elements) cell_id.push_back(whole.dense.cells[e.property - 1].value());
-    io::write_vtu(run.file("mesh.vtu"), new_volume.mesh, {{"scaled_jacobian", whole.dense.scaled_jacobian}}, {{"cell_id", cell_id}});
-    std::vector<std::array<std::uint32_t, 3>> tris;
-    for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
-    io::write_stl(run.file("model.stl"), p.model.points(), tris);
-    vt::Cds cds = pipeline_cds(p);
-    if (c.by_index) require_same_ids(stored.cds, cds);
-    store_mesh(cds, new_volume.mesh, whole.cell_owners, new_faces.mesh, whole.face_owners, attrs);
-    cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
-    io::write_cds(run.file("cds.sqlite"), cds);
-    const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
-    nlohmann::ordered_json report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
-    for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
-    nlohmann::ordered_json cells = nlohmann::ordered_json::array();
-    for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
-    report["update"] = {{"from", stored.cds.source_hash},
-                        {"correspondence", c.by_index ? "by index" : "by geometry"},
-                        {"cells_meshed", meshed.value().cells.size()},
-                        {"remeshed_cells", cells},
-                        {"elements_kept", stats.kept_elements},
-                        {"elements_removed", stats.removed_elements},
-                        {"elements_added", stats.added_elements},
-                        {"fallback", nlohmann::ordered_json()}};
-    write_json(run.file("report.json"), report);
-    write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                          {"recipe_s", p.recipe_s}, {"mesh_s", mesh_s}, {"check_s", verdict.seconds},
-                                          {"write_s", seconds_since(t_write0)}});
-    run.commit();
-    progress.finish();
-    std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} hexes kept, {} removed, {} added\n", variant.model,
-                             variant.run, meshed.value().cells.size(), p.decomposition.sweeps.size(), stats.kept_elements,
-                             stats.removed_elements, stats.added_elements);
-    return 0;
-  } catch (const NotLocal& n) {
-    run.abandon();
-    progress.finish();
-    return mesh_afresh(variant, run, stored, p, n.why, progress, t0);
   }
 }
 
