@@ -109,6 +109,7 @@ Matcher::Matcher(const DesignView& stored, const DesignView& fresh) : a(stored),
   diagonal = kernel::distance(lo, hi);
   tol = 1e-9 * diagonal;
   for (std::size_t t = 0; t < 6; ++t) m[t] = Pairing(a.count(static_cast<EntityType>(t)), b.count(static_cast<EntityType>(t)));
+  provisional = Pairing(a.count(EntityType::Face), b.count(EntityType::Face));
   flip.assign(a.count(EntityType::Edge), 0);
   by_geometry.assign(a.count(EntityType::Edge), 0);
   for (std::uint32_t f = 0; f < a.count(EntityType::Face); ++f) prov_a.push_back(a.provenance(f));
@@ -140,7 +141,12 @@ bool Matcher::same_edge_geometry(std::uint32_t s, std::uint32_t f) const {
 bool Matcher::sides_alike(std::uint32_t s, std::uint32_t f) const {
   const auto fa = distinct_faces(a, s), fb = distinct_faces(b, f);
   if (fa.size() != fb.size() || fa.empty() || fa.size() > 2) return false;
-  const auto alike = [&](std::uint32_t x, std::uint32_t y) { return share(prov_a[x], prov_b[y]); };
+  // A face already matched on the geometry of its edges is alike only its match; otherwise
+  // faces are alike when they share a primitive face.
+  const auto alike = [&](std::uint32_t x, std::uint32_t y) {
+    if (!provisional.is_free_stored(x)) return provisional.fresh_of[x] == y;
+    return provisional.is_free_fresh(y) && share(prov_a[x], prov_b[y]);
+  };
   if (fa.size() == 1) return alike(fa[0], fb[0]);
   return (alike(fa[0], fb[0]) && alike(fa[1], fb[1])) || (alike(fa[0], fb[1]) && alike(fa[1], fb[0]));
 }
@@ -167,6 +173,10 @@ void Matcher::match_edges() {
     }
     if (best != kUnpaired) pair_edge(s, best, true);
   }
+  // The faces these edges vouch for, to judge the sides of the edges matched next.
+  std::vector<char> unused;
+  provisional = Pairing(a.count(EntityType::Face), b.count(EntityType::Face));
+  pair_greedily(face_candidates(unused), provisional);
   std::map<std::string, std::uint32_t> by_name;  // (b) name, the faces on both sides alike
   for (std::uint32_t f = 0; f < ne; ++f)
     if (m[kEdge].is_free_fresh(f) && !b.at(EntityType::Edge, f).name.empty()) by_name[b.at(EntityType::Edge, f).name] = f;
@@ -189,9 +199,15 @@ void Matcher::match_edges_by_provenance() {
     if (!m[kEdge].is_free_stored(s)) continue;
     const auto faces = distinct_faces(a, s);
     if (faces.empty()) continue;
+    // The free edges of its first face's match, or of the faces sharing its primitive faces.
     std::vector<std::uint32_t> near;
-    for (const std::string& p : prov_a[faces[0]])
-      if (const auto it = by_primitive.find(p); it != by_primitive.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+    if (!provisional.is_free_stored(faces[0])) {
+      for (std::uint32_t f : b.edges_of_face(provisional.fresh_of[faces[0]]))
+        if (m[kEdge].is_free_fresh(f)) near.push_back(f);
+    } else {
+      for (const std::string& p : prov_a[faces[0]])
+        if (const auto it = by_primitive.find(p); it != by_primitive.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+    }
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
     const Vec3 mid = a.at(EntityType::Edge, s).edge().midpoint;
@@ -237,9 +253,9 @@ void Matcher::match_vertices() {
 
 // --- S3 faces, loops and shells; S4 bodies --------------------------------------------------
 
-void Matcher::match_faces() {
+std::vector<Candidate> Matcher::face_candidates(std::vector<char>& too_few) const {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> votes;
-  std::vector<char> too_few(a.count(EntityType::Face), 0);  // §4.1.3: fewer than two live edges
+  too_few.assign(a.count(EntityType::Face), 0);  // §4.1.3: fewer than two live edges
   for (std::uint32_t face = 0; face < a.count(EntityType::Face); ++face) {
     const auto edges = a.edges_of_face(face);
     const auto live = std::count_if(edges.begin(), edges.end(), [&](std::uint32_t e) { return !m[kEdge].is_free_stored(e); });
@@ -252,11 +268,17 @@ void Matcher::match_faces() {
           if (g.orientation == want) votes.push_back({face, g.slot});
       }
   }
-  face_votes = count_votes(std::move(votes));
-  for (Candidate& c : face_votes) {
+  std::vector<Candidate> out = count_votes(std::move(votes));
+  for (Candidate& c : out) {
     c.rank = a.at(EntityType::Face, c.stored).name == b.at(EntityType::Face, c.fresh).name ? 0 : 1;
     c.distance = kernel::distance(a.at(EntityType::Face, c.stored).face().centroid, b.at(EntityType::Face, c.fresh).face().centroid);
   }
+  return out;
+}
+
+void Matcher::match_faces() {
+  std::vector<char> too_few;
+  face_votes = face_candidates(too_few);
   // Such a face is Deprecated, but its votes still tell which face absorbed it (a merge).
   std::vector<Candidate> eligible;
   std::copy_if(face_votes.begin(), face_votes.end(), std::back_inserter(eligible), [&](const Candidate& c) { return !too_few[c.stored]; });

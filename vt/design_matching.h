@@ -75,6 +75,7 @@ struct Matcher {
   std::vector<char> by_geometry;        // by stored edge: matched on its geometry (S1 a)
   std::vector<std::vector<std::string>> prov_a, prov_b;  // sorted provenance by face slot
   std::vector<Candidate> face_votes;    // every (stored face, new face) that shares an edge side
+  Pairing provisional;                  // faces as the edges matched on geometry pair them (S1 b, c)
 
   bool runs_reversed(std::uint32_t s, std::uint32_t f) const;
   bool same_edge_geometry(std::uint32_t s, std::uint32_t f) const;
@@ -85,6 +86,9 @@ struct Matcher {
   void match_edges();
   void match_edges_by_provenance();
   void match_vertices();
+  /// (stored face, new face) voted for by the edges matched so far; too_few[face]: fewer than
+  /// two of its edges are matched (§4.1.3).
+  std::vector<Candidate> face_candidates(std::vector<char>& too_few) const;
   void match_faces();
   void match_loops();
   void match_upward(std::size_t type, std::size_t child);

@@ -145,6 +145,25 @@ TEST_CASE("vt/design_classification: removing the first hole leaves the second O
   CHECK(c.open_loops.empty());  // whole loops went, no boundary is left open
 }
 
+TEST_CASE("vt/design_classification: removing the first hole of a thicker plate keeps the second's identity", "[vt][update]") {
+  // The second hole's top circle moves and takes the first hole's name: the name alone would
+  // pair it with the first hole's circle; the bottom circle, matched on its geometry, ties its
+  // side face to the second hole.
+  const Cds a = cds_of(plate(5, {{15, 4}, {45, 4}}));
+  const Cds b = cds_of(plate(6, {{45, 4}}));
+  const DesignClassification c = classify_design(a, b);
+  INFO(describe(a, b, c));
+  const auto& second = stored_class(c, named(a, EntityType::Face, "difference0/cut/cylinder1:side").id);
+  CHECK(second.change == DesignChange::Modified);
+  CHECK(second.fresh == named(b, EntityType::Face, "difference0/cut/cylinder0:side").id);
+  const auto& top = stored_class(c, named(a, EntityType::Edge, "difference0/base/cube0:zmax|difference0/cut/cylinder1:side").id);
+  CHECK(top.change == DesignChange::Modified);
+  CHECK(entity(b, top.fresh).name == "difference0/base/cube0:zmax|difference0/cut/cylinder0:side");
+  CHECK(stored_class(c, named(a, EntityType::Face, "difference0/cut/cylinder0:side").id).change == DesignChange::Deprecated);
+  CHECK(counts_of(c, EntityType::Edge) == counts(5, 9, 0, 2));
+  CHECK(counts_of(c, EntityType::Face) == counts(0, 7, 0, 1));  // the bottom lost a loop
+}
+
 TEST_CASE("vt/design_classification: a block inserted first leaves the others Original", "[vt][update]") {
   const std::string base = cube(40, 20, 5) + " " + translate(0, 0, 0, cube(5, 20, 30));
   const Cds a = cds_of("union() { " + base + " }");
