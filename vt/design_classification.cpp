@@ -199,17 +199,22 @@ void Matcher::match_edges_by_provenance() {
     if (!m[kEdge].is_free_stored(s)) continue;
     const auto faces = distinct_faces(a, s);
     if (faces.empty()) continue;
-    // The free edges of its first face's match, or of the faces sharing its primitive faces.
+    // A candidate lies on the match of each of its faces, or on a face sharing its primitive
+    // faces: the shortest such list of free edges is enough to look through.
     std::vector<std::uint32_t> near;
-    if (!provisional.is_free_stored(faces[0])) {
-      for (std::uint32_t f : b.edges_of_face(provisional.fresh_of[faces[0]]))
-        if (m[kEdge].is_free_fresh(f)) near.push_back(f);
-    } else {
-      for (const std::string& p : prov_a[faces[0]])
-        if (const auto it = by_primitive.find(p); it != by_primitive.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      std::vector<std::uint32_t> list;
+      if (!provisional.is_free_stored(faces[k])) {
+        for (std::uint32_t f : b.edges_of_face(provisional.fresh_of[faces[k]]))
+          if (m[kEdge].is_free_fresh(f)) list.push_back(f);
+      } else {
+        for (const std::string& p : prov_a[faces[k]])
+          if (const auto it = by_primitive.find(p); it != by_primitive.end()) list.insert(list.end(), it->second.begin(), it->second.end());
+      }
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      if (k == 0 || list.size() < near.size()) near = std::move(list);
     }
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
     const Vec3 mid = a.at(EntityType::Edge, s).edge().midpoint;
     for (std::uint32_t f : near)
       if (sides_alike(s, f)) candidates.push_back({s, f, 0, 0, kernel::distance(mid, b.at(EntityType::Edge, f).edge().midpoint)});
@@ -258,8 +263,14 @@ std::vector<Candidate> Matcher::face_candidates(std::vector<char>& too_few) cons
   too_few.assign(a.count(EntityType::Face), 0);  // §4.1.3: fewer than two live edges
   for (std::uint32_t face = 0; face < a.count(EntityType::Face); ++face) {
     const auto edges = a.edges_of_face(face);
-    const auto live = std::count_if(edges.begin(), edges.end(), [&](std::uint32_t e) { return !m[kEdge].is_free_stored(e); });
-    too_few[face] = !edges.empty() && static_cast<std::size_t>(live) < std::min<std::size_t>(2, edges.size());
+    std::size_t live = 0;
+    bool closed = false;  // a live closed edge (a circle) bounds a face by itself
+    for (std::uint32_t e : edges)
+      if (!m[kEdge].is_free_stored(e)) {
+        ++live;
+        closed = closed || a.ends(e)[0] == a.ends(e)[1];
+      }
+    too_few[face] = !edges.empty() && live < 2 && !closed;
     for (const DesignLink& loop : a.below(EntityType::Face, face))
       for (const DesignLink& e : a.below(EntityType::Loop, loop.slot)) {
         if (m[kEdge].is_free_stored(e.slot)) continue;

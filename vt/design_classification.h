@@ -35,7 +35,9 @@
 ///  S3 faces (§4.1.3), from their boundaries: each matched edge votes for the new face on the
 ///     same side of it (the loop orientations, corrected for an edge that runs the other way);
 ///     the most votes win (then the same name, then the nearest centroid). A face with fewer than
-///     two live (not deprecated) edges is Deprecated; a face with no edge at all (a sphere) is
+///     two live (not deprecated) edges is Deprecated, unless its live edge is closed (deviation:
+///     the paper's kernel splits a circle into two edges, ours keeps one closed edge that bounds
+///     a disk by itself, e.g. a boss top that lost its hole); a face with no edge at all (a sphere) is
 ///     matched by name and surface kind. A stored face that voted for two or more new faces
 ///     was split (Figure 8, f2: the matched piece Modified, the others New); two or more stored
 ///     faces that voted for one new face were merged (f1 and f3: one Modified, the others

@@ -86,8 +86,8 @@ struct Matcher {
   void match_edges();
   void match_edges_by_provenance();
   void match_vertices();
-  /// (stored face, new face) voted for by the edges matched so far; too_few[face]: fewer than
-  /// two of its edges are matched (§4.1.3).
+  /// (stored face, new face) voted for by the edges matched so far; too_few[face]: its matched
+  /// edges cannot bound it any more (§4.1.3, see the header).
   std::vector<Candidate> face_candidates(std::vector<char>& too_few) const;
   void match_faces();
   void match_loops();

@@ -164,6 +164,19 @@ TEST_CASE("vt/design_classification: removing the first hole of a thicker plate 
   CHECK(counts_of(c, EntityType::Face) == counts(0, 7, 0, 1));  // the bottom lost a loop
 }
 
+TEST_CASE("vt/design_classification: a boss that loses its hole keeps its top face", "[vt][update]") {
+  const std::string boss = "union() { " + cube(60, 30, 5) + " " + translate(30, 15, 0, cylinder(6, 15)) + " }";
+  const Cds a = cds_of("difference() { " + boss + " " + translate(30, 15, -1, cylinder(2, 17)) + " }");
+  const Cds b = cds_of("difference() { " + boss + " }");
+  const DesignClassification c = classify_design(a, b);
+  INFO(describe(a, b, c));
+  // The top's one live edge is the boss's outer circle: a closed edge bounds the disk alone.
+  CHECK(stored_class(c, named(a, EntityType::Face, "difference0/base/cylinder0:top").id).change == DesignChange::Modified);
+  CHECK(stored_class(c, named(a, EntityType::Face, "difference0/cut/cylinder0:side").id).change == DesignChange::Deprecated);
+  CHECK(counts_of(c, EntityType::Face).added == 0);
+  CHECK(counts_of(c, EntityType::Face).deprecated == 1);
+}
+
 TEST_CASE("vt/design_classification: a block inserted first leaves the others Original", "[vt][update]") {
   const std::string base = cube(40, 20, 5) + " " + translate(0, 0, 0, cube(5, 20, 30));
   const Cds a = cds_of("union() { " + base + " }");
