@@ -125,7 +125,7 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
-  vt::Cds cds = pipeline_cds(p);
+  vt::Cds cds = update ? record_pipeline(update->base, p) : pipeline_cds(p);
   store_mesh(cds, cm.volume, cell_owners(cm), faces, face_owners(cm), attrs);
   cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
   io::write_cds(run.file("cds.sqlite"), cds);

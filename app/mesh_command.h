@@ -35,6 +35,7 @@
 #include "hexmesh/cell_mesher.h"
 #include "hexmesh/quality.h"
 #include "io/run_folder.h"
+#include "vt/cds.h"
 #include "vt/mesh_attributes.h"
 
 namespace vtm::app {
@@ -49,6 +50,7 @@ const std::set<std::string>& mesh_run_files();
 struct UpdateRecord {
   std::filesystem::path previous;   // the run folder being updated
   nlohmann::ordered_json report;    // added to report.json, after the fields of a mesh run
+  vt::Cds base;                     // the CDS the run's is recorded over (record_pipeline)
 };
 
 /// report.json; with `check` (an invalid mesh kept by --keep-invalid) also "check": the verdict.

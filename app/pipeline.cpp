@@ -64,11 +64,15 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress) {
   return p;
 }
 
-vt::Cds pipeline_cds(const Pipeline& p) {
-  vt::Cds cds = vt::make_cds(p.model, p.source.source_hash);
+vt::Cds pipeline_cds(const Pipeline& p) { return record_pipeline(vt::make_cds(p.model, p.source.source_hash), p); }
+
+vt::Cds record_pipeline(vt::Cds cds, const Pipeline& p) {
+  cds.source_hash = p.source.source_hash;
+  cds.parameters.clear();
   for (const io::Override& o : p.source.overrides) cds.parameters.push_back({o.name, o.value});
   vt::store_analysis(cds, p.model, p.analysis);
   reasoners::store_strategies(cds, p.decomposition, p.decomposition.sequence);
+  std::erase_if(cds.recipe, [](const vt::RecipeRow& r) { return r.key == "divisions"; });
   const vt::AnalysisIds ids(cds);
   for (vt::AEdgeId e : p.analysis.edges())
     if (const int n = p.recipe.edge_divisions[e.value()]; n > 0)

@@ -51,4 +51,9 @@ Pipeline run_pipeline(const CommandLine& cl, Progress* progress = nullptr);
 /// sequence, the parameters and every edge's divisions.
 vt::Cds pipeline_cds(const Pipeline& p);
 
+/// The same recorded over `cds`, a CDS that holds p's design (make_cds, or a design update
+/// of an earlier run's CDS) and either no analysis of its own or the one p.analysis continues:
+/// its parameters, source hash, analysis, strategies and divisions are replaced by p's.
+vt::Cds record_pipeline(vt::Cds cds, const Pipeline& p);
+
 }  // namespace vtm::app

@@ -10,6 +10,7 @@
 #include "app/mesh_command.h"
 #include "app/pipeline.h"
 #include "app/stored_run.h"
+#include "app/update_cds.h"
 #include "app/update_local.h"
 #include "app/update_plan.h"
 #include "hexmesh/cell_mesher.h"
@@ -60,7 +61,8 @@ int run_update(const CommandLine& cl) {
     throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
                      variant.reasoners + "; meshing residual cells is not supported yet");
   }
-  if (cl.update.full) return mesh_afresh(variant, run, stored, p, "--full", progress, t0);
+  const vt::DesignClassification dc = classify_variant(stored.cds, p);  // §4.1.1-§4.1.4
+  if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
   const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
@@ -68,7 +70,7 @@ int run_update(const CommandLine& cl) {
   const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
   const std::string gap = continuation_gap(stored.cds, before, p.model, p.analysis);
   const Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
-  return update_locally(variant, run, stored, before, c, p, progress, t0);
+  return update_locally(variant, run, stored, before, c, dc, p, progress, t0);
 }
 
 }  // namespace vtm::app

@@ -12,6 +12,7 @@
 #include "app/mesh_cds.h"
 #include "app/mesh_command.h"
 #include "app/mesh_verification.h"
+#include "app/update_cds.h"
 #include "app/update_plan.h"
 #include "hexmesh/cell_mesher.h"
 #include "hexmesh/quality.h"
@@ -24,6 +25,7 @@
 #include "reasoners/recipe.h"
 #include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
+#include "vt/design_update.h"
 #include "vt/translator.h"
 
 namespace vtm::app {
@@ -97,6 +99,8 @@ struct Plan {
   Pipeline& p;
   const Correspondence& c;
   const StoredMesh& sm;
+  const nlohmann::ordered_json& classification;  // report.json's update.classification
+  const vt::DesignClassification& design;
   std::set<vt::ABodyId> remesh;
 
   bool kept(vt::ABodyId cell) const { return !remesh.count(cell); }
@@ -360,23 +364,38 @@ Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& faces, const Pids
   return w;
 }
 
-/// The CDS of a variant that continues the stored decomposition, rebuilt by make_cds and
-/// store_analysis, gives every stored entity the id it had (the design's structure and the
-/// VT history are the same, so the numbering is); checked, since the update's claim that ids
-/// persist rests on it.
-void require_same_ids(const vt::Cds& stored, const vt::Cds& fresh) {
-  for (const vt::Entity& e : stored.entities) {
-    VTM_REQUIRE(vt::has_entity(fresh, e.id), "update: entity " + std::to_string(e.id.value()) + " lost its id");
-    const vt::Entity& f = vt::entity(fresh, e.id);
-    VTM_REQUIRE(f.type == e.type && f.design_index == e.design_index && f.analysis_index == e.analysis_index,
-                "update: entity " + std::to_string(e.id.value()) + " names another entity in the variant's CDS");
+/// report.json's update.classification (§4.1): the design's vertices, edges, faces and bodies
+/// (original, modified, new, deprecated), and the analysis cells: original (kept), modified
+/// (re-meshed), invalid (their sweep no longer holds: other faces), new, deprecated (stored
+/// cells that are no cell of the variant). `fates` null: the cells are not classified (the
+/// variant is meshed afresh).
+nlohmann::ordered_json classification_json(const vt::DesignClassification& dc, const std::vector<CellFate>* fates,
+                                           const Correspondence* c, std::size_t stored_cells) {
+  nlohmann::ordered_json j;
+  const std::pair<const char*, vt::EntityType> types[] = {{"vertices", vt::EntityType::Vertex}, {"edges", vt::EntityType::Edge},
+                                                          {"faces", vt::EntityType::Face}, {"bodies", vt::EntityType::Body}};
+  for (const auto& [key, type] : types) {
+    const vt::ChangeCounts& n = vt::counts_of(dc, type);
+    j[key] = {{"original", n.original}, {"modified", n.modified}, {"new", n.added}, {"deprecated", n.deprecated}};
   }
+  if (!fates) return j;
+  std::size_t kept = 0, modified = 0, invalid = 0, fresh = 0;
+  for (const CellFate& f : *fates) {
+    if (f.kept()) ++kept;
+    else if (!c->cells.count(f.cell)) ++fresh;
+    else if (f.remesh_because == "its sweep has other faces") ++invalid;
+    else ++modified;
+  }
+  j["cells"] = {{"original", kept}, {"modified", modified}, {"invalid", invalid}, {"new", fresh},
+                {"deprecated", stored_cells - std::min(stored_cells, c->cells.size())}};
+  return j;
 }
 
 }  // namespace
 
-int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p, const std::string& why,
-                Progress& progress, std::chrono::steady_clock::time_point t0) {
+int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p,
+                const vt::DesignClassification& dc, const std::string& why, Progress& progress,
+                std::chrono::steady_clock::time_point t0) {
   solve_recipe(variant, p, &progress);
   progress.stage(fmt::format("meshing all {} cells afresh", p.decomposition.sweeps.size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
@@ -384,10 +403,14 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
   auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
   if (!meshed) throw InputError(variant.model + ": meshing the variant: " + meshed.error().message);
-  UpdateRecord record{stored.folder, {}};
+  vt::Cds base = stored.cds;  // §4.2: the design entities keep their ids
+  vt::update_design(base, p.model, dc);
+  UpdateRecord record{stored.folder, {}, std::move(base)};
   nlohmann::ordered_json cells = nlohmann::ordered_json::array();
   for (vt::ABodyId c : meshed.value().cells) cells.push_back(c.value());
   record.report["update"] = {{"from", stored.cds.source_hash},
+                             {"correspondence", nlohmann::ordered_json()},
+                             {"classification", classification_json(dc, nullptr, nullptr, 0)},
                              {"cells_meshed", meshed.value().cells.size()},
                              {"remeshed_cells", cells},
                              {"elements_kept", 0},
@@ -458,8 +481,7 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   std::vector<std::array<std::uint32_t, 3>> tris;
   for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
   io::write_stl(run.file("model.stl"), p.model.points(), tris);
-  vt::Cds cds = pipeline_cds(p);
-  if (c.by_index) require_same_ids(stored.cds, cds);
+  vt::Cds cds = updated_cds(stored.cds, p, c.by_index, plan.design);
   store_mesh(cds, new_volume.mesh, whole.cell_owners, new_faces.mesh, whole.face_owners, attrs);
   cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
   io::write_cds(run.file("cds.sqlite"), cds);
@@ -470,6 +492,7 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
   report["update"] = {{"from", stored.cds.source_hash},
                       {"correspondence", c.by_index ? "by index" : "by geometry"},
+                      {"classification", plan.classification},
                       {"cells_meshed", meshed.value().cells.size()},
                       {"remeshed_cells", cells},
                       {"elements_kept", stats.kept_elements},
@@ -508,12 +531,15 @@ std::set<vt::ABodyId> ring(const Pipeline& p, const std::set<vt::ABodyId>& regio
 }  // namespace
 
 int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
-                   const Correspondence& c, Pipeline& p, Progress& progress, std::chrono::steady_clock::time_point t0) {
+                   const Correspondence& c, const vt::DesignClassification& dc, Pipeline& p, Progress& progress,
+                   std::chrono::steady_clock::time_point t0) {
   const auto box = p.model.bounding_box();
   const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
   const StoredMesh sm = stored_mesh(stored.cds);
-  Plan plan{p, c, sm, {}};
-  for (const CellFate& f : cell_fates(before, reasoners::load_sweeps(stored.cds), p.analysis, p.decomposition, c, tol))
+  const auto fates = cell_fates(before, reasoners::load_sweeps(stored.cds), p.analysis, p.decomposition, c, tol);
+  const nlohmann::ordered_json classification = classification_json(dc, &fates, &c, sm.cell_pid.size());
+  Plan plan{p, c, sm, classification, dc, {}};
+  for (const CellFate& f : fates)
     if (!f.kept()) plan.remesh.insert(f.cell);
   const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size();
   if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash) {
@@ -529,7 +555,7 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
       run.abandon();
       progress.finish();
       const std::set<vt::ABodyId> more = n.grow ? ring(p, plan.remesh) : std::set<vt::ABodyId>{};
-      if (more.empty()) return mesh_afresh(variant, run, stored, p, n.why, progress, t0);
+      if (more.empty()) return mesh_afresh(variant, run, stored, p, dc, n.why, progress, t0);
       std::string cells;
       for (vt::ABodyId cell : more) cells += (cells.empty() ? "" : ", ") + std::to_string(cell.value()), plan.remesh.insert(cell);
       const std::string first_line = n.why.substr(0, n.why.find('\n'));

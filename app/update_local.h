@@ -25,6 +25,7 @@
 #include "app/update_plan.h"
 #include "io/run_folder.h"
 #include "vt/analysis_topology.h"
+#include "vt/design_classification.h"
 
 namespace vtm::app {
 
@@ -34,12 +35,16 @@ namespace vtm::app {
 /// solved. Returns the exit code (0); RUN is left as it was on any exception.
 /// Property ids: see assign_pids in update_local.cpp (kept collectors keep theirs; re-meshed
 /// cells keep theirs when matched by index; everything else is numbered above the largest).
+/// `dc`: the design classification of the variant against the stored run (app/update_cds.h).
 int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
-                   const Correspondence& c, Pipeline& p, Progress& progress, std::chrono::steady_clock::time_point t0);
+                   const Correspondence& c, const vt::DesignClassification& dc, Pipeline& p, Progress& progress,
+                   std::chrono::steady_clock::time_point t0);
 
 /// The variant meshed afresh with RUN's files kept in previous/ and `why` in report.json
 /// (the fallback of an update, and --full). Pre: p decomposed, its recipe not solved.
-int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p, const std::string& why,
-                Progress& progress, std::chrono::steady_clock::time_point t0);
+/// Its CDS keeps the ids of the design entities `dc` matched (vt::update_design).
+int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p,
+                const vt::DesignClassification& dc, const std::string& why, Progress& progress,
+                std::chrono::steady_clock::time_point t0);
 
 }  // namespace vtm::app

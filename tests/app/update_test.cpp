@@ -13,6 +13,7 @@
 
 #include "io/bdf.h"
 #include "io/bdf_diff.h"
+#include "io/cds_store.h"
 #include "tests/support/test_paths.h"
 
 using namespace vtm;
@@ -90,11 +91,14 @@ void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_
   CHECK(d.elements.added == u["elements_added"].get<std::size_t>());
   const auto before = collector_lines(run / "previous" / "mesh.bdf"), after = collector_lines(run / "mesh.bdf");
   std::size_t kept_pids = 0;
-  for (const auto& [pid, pd] : d.pids) {
+  for (const auto& c : report["cells"]) {
+    const auto pid = c["property_id"].get<std::uint32_t>();
     INFO("PID " << pid);
     if (remeshed_pids.count(pid)) continue;
     ++kept_pids;
-    CHECK(pd.untouched());
+    REQUIRE(d.pids.count(pid));
+    CHECK(d.pids.at(pid).untouched());
+    REQUIRE(before.count(pid));
     CHECK(before.at(pid) == after.at(pid));
   }
   CHECK(kept_pids + meshed == report["cells"].size());
@@ -126,12 +130,60 @@ TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the h
   CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
   CHECK(a["quality"]["scaled_jacobian_min"].get<double>() > 0);
 
-  SECTION("and back: the earlier variant's mesh, every cell of it local again") {
+  // The classification: the hole's two vertices, edges and three faces modified, nothing else.
+  const auto& cl = a["update"]["classification"];
+  CHECK(cl["vertices"]["modified"] == 2);
+  CHECK(cl["edges"]["modified"] == 2);
+  CHECK(cl["faces"]["modified"] == 3);
+  for (const char* k : {"vertices", "edges", "faces", "bodies"}) {
+    CHECK(cl[k]["new"] == 0);
+    CHECK(cl[k]["deprecated"] == 0);
+  }
+  CHECK(cl["cells"]["original"] == 2);
+  CHECK(cl["cells"]["modified"] == 1);
+  // Ids persist: every entity of the run before is in the CDS after, as the same kind of entity.
+  const vt::Cds before = io::read_cds(run / "previous" / "cds.sqlite"), after = io::read_cds(run / "cds.sqlite");
+  for (const vt::Entity& e : before.entities) {
+    REQUIRE(vt::has_entity(after, e.id));
+    CHECK(vt::entity(after, e.id).type == e.type);
+    CHECK(vt::entity(after, e.id).analysis_index == e.analysis_index);
+  }
+
+  SECTION("and back: A -> B -> A gives A's classification back, every cell of it local again") {
     const auto back = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket")));
     INFO(back.output);
     REQUIRE(back.exit_code == 0);
     require_local_update(run, 8);
+    CHECK(read_json(run / "report.json")["update"]["classification"] == cl);
   }
+}
+
+TEST_CASE("app/update: a hole removed and added again keeps the cells away from it", "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
+  const auto off = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole=false"));
+  INFO(off.output);
+  REQUIRE(off.exit_code == 0);
+  require_local_update(run, 1);
+  const nlohmann::json a = read_json(run / "report.json");
+  CHECK(a["update"]["correspondence"] == "by geometry");
+  const auto& cl = a["update"]["classification"];
+  CHECK(cl["faces"]["deprecated"] == 1);  // the hole's side
+  CHECK(cl["edges"]["deprecated"] == 2);  // its two rims
+  CHECK(cl["faces"]["new"] == 0);
+  CHECK(cl["cells"]["original"] == 2);
+  CHECK(cl["cells"]["new"] == 1);
+  CHECK(cl["cells"]["deprecated"] == 1);
+  const auto on = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket")));
+  INFO(on.output);
+  REQUIRE(on.exit_code == 0);
+  require_local_update(run, 1);
+  const nlohmann::json b = read_json(run / "report.json");
+  const auto& back = b["update"]["classification"];
+  CHECK(back["faces"]["new"] == 1);
+  CHECK(back["edges"]["new"] == 2);
+  CHECK(back["faces"]["deprecated"] == 0);
 }
 
 TEST_CASE("app/update: an update with no change changes nothing, byte for byte", "[app][update]") {
