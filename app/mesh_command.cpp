@@ -297,6 +297,7 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   const bool replaced = run.commit();
   progress.finish();
   if (replaced && !m.update) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
+  if (m.update && cl.json) return 0;  // vtmesh update --json prints its own report
   std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
                            cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
                            cl.run);

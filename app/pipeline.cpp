@@ -22,10 +22,13 @@ std::vector<std::string> split_list(const std::string& s) {
 }
 
 Pipeline decompose_model(const CommandLine& cl, Progress* progress) {
-  auto stage = [&](const std::string& what) {
-    if (progress) progress->stage(what);
-  };
-  stage("building the B-rep (OpenSCAD, exact booleans)");
+  Pipeline p = build_design(cl, progress);
+  decompose_built(p, progress);
+  return p;
+}
+
+Pipeline build_design(const CommandLine& cl, Progress* progress) {
+  if (progress) progress->stage("building the B-rep (OpenSCAD, exact booleans)");
   auto t0 = std::chrono::steady_clock::now();
   std::vector<io::Override> overrides;
   for (const std::string& d : cl.defines) overrides.push_back(io::parse_override(d));
@@ -35,16 +38,19 @@ Pipeline decompose_model(const CommandLine& cl, Progress* progress) {
   p.model = kernel::build_model(p.source.csg_text, cl.model).model;
   check_element_budget(p.model, cl.size, cl.model);  // before anything is sized by it
   p.brep_s = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  p.analysis = vt::AnalysisTopology::from_design(p.model);
   if (!cl.reasoners.empty()) {
     p.options.sequence = split_list(cl.reasoners);
     p.options.fallbacks.clear();  // the user's sequence, alone
   }
-  stage("decomposing");
+  return p;
+}
+
+void decompose_built(Pipeline& p, Progress* progress) {
+  if (progress) progress->stage("decomposing");
+  const auto t0 = std::chrono::steady_clock::now();
+  p.analysis = vt::AnalysisTopology::from_design(p.model);
   p.decomposition = reasoners::decompose(p.model, p.analysis, p.options);
   p.decompose_s = seconds_since(t0);
-  return p;
 }
 
 void solve_recipe(const CommandLine& cl, Pipeline& p, Progress* progress) {

@@ -40,6 +40,12 @@ std::vector<std::string> split_list(const std::string& s);
 /// `progress`, if given, gets a stage() call before each stage.
 Pipeline decompose_model(const CommandLine& cl, Progress* progress = nullptr);
 
+/// decompose_model in two steps, so that the caller can set p.options in between (an update
+/// hands the thin-sheet reasoner the stored run's pairs): the B-rep, with p.options from
+/// --reasoners; then the decomposition with p.options.
+Pipeline build_design(const CommandLine& cl, Progress* progress = nullptr);
+void decompose_built(Pipeline& p, Progress* progress = nullptr);
+
 /// The third stage: solves `p.recipe` for `p.decomposition`.
 /// Throws InputError naming the model for a recipe that cannot be solved (`p` keeps its cells).
 void solve_recipe(const CommandLine& cl, Pipeline& p, Progress* progress = nullptr);

@@ -55,15 +55,17 @@ int run_update(const CommandLine& cl) {
   variant.reasoners = joined(stored.cds.reasoners);
   variant.size = stored.cds.size;
   Progress progress = Progress::on_terminal(8);
-  Pipeline p = decompose_model(variant, &progress);
+  Pipeline p = build_design(variant, &progress);
+  const vt::DesignClassification dc = classify_variant(stored.cds, p);  // §4.1.1-§4.1.4
+  const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
+  p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);  // §4.4: the stored pairs first
+  decompose_built(p, &progress);
   if (!p.decomposition.residual.empty()) {
     progress.finish();
     throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
                      variant.reasoners + "; meshing residual cells is not supported yet");
   }
-  const vt::DesignClassification dc = classify_variant(stored.cds, p);  // §4.1.1-§4.1.4
   if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
-  const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
   const auto box = p.model.bounding_box();

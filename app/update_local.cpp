@@ -420,6 +420,7 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   std::optional<io::RunFolder> keep;
   const int rc = write_verified_run(variant, run, keep, {p, attrs, meshed.value(), seconds_since(t_mesh0), t0, &record}, progress);
   std::cerr << fmt::format("vtmesh: {}: meshed afresh: {}\n", variant.run, why);
+  if (variant.json) std::cout << record.report["update"].dump(2) << "\n";
   return rc;
 }
 
@@ -506,6 +507,10 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
                                         {"write_s", seconds_since(t_write0)}});
   run.commit();
   progress.finish();
+  if (variant.json) {
+    std::cout << report["update"].dump(2) << "\n";
+    return 0;
+  }
   std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} hexes kept, {} removed, {} added\n", variant.model,
                            variant.run, meshed.value().cells.size(), p.decomposition.sweeps.size(), stats.kept_elements,
                            stats.removed_elements, stats.added_elements);
@@ -544,7 +549,14 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
   const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size();
   if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash) {
     progress.finish();
-    std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
+    if (variant.json)
+      std::cout << nlohmann::ordered_json({{"from", stored.cds.source_hash}, {"changed", false}, {"cells_meshed", 0},
+                                           {"remeshed_cells", nlohmann::ordered_json::array()},
+                                           {"elements_kept", stored_elements(stored.cds)}, {"elements_removed", 0},
+                                           {"elements_added", 0}, {"fallback", nullptr}})
+                       .dump(2)
+                << "\n";
+    else std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
     return 0;
   }
   std::string grown;

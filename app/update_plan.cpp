@@ -10,6 +10,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/strategy_cds.h"
 
 namespace vtm::app {
 namespace {
@@ -207,6 +208,30 @@ std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored,
     if (!gap.empty()) return gap;
   if (a.history != b.history) return "the VT history differs (the reasoners split the variant otherwise)";
   return {};
+}
+
+std::vector<std::pair<kernel::FaceId, kernel::FaceId>> stored_pairs(const vt::Cds& cds, const AnalysisTopology& stored,
+                                                                    const vt::DesignClassification& dc) {
+  std::map<std::uint32_t, vt::EntityId> face_entity;  // stored kernel face id -> its entity
+  for (const vt::Entity& e : cds.entities)
+    if (e.origin == vt::Origin::Design && e.type == vt::EntityType::Face) face_entity[e.design_index] = e.id;
+  auto fresh_face = [&](vt::AFaceId f) -> std::optional<kernel::FaceId> {
+    const vt::Host h = stored.design_host(2, f.value());
+    const auto it = face_entity.find(h.id);
+    if (!h.design || it == face_entity.end()) return std::nullopt;
+    const vt::StoredEntityClass& c = vt::stored_class(dc, it->second);
+    if (c.change == vt::DesignChange::Deprecated) return std::nullopt;
+    return kernel::FaceId(vt::fresh_class(dc, c.fresh).design_index);
+  };
+  std::vector<std::pair<kernel::FaceId, kernel::FaceId>> out;
+  for (const reasoners::SweepPlan& s : reasoners::load_sweeps(cds)) {
+    if (s.reasoner != "thin-sheet") continue;
+    const auto a = fresh_face(s.source), b = fresh_face(s.target);
+    if (!a || !b) continue;
+    const std::pair<kernel::FaceId, kernel::FaceId> key(std::min(*a, *b), std::max(*a, *b));
+    if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+  }
+  return out;
 }
 
 std::vector<CellFate> cell_fates(const AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,

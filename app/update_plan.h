@@ -25,6 +25,7 @@
 #include "reasoners/strategy.h"
 #include "vt/analysis_topology.h"
 #include "vt/cds.h"
+#include "vt/design_classification.h"
 
 namespace vtm::app {
 
@@ -55,6 +56,14 @@ Correspondence same_indices(const vt::AnalysisTopology& fresh);
 /// of them); a cell, the stored cell whose faces are its faces'. Entities that moved have no
 /// stored counterpart. O((edges + faces + cells) log n) through a grid on edge midpoints.
 Correspondence same_geometry(const vt::AnalysisTopology& stored, const vt::AnalysisTopology& fresh, double tol);
+
+/// The thin-sheet pairs of the stored run in the order the reasoner took them (its cells'
+/// order), as the variant's design faces their source and target lie on, matched through the
+/// design classification; pairs whose faces have no match are left out. For
+/// reasoners::ThinSheetOptions::preferred: the variant is decomposed as the stored run was
+/// where it can be (paper §4.4: the cell's reasoner re-run on its face pair first).
+std::vector<std::pair<kernel::FaceId, kernel::FaceId>> stored_pairs(const vt::Cds& cds, const vt::AnalysisTopology& stored,
+                                                                    const vt::DesignClassification& dc);
 
 /// One cell of the variant and why it is re-meshed ("" when kept).
 struct CellFate {

@@ -570,12 +570,29 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
         if (refused.count({faces[i].value(), faces[j].value()})) continue;
         if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt)) candidates.push_back(std::move(*p));
       }
-    // Largest overlap first. A pair whose slab a side face reaches into, or one with a cut
+    // The pairs an earlier decomposition took first (ThinSheetOptions::preferred), then the
+    // largest overlap. A pair whose slab a side face reaches into, or one with a cut
     // segment that has no surface to run along (a blind pocket's wall ends inside the slab),
     // waits until the cells around it have been cut: it is skipped in this round only.
-    std::sort(candidates.begin(), candidates.end(), [](const Pair& a, const Pair& b) {
+    auto rank = [&](const Pair& c) {
+      const vt::Host hf = t.design_host(2, c.f.value()), hg = t.design_host(2, c.g.value());
+      if (!hf.design || !hg.design) return opt.preferred.size();
+      const kernel::FaceId a(std::min(hf.id, hg.id)), b(std::max(hf.id, hg.id));
+      const auto it = std::find(opt.preferred.begin(), opt.preferred.end(), std::pair(a, b));
+      return static_cast<std::size_t>(it - opt.preferred.begin());
+    };
+    std::vector<std::size_t> ranks;
+    for (const Pair& c : candidates) ranks.push_back(opt.preferred.empty() ? 0 : rank(c));
+    std::vector<std::size_t> order(candidates.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+      const Pair &a = candidates[i], &b = candidates[j];
+      if (ranks[i] != ranks[j]) return ranks[i] < ranks[j];
       return a.area > b.area || (a.area == b.area && std::pair(a.f, a.g) < std::pair(b.f, b.g));
     });
+    std::vector<Pair> sorted_candidates;
+    for (std::size_t i : order) sorted_candidates.push_back(std::move(candidates[i]));
+    candidates = std::move(sorted_candidates);
     std::optional<Pair> chosen;
     std::vector<std::vector<Segment>> rings;
     std::optional<std::vector<Run>> runs;

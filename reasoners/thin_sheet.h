@@ -57,6 +57,12 @@ struct ThinSheetOptions {
   double max_ratio = 0.25;          // thickness / sqrt(overlap area), at most
   double angle_tolerance = 1e-6;    // radians, for "opposite normals"
   bool along_layers = false;        // only pairs normal to the direction their cell is layered along (layers.h)
+  /// The pairs an earlier decomposition of the part took, in the order it took them, as the
+  /// design faces their faces lie on (each pair with the smaller face id first): taken first,
+  /// in that order, before the largest overlap, so that an update keeps the stored cells
+  /// where proportions alone changed (paper §4.4: the reasoner re-run reuses the cell's face
+  /// pair; a longer leg would otherwise take the L-bracket's corner block from the other).
+  std::vector<std::pair<kernel::FaceId, kernel::FaceId>> preferred;
 };
 
 /// Pre: t built from `design` (possibly already decomposed by other reasoners).

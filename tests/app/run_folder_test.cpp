@@ -159,7 +159,7 @@ TEST_CASE("app/run_folder: what a crash left beside RUN", "[app][unit]") {
   }
 }
 
-TEST_CASE("app/run_folder: a run's previous/ folder of run files is part of the run; anything else in it is not", "[app][unit]") {
+TEST_CASE("app/run_folder: a run's previous/ folder of run files is part of the run, anything else in it is not", "[app][unit]") {
   test::TempDir dir;
   const fs::path model = plate(dir.path());
   const fs::path run = dir.path() / "run";

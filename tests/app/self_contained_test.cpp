@@ -106,3 +106,23 @@ TEST_CASE("app/self_contained: no file refers to a path outside the repository",
   for (const std::string& f : found) UNSCOPED_INFO(f);
   CHECK(found.empty());
 }
+
+// catch_discover_tests (tests/CMakeLists.txt) registers each test case by name with ctest, and
+// CMake splits a list at ';': a name with a semicolon becomes two ctest tests whose filters
+// match no test case, and both pass without running anything.
+TEST_CASE("app/self_contained: no test case name holds a semicolon (ctest would run nothing)", "[app][unit]") {
+  const fs::path root = vtm::test::source_dir();
+  const std::regex name(R"re(TEST_CASE\("([^"]*)")re");
+  std::size_t cases = 0;
+  for (const fs::path& f : scanned_files(root)) {
+    if (f.extension() != ".cpp" || f.begin()->string() != "tests") continue;
+    std::ifstream in(root / f);
+    for (std::string line; std::getline(in, line);)
+      for (std::sregex_iterator it(line.begin(), line.end(), name), end; it != end; ++it) {
+        ++cases;
+        INFO(f.string() << ": " << (*it)[1].str());
+        CHECK((*it)[1].str().find(';') == std::string::npos);
+      }
+  }
+  CHECK(cases > 300);  // the scan found the test cases
+}

@@ -8,6 +8,7 @@
 #include "reasoners/decompose.h"
 #include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
+#include "vt/design_classification.h"
 
 using namespace vtm;
 
@@ -79,4 +80,34 @@ TEST_CASE("app/update_plan: a feature added does not continue the stored decompo
   const std::string gap = app::continuation_gap(a.cds, stored, b.model, b.t);
   CHECK_FALSE(gap.empty());
   CHECK(gap.find("design") != std::string::npos);
+}
+
+TEST_CASE("app/update_plan: the stored thin-sheet pairs carry the decomposition over a swap of proportions", "[app][unit]") {
+  // The L-bracket's base leg (z) is the longer: its sheet is taken first and gets the corner.
+  // With the legs' lengths swapped a fresh decomposition takes the upright first; with the
+  // stored pairs preferred it continues the stored decomposition.
+  const std::string csg = "union() { cube(size = [100, 40, 5]); cube(size = [5, 40, 80]); }";
+  Run a{kernel::build_model(csg, "l.csg").model, {}, {}, {}};
+  a.t = vt::AnalysisTopology::from_design(a.model);
+  reasoners::DecomposeOptions opt;
+  opt.fallbacks.clear();
+  a.d = reasoners::decompose(a.model, a.t, opt);
+  a.cds = vt::make_cds(a.model, "h");
+  vt::store_analysis(a.cds, a.model, a.t);
+  reasoners::store_strategies(a.cds, a.d, a.d.sequence);
+  const vt::AnalysisTopology stored = vt::load_analysis(a.cds);
+  const kernel::Model b = kernel::build_model("union() { cube(size = [80, 40, 5]); cube(size = [5, 40, 100]); }", "l.csg").model;
+  const auto dc = vt::classify_design(a.cds, vt::make_cds(b, "h2"));
+  const auto pairs = app::stored_pairs(a.cds, stored, dc);
+  REQUIRE(pairs.size() == 2);
+  CHECK(b.face(pairs[0].first).name == "cube0:zmax");  // the base leg's pair first, as stored
+  CHECK(b.face(pairs[0].second).name == "cube0:zmin");
+  vt::AnalysisTopology fresh = vt::AnalysisTopology::from_design(b);
+  reasoners::decompose(b, fresh, opt);
+  CHECK_FALSE(app::continuation_gap(a.cds, stored, b, fresh).empty());  // a fresh decomposition differs
+  vt::AnalysisTopology guided = vt::AnalysisTopology::from_design(b);
+  opt.thin_sheet.preferred = pairs;
+  reasoners::decompose(b, guided, opt);
+  INFO(app::continuation_gap(a.cds, stored, b, guided));
+  CHECK(app::continuation_gap(a.cds, stored, b, guided).empty());
 }

@@ -186,6 +186,29 @@ TEST_CASE("app/update: a hole removed and added again keeps the cells away from 
   CHECK(back["faces"]["deprecated"] == 0);
 }
 
+TEST_CASE("app/update: the legs' lengths swapped keep the cell structure and every property id", "[app][update]") {
+  // A fresh decomposition of the variant gives the corner block to the other leg's sheet; the
+  // update decomposes it as the stored run was (the stored pairs first) and matches by index.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -D hole=false -o " + quoted(run))).exit_code == 0);
+  const nlohmann::json before = read_json(run / "report.json");
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole=false -D leg1=80 -D leg2=100"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  require_local_update(run, 2);
+  const nlohmann::json after = read_json(run / "report.json");
+  CHECK(after["update"]["correspondence"] == "by index");
+  CHECK(after["update"]["classification"]["cells"]["original"] == 1);  // the corner block
+  CHECK(after["update"]["classification"]["cells"]["modified"] == 2);  // the two legs
+  REQUIRE(after["cells"].size() == before["cells"].size());
+  for (std::size_t i = 0; i < before["cells"].size(); ++i) {
+    CHECK(after["cells"][i]["id"] == before["cells"][i]["id"]);
+    CHECK(after["cells"][i]["property_id"] == before["cells"][i]["property_id"]);
+    CHECK(after["cells"][i]["reasoner"] == before["cells"][i]["reasoner"]);
+  }
+}
+
 TEST_CASE("app/update: an update with no change changes nothing, byte for byte", "[app][update]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
@@ -198,7 +221,7 @@ TEST_CASE("app/update: an update with no change changes nothing, byte for byte",
   CHECK(snapshot(run) == before);
 }
 
-TEST_CASE("app/update: a deck edited since vtmesh wrote it is not spliced; --full meshes afresh", "[app][update]") {
+TEST_CASE("app/update: a deck edited since vtmesh wrote it is not spliced, and --full meshes afresh", "[app][update]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
   REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);

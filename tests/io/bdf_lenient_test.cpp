@@ -43,7 +43,7 @@ TEST_CASE("io/bdf_lenient: problems are issues, duplicates and dangling ids are 
   CHECK(m.elements[1].nodes[3] == 4);   // the corners of the 10-node tet
 }
 
-TEST_CASE("io/bdf_lenient: an orphan continuation is an issue; a missing file throws", "[io][unit]") {
+TEST_CASE("io/bdf_lenient: an orphan continuation is an issue, and a missing file throws", "[io][unit]") {
   test::TempDir dir("vtm-lenient");
   const auto deck = dir.path() / "d.bdf";
   std::ofstream(deck) << "+,1,2\nGRID,1,,0.,0.,0.\n";

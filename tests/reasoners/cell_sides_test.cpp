@@ -39,7 +39,7 @@ TEST_CASE("reasoners/cell_sides: a plan swept away from its cell makes its share
   }
 }
 
-TEST_CASE("reasoners/cell_sides: the L-bracket's cells do not overlap; a copied prism overlaps its cell", "[reasoners][unit]") {
+TEST_CASE("reasoners/cell_sides: the L-bracket's cells do not overlap, and a copied prism overlaps its cell", "[reasoners][unit]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
   vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
   const Decomposition d = decompose(m, t);
