@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <future>
 #include <iostream>
 #include <map>
 #include <set>
@@ -334,7 +335,8 @@ struct Whole {
   std::vector<std::uint32_t> pid;  // deck property id of dense.cells[i]
 };
 
-Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& faces, const Pids& pids, const vt::MeshAttributes& attrs) {
+Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& old_faces, const hexmesh::CellMeshes& meshed, const Pids& pids,
+                 const vt::MeshAttributes& attrs) {
   Whole w;
   std::map<std::uint32_t, std::uint32_t> dense_of;
   for (const auto& s : attrs.sweeps) {
@@ -351,14 +353,20 @@ Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& faces, const Pids
     VTM_REQUIRE(it != dense_of.end(), fmt::format("update: element {} of the spliced deck has property {} of no cell", e.id, e.property));
     e.property = it->second;
   }
+  // The face meshes (for the check's messages): the kept collectors of the old interfaces.bdf
+  // and the faces meshed now.
   std::map<std::uint32_t, std::vector<std::array<std::uint32_t, 4>>> quads;
-  for (const hexmesh::Element& e : faces.mesh.elements) quads[e.property].push_back({e.nodes[0], e.nodes[1], e.nodes[2], e.nodes[3]});
+  for (const hexmesh::Element& e : old_faces.mesh.elements)
+    if (!pids.replaced_faces.count(e.property)) quads[e.property].push_back({e.nodes[0], e.nodes[1], e.nodes[2], e.nodes[3]});
+  for (const auto& [f, q] : meshed.faces) quads[pids.face.at(f)] = q;
   for (const auto& [pid, f] : w.face_owners) w.dense.faces.push_back({vt::AFaceId(f), quads[pid]});
-  std::map<std::uint32_t, kernel::Vec3> point;
+  std::uint32_t max_node = 0;
+  for (const hexmesh::Node& n : w.dense.volume.nodes) max_node = std::max(max_node, n.id);
+  std::vector<kernel::Vec3> point(max_node + 1);  // read_bdf guarantees every element node exists
   for (const hexmesh::Node& n : w.dense.volume.nodes) point[n.id] = n.point;
   for (const hexmesh::Element& e : w.dense.volume.elements) {
     std::array<kernel::Vec3, 8> c;
-    for (int k = 0; k < 8; ++k) c[k] = point.at(e.nodes[k]);
+    for (int k = 0; k < 8; ++k) c[k] = point[e.nodes[k]];
     w.dense.scaled_jacobian.push_back(hexmesh::hex_scaled_jacobian(c));
   }
   return w;
@@ -432,8 +440,9 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
                 Progress& progress, std::chrono::steady_clock::time_point t0) {
   Pipeline& p = plan.p;
   const Correspondence& c = plan.c;
+  auto old_faces_read = std::async(std::launch::async, [&] { return io::read_bdf(stored.folder / "interfaces.bdf"); });
   const io::BdfDeck old_volume = io::read_bdf(stored.folder / "mesh.bdf");
-  const io::BdfDeck old_faces = io::read_bdf(stored.folder / "interfaces.bdf");
+  const io::BdfDeck old_faces = old_faces_read.get();
   const auto t_recipe0 = std::chrono::steady_clock::now();
   Frozen fz;
   for (;;) {
@@ -462,46 +471,57 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   const auto t_write0 = std::chrono::steady_clock::now();
   run.start();
   copy_previous(run, stored.folder);
+  auto faces_spliced = std::async(std::launch::async, [&] { splice_faces(stored, run, meshed.value(), fz, pids, old_faces); });
   const io::BdfSpliceStats stats = splice_volume(stored, run, meshed.value(), fz, pids, attrs);
-  splice_faces(stored, run, meshed.value(), fz, pids, old_faces);
-  const io::BdfDeck new_volume = io::read_bdf(run.file("mesh.bdf"));
-  const io::BdfDeck new_faces = io::read_bdf(run.file("interfaces.bdf"));
-  const Whole whole = whole_mesh(new_volume, new_faces, pids, attrs);
+  faces_spliced.get();
+  const io::BdfDeck new_volume = io::read_bdf(run.file("mesh.bdf"));  // the check reads the deck as written
+  const Whole whole = whole_mesh(new_volume, old_faces, meshed.value(), pids, attrs);
+  // The rest of the run is written on a second thread while the spliced deck is checked here
+  // (as `vtmesh mesh` does): neither reads what the other writes.
+  nlohmann::ordered_json report;
+  auto files = std::async(std::launch::async, [&] {
+    std::vector<std::int64_t> cell_id;
+    for (const auto& e : whole.dense.volume.elements) cell_id.push_back(whole.dense.cells[e.property - 1].value());
+    io::write_vtu(run.file("mesh.vtu"), new_volume.mesh, {{"scaled_jacobian", whole.dense.scaled_jacobian}}, {{"cell_id", cell_id}});
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
+    io::write_stl(run.file("model.stl"), p.model.points(), tris);
+    vt::Cds cds = updated_cds(stored.cds, p, c.by_index, plan.design);
+    store_mesh(cds, new_volume.mesh, whole.cell_owners, io::read_bdf(run.file("interfaces.bdf")).mesh, whole.face_owners, attrs);
+    cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
+    io::write_cds(run.file("cds.sqlite"), cds);
+    const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
+    report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
+    for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
+    nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+    for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
+    report["update"] = {{"from", stored.cds.source_hash},
+                        {"correspondence", c.by_index ? "by index" : "by geometry"},
+                        {"classification", plan.classification},
+                        {"cells_meshed", meshed.value().cells.size()},
+                        {"remeshed_cells", cells},
+                        {"elements_kept", stats.kept_elements},
+                        {"elements_removed", stats.removed_elements},
+                        {"elements_added", stats.added_elements},
+                        {"region_grown", grown.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(grown)},
+                        {"fallback", nlohmann::ordered_json()}};
+    write_json(run.file("report.json"), report);
+  });
   progress.stage(fmt::format("checking {} hexes", whole.dense.volume.elements.size()));
-  hexmesh::ReferenceSurface ref{p.model.points(), {}};
-  for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
-  const MeshVerdict verdict = verify_mesh(whole.dense, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+  MeshVerdict verdict;
+  try {
+    hexmesh::ReferenceSurface ref{p.model.points(), {}};
+    for (const auto& tri : p.model.triangles()) ref.triangles.push_back(tri.v);
+    verdict = verify_mesh(whole.dense, ref, [&p](vt::AFaceId f) { return face_label(p.model, p.analysis, f); });
+    files.get();  // rethrows what writing threw
+  } catch (...) {
+    if (files.valid()) files.wait();
+    throw;
+  }
   if (!verdict.valid()) {
     run.abandon();
     throw NotLocal{"the spliced mesh fails its self-check:\n" + verdict.message, true};
   }
-  // The rest of the run, from the spliced mesh.
-  std::vector<std::int64_t> cell_id;
-  for (const auto& e : whole.dense.volume.elements) cell_id.push_back(whole.dense.cells[e.property - 1].value());
-  io::write_vtu(run.file("mesh.vtu"), new_volume.mesh, {{"scaled_jacobian", whole.dense.scaled_jacobian}}, {{"cell_id", cell_id}});
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  for (const auto& tri : p.model.triangles()) tris.push_back(tri.v);
-  io::write_stl(run.file("model.stl"), p.model.points(), tris);
-  vt::Cds cds = updated_cds(stored.cds, p, c.by_index, plan.design);
-  store_mesh(cds, new_volume.mesh, whole.cell_owners, new_faces.mesh, whole.face_owners, attrs);
-  cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
-  io::write_cds(run.file("cds.sqlite"), cds);
-  const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
-  nlohmann::ordered_json report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
-  for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
-  nlohmann::ordered_json cells = nlohmann::ordered_json::array();
-  for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
-  report["update"] = {{"from", stored.cds.source_hash},
-                      {"correspondence", c.by_index ? "by index" : "by geometry"},
-                      {"classification", plan.classification},
-                      {"cells_meshed", meshed.value().cells.size()},
-                      {"remeshed_cells", cells},
-                      {"elements_kept", stats.kept_elements},
-                      {"elements_removed", stats.removed_elements},
-                      {"elements_added", stats.added_elements},
-                      {"region_grown", grown.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(grown)},
-                      {"fallback", nlohmann::ordered_json()}};
-  write_json(run.file("report.json"), report);
   write_json(run.file("timings.json"), {{"total_s", seconds_since(t0)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
                                         {"recipe_s", p.recipe_s}, {"mesh_s", mesh_s}, {"check_s", verdict.seconds},
                                         {"write_s", seconds_since(t_write0)}});
