@@ -254,3 +254,22 @@ TEST_CASE("app/update: no run folder, or a folder that is not a run, is refused 
   CHECK(foreign.output.find("mine") != std::string::npos);
   CHECK(test::read_bytes(dir.path() / "mine" / "notes.txt") == "mine\n");
 }
+
+TEST_CASE("app/update: a corrupt CDS or a bad -D is refused naming it, and RUN is left as it was", "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
+  const auto bad_define = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole_d=wide"));
+  CHECK(bad_define.exit_code == 1);
+  CHECK(bad_define.output.find("hole_d") != std::string::npos);
+  const auto unknown = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D nope=1"));
+  CHECK(unknown.exit_code == 1);
+  CHECK(unknown.output.find("nope") != std::string::npos);
+  { std::ofstream(run / "cds.sqlite", std::ios::binary) << "not a database at all"; }
+  const auto before = snapshot(run);
+  const auto corrupt = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole_d=8"));
+  INFO(corrupt.output);
+  CHECK(corrupt.exit_code == 1);
+  CHECK(corrupt.output.find("cds.sqlite") != std::string::npos);
+  CHECK(snapshot(run) == before);
+}
