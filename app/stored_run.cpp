@@ -12,6 +12,36 @@
 
 namespace vtm::app {
 
+std::size_t stored_elements(const vt::Cds& cds) {
+  std::size_t n = 0;
+  for (const vt::CollectorRow& c : cds.collectors)
+    if (vt::entity(cds, c.cell).type == vt::EntityType::Body) n += c.element_count;
+  return n;
+}
+
+StoredMesh stored_mesh(const vt::Cds& cds) {
+  StoredMesh m;
+  auto index = [&](vt::EntityId id) { return vt::entity(cds, id).analysis_index; };
+  for (const vt::RecipeRow& r : cds.recipe)
+    if (r.key == "divisions" && std::holds_alternative<std::int64_t>(r.value))
+      m.divisions[vt::AEdgeId(index(r.entity))] = static_cast<int>(std::get<std::int64_t>(r.value));
+  for (const vt::BandRow& b : cds.bands) {
+    const vt::ABodyId c(index(b.cell));
+    m.bands[c].push_back({c, b.from, b.to, static_cast<int>(b.layers)});
+  }
+  for (const vt::CollectorRow& c : cds.collectors) {
+    const vt::Entity& e = vt::entity(cds, c.cell);
+    if (e.type == vt::EntityType::Body) {
+      m.cell_pid[vt::ABodyId(e.analysis_index)] = c.property_id;
+      m.max_cell_pid = std::max(m.max_cell_pid, c.property_id);
+    } else {
+      m.face_pid[vt::AFaceId(e.analysis_index)] = c.property_id;
+      m.max_face_pid = std::max(m.max_face_pid, c.property_id);
+    }
+  }
+  return m;
+}
+
 StoredRun read_stored_run(const std::filesystem::path& run, const std::set<std::string>& run_files) {
   namespace fs = std::filesystem;
   std::error_code ec;

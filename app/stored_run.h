@@ -6,9 +6,13 @@
 
 #include <filesystem>
 #include <set>
+#include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "vt/cds.h"
+#include "vt/mesh_attributes.h"
 
 namespace vtm::app {
 
@@ -19,6 +23,31 @@ struct StoredRun {
   /// hand, a deck missing, a CDS that recorded no hash), naming the file.
   std::string decks_changed;
 };
+
+/// What the stored run recorded, in its analysis ids: every edge's divisions, every cell's
+/// bands, the property id of every cell (mesh.bdf) and face (interfaces.bdf).
+struct StoredMesh {
+  std::map<vt::AEdgeId, int> divisions;
+  std::map<vt::ABodyId, std::vector<vt::Band>> bands;
+  std::map<vt::ABodyId, std::uint32_t> cell_pid;
+  std::map<vt::AFaceId, std::uint32_t> face_pid;
+  std::uint32_t max_cell_pid = 0, max_face_pid = 0;
+};
+
+/// The stored run's mesh in its analysis ids (cds's collectors, bands and divisions rows).
+StoredMesh stored_mesh(const vt::Cds& cds);
+
+/// The element count of the stored run's cells (its cell collectors).
+std::size_t stored_elements(const vt::Cds& cds);
+
+/// m's value for k, if it has one.
+template <class K, class V>
+std::optional<V> lookup(const std::map<K, V>& m, K k) {
+  const auto it = m.find(k);
+  if (it == m.end()) return std::nullopt;
+  return it->second;
+}
+
 
 /// Reads RUN (a folder `vtmesh mesh` or `vtmesh update` wrote).
 /// Throws InputError naming RUN when it is not a vtmesh run folder or holds no cds.sqlite,

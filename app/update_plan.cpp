@@ -10,6 +10,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/recipe.h"
 #include "reasoners/strategy_cds.h"
 
 namespace vtm::app {
@@ -246,6 +247,84 @@ std::vector<CellFate> cell_fates(const AnalysisTopology& stored, const std::vect
     out.push_back({s.cell, moved(stored, fresh, s, it == before.end() ? nullptr : it->second, c, tol)});
   }
   return out;
+}
+
+/// §4.1, "inferred through ... the meshing constraints": a cell whose geometry is unchanged but
+/// whose mesh the variant's own recipe would make otherwise is re-meshed too, so that the
+/// update stays close to a fresh mesh of the variant: when its bands there have other heights
+/// (a level a removed feature had put through it), or its layers or the divisions round its
+/// source differ by more than a tenth (a thinner wall elsewhere asks for more layers through
+/// a sheet it shares a band with). The variant's recipe is solved without fixed values at the
+/// stored size; if it cannot be, nothing is marked.
+void mark_recipe_drift(const CommandLine& variant, const Pipeline& p, const Correspondence& c, const StoredMesh& sm,
+                       std::vector<CellFate>& fates) {
+  reasoners::RecipeOptions ropt;
+  ropt.size = variant.size;
+  const auto fresh = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
+  if (!fresh) return;
+  const auto box = p.model.bounding_box();
+  const double tol = 1e-6 * kernel::distance(box[0], box[1]);
+  std::map<vt::ABodyId, std::vector<vt::Band>> fresh_bands;
+  for (const vt::Band& b : fresh.value().bands) fresh_bands[b.cell].push_back(b);
+  std::map<vt::ABodyId, vt::AFaceId> source;
+  for (const auto& s : p.decomposition.sweeps) source[s.cell] = s.source;
+  for (CellFate& f : fates) {
+    if (!f.kept()) continue;
+    const auto stored = lookup(sm.bands, c.cells.at(f.cell));
+    const std::vector<vt::Band>& now = fresh_bands[f.cell];
+    if (!stored || stored->size() != now.size()) {
+      f.remesh_because = "the variant's recipe gives it other bands";
+      continue;
+    }
+    int layers_then = 0, layers_now = 0;
+    bool same_heights = true;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      layers_then += (*stored)[i].layers, layers_now += now[i].layers;
+      same_heights = same_heights && std::abs((*stored)[i].from - now[i].from) <= tol && std::abs((*stored)[i].to - now[i].to) <= tol;
+    }
+    double around_then = 0, around_now = 0;
+    for (const auto& l : p.analysis.face(source.at(f.cell)).loops)
+      for (const auto& oe : l.edges) {
+        const auto e = lookup(c.edges, oe.edge);
+        const auto n = e ? lookup(sm.divisions, *e) : std::nullopt;
+        if (n) around_then += *n, around_now += fresh.value().edge_divisions[oe.edge.value()];
+      }
+    if (!same_heights) f.remesh_because = "the variant's recipe gives its bands other heights";
+    else if (std::abs(layers_now - layers_then) > 0.1 * layers_then)
+      f.remesh_because = fmt::format("the variant's recipe gives it {} layers, not {}", layers_now, layers_then);
+    else if (std::abs(around_now - around_then) > 0.1 * around_then)
+      f.remesh_because = fmt::format("the variant's recipe divides its source's boundary in {}, not {}", around_now, around_then);
+  }
+}
+
+/// report.json's update.classification (§4.1): the design's vertices, edges, faces and bodies
+/// (original, modified, new, deprecated; faces also split and merged), and the analysis cells: original (kept), modified
+/// (re-meshed), invalid (their sweep no longer holds: other faces), new, deprecated (stored
+/// cells that are no cell of the variant). `fates` null: the cells are not classified (the
+/// variant is meshed afresh).
+nlohmann::ordered_json classification_json(const vt::DesignClassification& dc, const std::vector<CellFate>* fates,
+                                           const Correspondence* c, std::size_t stored_cells) {
+  nlohmann::ordered_json j;
+  const std::pair<const char*, vt::EntityType> types[] = {{"vertices", vt::EntityType::Vertex}, {"edges", vt::EntityType::Edge},
+                                                          {"faces", vt::EntityType::Face}, {"bodies", vt::EntityType::Body}};
+  for (const auto& [key, type] : types) {
+    const vt::ChangeCounts& n = vt::counts_of(dc, type);
+    j[key] = {{"original", n.original}, {"modified", n.modified}, {"new", n.added}, {"deprecated", n.deprecated}};
+  }
+  j["faces"]["split"] = dc.splits.size();    // stored faces a change cut into several (Figure 8)
+  j["faces"]["merged"] = dc.merges.size();   // new faces several stored ones became
+  if (!fates) return j;
+  std::size_t kept = 0, modified = 0, invalid = 0, fresh = 0, recipe = 0;
+  for (const CellFate& f : *fates) {
+    if (f.kept()) ++kept;
+    else if (!c->cells.count(f.cell)) ++fresh;
+    else if (f.remesh_because == "its sweep has other faces") ++invalid;
+    else if (f.remesh_because.rfind("the variant's recipe", 0) == 0) ++recipe;
+    else ++modified;
+  }
+  j["cells"] = {{"original", kept}, {"modified", modified}, {"recipe_changed", recipe}, {"invalid", invalid}, {"new", fresh},
+                {"deprecated", stored_cells - std::min(stored_cells, c->cells.size())}};
+  return j;
 }
 
 }  // namespace vtm::app

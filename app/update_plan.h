@@ -21,6 +21,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/pipeline.h"
+#include "app/stored_run.h"
 #include "kernel/model.h"
 #include "reasoners/strategy.h"
 #include "vt/analysis_topology.h"
@@ -79,5 +84,23 @@ struct CellFate {
 std::vector<CellFate> cell_fates(const vt::AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,
                                  const vt::AnalysisTopology& fresh, const reasoners::Decomposition& decomposition,
                                  const Correspondence& c, double tol);
+
+/// §4.1, "inferred through ... the meshing constraints": a cell whose geometry is unchanged but
+/// whose mesh the variant's own recipe would make otherwise is re-meshed too, so that the
+/// update stays close to a fresh mesh of the variant: when its bands there have other heights
+/// (a level a removed feature had put through it), or its layers or the divisions round its
+/// source differ by more than a tenth (a thinner wall elsewhere asks for more layers through
+/// a sheet it shares a band with). The variant's recipe is solved without fixed values at the
+/// stored size; if it cannot be, nothing is marked.
+void mark_recipe_drift(const CommandLine& variant, const Pipeline& p, const Correspondence& c, const StoredMesh& sm,
+                       std::vector<CellFate>& fates);
+
+/// report.json's update.classification (§4.1): the design's vertices, edges, faces and bodies
+/// (original, modified, new, deprecated; faces also split and merged), and the analysis cells: original (kept), modified
+/// (re-meshed), invalid (their sweep no longer holds: other faces), new, deprecated (stored
+/// cells that are no cell of the variant). `fates` null: the cells are not classified (the
+/// variant is meshed afresh).
+nlohmann::ordered_json classification_json(const vt::DesignClassification& dc, const std::vector<CellFate>* fates,
+                                           const Correspondence* c, std::size_t stored_cells);
 
 }  // namespace vtm::app
