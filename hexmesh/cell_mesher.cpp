@@ -221,7 +221,7 @@ class Mesher {
         const Vec3 m = tr_.edge_midpoint(o) - shift;
         if (kernel::distance(a, b) <= tol_ || kernel::dist_to_polyline(a, poly) > tol_ ||
             kernel::dist_to_polyline(b, poly) > tol_ || kernel::dist_to_polyline(m, poly) > tol_) continue;
-        on.push_back({std::min(arc_at(poly, a), arc_at(poly, b)), o});
+        on.push_back({std::min(kernel::arc_length_at(poly, a), kernel::arc_length_at(poly, b)), o});
       }
       if (on.size() < 2) continue;
       std::sort(on.begin(), on.end());
@@ -244,26 +244,13 @@ class Mesher {
     std::vector<double> fractions{0};
     for (vt::AEdgeId o : c.chain) {
       auto pts = edge_points(o);
-      if (arc_at(poly, pts.front() - c.shift) > arc_at(poly, pts.back() - c.shift)) std::reverse(pts.begin(), pts.end());
-      for (std::size_t k = 1; k < pts.size(); ++k) fractions.push_back(arc_at(poly, pts[k] - c.shift) / length);
+      if (kernel::arc_length_at(poly, pts.front() - c.shift) > kernel::arc_length_at(poly, pts.back() - c.shift))
+        std::reverse(pts.begin(), pts.end());
+      for (std::size_t k = 1; k < pts.size(); ++k) fractions.push_back(kernel::arc_length_at(poly, pts[k] - c.shift) / length);
     }
     fractions.back() = 1;
     climbing_[c.edge] = fractions;
     return true;
-  }
-
-  /// Arc length along the polyline to the point of it closest to p.
-  static double arc_at(const std::vector<Vec3>& poly, Vec3 p) {
-    double walked = 0, best = 1e300, at = 0;
-    for (std::size_t i = 1; i < poly.size(); ++i) {
-      const Vec3 d = poly[i] - poly[i - 1];
-      const double l = kernel::norm(d);
-      const double t = l > 0 ? std::clamp(kernel::dot(p - poly[i - 1], d) / (l * l), 0.0, 1.0) : 0.0;
-      const double dist = kernel::distance(poly[i - 1] + t * d, p);
-      if (dist < best) best = dist, at = walked + t * l;
-      walked += l;
-    }
-    return at;
   }
 
   Expected<CellMeshes> run() {

@@ -12,19 +12,6 @@
 
 namespace vtm::hexmesh {
 
-double arc_length_at(const std::vector<kernel::Vec3>& poly, kernel::Vec3 p) {
-  double walked = 0, best = 1e300, at = 0;
-  for (std::size_t i = 1; i < poly.size(); ++i) {
-    const kernel::Vec3 d = poly[i] - poly[i - 1];
-    const double l = kernel::norm(d);
-    const double s = l > 0 ? std::clamp(kernel::dot(p - poly[i - 1], d) / (l * l), 0.0, 1.0) : 0.0;
-    const double dist = kernel::distance(poly[i - 1] + s * d, p);
-    if (dist < best) best = dist, at = walked + s * l;
-    walked += l;
-  }
-  return at;
-}
-
 namespace {
 
 /// The ends of the quad edges used by one quad only, ascending.
@@ -59,7 +46,7 @@ std::vector<FrozenEdge> frozen_edges(const vt::AnalysisTopology& t, vt::AFaceId 
       std::vector<std::pair<double, std::uint32_t>> on;
       for (std::uint32_t id : boundary)
         if (kernel::dist_to_polyline(points[id - 1], e.polyline) <= on_edge)
-          on.push_back({arc_length_at(e.polyline, points[id - 1]), id});
+          on.push_back({kernel::arc_length_at(e.polyline, points[id - 1]), id});
       std::sort(on.begin(), on.end());
       // A closed edge (a circle with one vertex) ends where it starts: its vertex's node twice.
       if (e.start == e.end && !on.empty()) on.push_back({1e300, on.front().second});

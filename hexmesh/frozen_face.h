@@ -40,7 +40,4 @@ std::vector<FrozenEdge> frozen_edges(const vt::AnalysisTopology& t, vt::AFaceId 
                                      const std::vector<kernel::Vec3>& points, const std::vector<int>& divisions,
                                      double on_edge);
 
-/// Arc length along the polyline to the point of it closest to p. O(n).
-double arc_length_at(const std::vector<kernel::Vec3>& poly, kernel::Vec3 p);
-
 }  // namespace vtm::hexmesh

@@ -71,4 +71,17 @@ double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   return best;
 }
 
+double arc_length_at(const std::vector<Vec3>& poly, Vec3 p) {
+  double walked = 0, best = 1e300, at = 0;
+  for (std::size_t i = 1; i < poly.size(); ++i) {
+    const Vec3 d = poly[i] - poly[i - 1];
+    const double l = norm(d);
+    const double s = l > 0 ? std::clamp(dot(p - poly[i - 1], d) / (l * l), 0.0, 1.0) : 0.0;
+    const double dist = distance(poly[i - 1] + s * d, p);
+    if (dist < best) best = dist, at = walked + s * l;
+    walked += l;
+  }
+  return at;
+}
+
 }  // namespace vtm::kernel

@@ -35,4 +35,8 @@ std::vector<std::size_t> polygon_corners(const std::vector<Vec3>& closed);
 /// if it has none. O(n).
 double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly);
 
+/// Arc length along the polyline to its point closest to p (the first such, walking from its
+/// start). O(n).
+double arc_length_at(const std::vector<Vec3>& poly, Vec3 p);
+
 }  // namespace vtm::kernel

@@ -27,12 +27,9 @@ std::string moved(double x, double y, double z) {
          "], [0, 0, 0, 1]]) { ";
 }
 
-Run decomposed(double hole_r, double rib_h, bool second_rib = false) {
-  const std::string csg = "difference() { union() { cube(size = [60, 40, 4]); " + moved(0, 18, 4) + "cube(size = [60, 4, " +
-                          std::to_string(rib_h) + "]); }" + (second_rib ? moved(28, 0, 4) + "cube(size = [4, 18, 10]); }" : "") +
-                          " } " + moved(45, 8, -1) + "cylinder(h = 6, r1 = " + std::to_string(hole_r) + ", r2 = " +
-                          std::to_string(hole_r) + ", $fn = 16); } }";
-  Run r{kernel::build_model(csg, "plate.csg").model, {}, {}, {}};
+/// The part of `csg` decomposed with the default sequence alone and stored in a CDS.
+Run stored(const std::string& csg) {
+  Run r{kernel::build_model(csg, "part.csg").model, {}, {}, {}};
   r.t = vt::AnalysisTopology::from_design(r.model);
   reasoners::DecomposeOptions opt;
   opt.fallbacks.clear();
@@ -41,6 +38,14 @@ Run decomposed(double hole_r, double rib_h, bool second_rib = false) {
   vt::store_analysis(r.cds, r.model, r.t);
   reasoners::store_strategies(r.cds, r.d, r.d.sequence);
   return r;
+}
+
+Run decomposed(double hole_r, double rib_h, bool second_rib = false) {
+  const std::string csg = "difference() { union() { cube(size = [60, 40, 4]); " + moved(0, 18, 4) + "cube(size = [60, 4, " +
+                          std::to_string(rib_h) + "]); }" + (second_rib ? moved(28, 0, 4) + "cube(size = [4, 18, 10]); }" : "") +
+                          " } " + moved(45, 8, -1) + "cylinder(h = 6, r1 = " + std::to_string(hole_r) + ", r2 = " +
+                          std::to_string(hole_r) + ", $fn = 16); } }";
+  return stored(csg);
 }
 
 }  // namespace
@@ -86,28 +91,22 @@ TEST_CASE("app/update_plan: the stored thin-sheet pairs carry the decomposition 
   // The L-bracket's base leg (z) is the longer: its sheet is taken first and gets the corner.
   // With the legs' lengths swapped a fresh decomposition takes the upright first; with the
   // stored pairs preferred it continues the stored decomposition.
-  const std::string csg = "union() { cube(size = [100, 40, 5]); cube(size = [5, 40, 80]); }";
-  Run a{kernel::build_model(csg, "l.csg").model, {}, {}, {}};
-  a.t = vt::AnalysisTopology::from_design(a.model);
+  const Run a = stored("union() { cube(size = [100, 40, 5]); cube(size = [5, 40, 80]); }");
   reasoners::DecomposeOptions opt;
   opt.fallbacks.clear();
-  a.d = reasoners::decompose(a.model, a.t, opt);
-  a.cds = vt::make_cds(a.model, "h");
-  vt::store_analysis(a.cds, a.model, a.t);
-  reasoners::store_strategies(a.cds, a.d, a.d.sequence);
-  const vt::AnalysisTopology stored = vt::load_analysis(a.cds);
+  const vt::AnalysisTopology before = vt::load_analysis(a.cds);
   const kernel::Model b = kernel::build_model("union() { cube(size = [80, 40, 5]); cube(size = [5, 40, 100]); }", "l.csg").model;
   const auto dc = vt::classify_design(a.cds, vt::make_cds(b, "h2"));
-  const auto pairs = app::stored_pairs(a.cds, stored, dc);
+  const auto pairs = app::stored_pairs(a.cds, before, dc);
   REQUIRE(pairs.size() == 2);
   CHECK(b.face(pairs[0].first).name == "cube0:zmax");  // the base leg's pair first, as stored
   CHECK(b.face(pairs[0].second).name == "cube0:zmin");
   vt::AnalysisTopology fresh = vt::AnalysisTopology::from_design(b);
   reasoners::decompose(b, fresh, opt);
-  CHECK_FALSE(app::continuation_gap(a.cds, stored, b, fresh).empty());  // a fresh decomposition differs
+  CHECK_FALSE(app::continuation_gap(a.cds, before, b, fresh).empty());  // a fresh decomposition differs
   vt::AnalysisTopology guided = vt::AnalysisTopology::from_design(b);
   opt.thin_sheet.preferred = pairs;
   reasoners::decompose(b, guided, opt);
-  INFO(app::continuation_gap(a.cds, stored, b, guided));
-  CHECK(app::continuation_gap(a.cds, stored, b, guided).empty());
+  INFO(app::continuation_gap(a.cds, before, b, guided));
+  CHECK(app::continuation_gap(a.cds, before, b, guided).empty());
 }
