@@ -2,6 +2,7 @@
 #include "reasoners/thin_sheet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -63,12 +64,104 @@ vt::ABodyId open_side(const AnalysisTopology& t, AFaceId x, const std::set<vt::A
 }
 
 
+/// The overlaps computed in earlier rounds of extract_pairs, by pair: the operands and what
+/// the boolean gave. A pair whose two polygons come out the same again (the cuts elsewhere
+/// left both faces as they were) reuses the result instead of running the exact boolean.
+struct OverlapMemo {
+  struct Entry {
+    kernel::Polygon2 a, b;
+    std::vector<kernel::Polygon2> overlap;
+  };
+  std::map<std::pair<AFaceId, AFaceId>, Entry> entries;
+};
+
+/// Lower and upper corners of the bounding box of a polygon's outer ring.
+std::pair<Point2, Point2> box_of(const kernel::Loop2& ring) {
+  Point2 lo = ring[0], hi = ring[0];
+  for (const Point2& q : ring)
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+  return {lo, hi};
+}
+
+/// Whether the thinness test must fail for any overlap of a and b, from their bounding boxes
+/// alone: the boxes meet in no area (the booleans are regularized: no overlap), or the pair
+/// is too far apart for the largest area the overlap could have. The overlap's vertices lie in
+/// the boxes' intersection (rounding to double is monotone), and kernel::area of a ring in a
+/// W x H box is at most W H (1 + 8 k eps) for k vertices: the margin 1e-6 covers any k that fits
+/// in memory, so the test agrees with the exact one wherever it decides.
+bool cannot_pass(const kernel::Polygon2& a, const kernel::Polygon2& b, double d, double max_ratio) {
+  const auto [alo, ahi] = box_of(a.outer);
+  const auto [blo, bhi] = box_of(b.outer);
+  const double w = std::min(ahi[0], bhi[0]) - std::max(alo[0], blo[0]);
+  const double h = std::min(ahi[1], bhi[1]) - std::max(alo[1], blo[1]);
+  if (!(w > 0) || !(h > 0)) return true;
+  return d > max_ratio * std::sqrt(w * h * (1 + 1e-6));
+}
+
+/// The boolean intersection of a and b, from the memo when the pair's operands are unchanged.
+const std::vector<kernel::Polygon2>& overlap_of(OverlapMemo& memo, AFaceId f, AFaceId g, kernel::Polygon2 a,
+                                                kernel::Polygon2 b) {
+  auto [it, fresh] = memo.entries.try_emplace({f, g});
+  OverlapMemo::Entry& e = it->second;
+  if (fresh || e.a != a || e.b != b) {
+    e.overlap = kernel::polygon_boolean({a}, {b}, kernel::BooleanOp::Intersection);
+    e.a = std::move(a);
+    e.b = std::move(b);
+  }
+  return e.overlap;
+}
+
+/// What one round of extract_pairs knows of a planar face before it pairs it: the diagonal of
+/// the bounding box of its boundary polylines, the largest magnitude of a coordinate in that
+/// box, its open side (open_side) and its outward normal there (outward_normal at the plane's
+/// origin, as make_pair takes it).
+struct FaceInfo {
+  double diagonal = 0, magnitude = 0;
+  vt::ABodyId open;
+  Vec3 out;
+};
+
+/// FaceInfo of every planar face in `faces`, by face id (other entries are left default).
+std::vector<FaceInfo> face_infos(const AnalysisTopology& t, const vt::Translator& tr, const std::vector<AFaceId>& faces,
+                                 const std::set<vt::ABodyId>& claimed) {
+  std::vector<FaceInfo> info(t.face_count());
+  for (AFaceId f : faces) {
+    const auto* pl = std::get_if<kernel::Plane>(&t.face(f).surface);
+    if (!pl) continue;
+    FaceInfo& x = info[f.value()];
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const vt::ALoop& l : t.face(f).loops)
+      for (const AOrientedEdge& oe : l.edges)
+        for (const Vec3& q : t.edge(oe.edge).polyline)
+          for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
+    if (lo[0] <= hi[0]) {
+      x.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+      for (int k = 0; k < 3; ++k) x.magnitude = std::max({x.magnitude, std::abs(lo[k]), std::abs(hi[k])});
+    }
+    x.open = open_side(t, f, claimed);
+    if (x.open.valid()) x.out = outward_normal(t, tr, f, x.open, pl->origin);
+  }
+  return info;
+}
+
+/// An upper bound on sqrt(area) of the overlap of faces f and g projected into a frame at o:
+/// a projected face's vertices are at most its 3D box's diagonal apart (plus rounding, at most
+/// a few ulps of the coordinates' magnitude), so the overlap's box is no wider or taller than
+/// the smaller diagonal, and kernel::area of a polygon in a W x H box is at most
+/// W H (1 + 1e-6) (see cannot_pass).
+double overlap_reach(const std::vector<FaceInfo>& info, AFaceId f, AFaceId g, Vec3 o) {
+  const double m = kernel::norm(o);
+  auto one = [&](AFaceId y) { return info[y.value()].diagonal * (1 + 1e-6) + 1e-12 * (info[y.value()].magnitude + m); };
+  return std::min(one(f), one(g)) * (1 + 1e-6);
+}
+
 std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& tr, AFaceId f, AFaceId g,
-                              const std::set<vt::ABodyId>& claimed, const ThinSheetOptions& opt) {
+                              const std::set<vt::ABodyId>& claimed, const ThinSheetOptions& opt,
+                              const std::vector<FaceInfo>& info, OverlapMemo& memo) {
   const auto* pf = std::get_if<kernel::Plane>(&t.face(f).surface);
   const auto* pg = std::get_if<kernel::Plane>(&t.face(g).surface);
   if (!pf || !pg) return std::nullopt;
-  vt::ABodyId cell = open_side(t, f, claimed);
+  vt::ABodyId cell = info[f.value()].open;  // open_side(t, f, claimed)
   if (opt.along_layers) {
     // The layers' slabs meet at level pieces between unclaimed cells: any unclaimed cell
     // that both faces bound.
@@ -76,10 +169,11 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
     for (vt::ABodyId c : t.face(f).cells)
       if (c.valid() && !claimed.count(c) && bounds(t, g, c)) cell = c;
     if (!cell.valid()) return std::nullopt;
-  } else if (!cell.valid() || open_side(t, g, claimed) != cell) {
+  } else if (!cell.valid() || info[g.value()].open != cell) {
     return std::nullopt;
   }
-  const Vec3 nf = outward_normal(t, tr, f, cell, pf->origin), ng = outward_normal(t, tr, g, cell, pg->origin);
+  const Vec3 nf = opt.along_layers ? outward_normal(t, tr, f, cell, pf->origin) : info[f.value()].out;
+  const Vec3 ng = opt.along_layers ? outward_normal(t, tr, g, cell, pg->origin) : info[g.value()].out;
   if (kernel::dot(nf, ng) > -1 + opt.angle_tolerance) return std::nullopt;
   if (opt.along_layers) {
     const auto d = layer_direction(t, tr, cell);
@@ -87,15 +181,65 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
   }
   const double d = kernel::dot(nf, pf->origin - pg->origin);
   if (d <= 0) return std::nullopt;
+  // Far apart for any overlap the two faces could have: no polygons, no boolean.
+  if (d > opt.max_ratio * overlap_reach(info, f, g, pf->origin)) return std::nullopt;
   Pair p{f, g, cell, d, frame_of(pf->origin, nf), {}, 0};
   const kernel::Polygon2 a = face_polygon(tr, f, p.frame), b = face_polygon(tr, g, p.frame);
   if (a.outer.size() < 3 || b.outer.size() < 3) return std::nullopt;  // a slit: no area to pair
-  const auto r = kernel::polygon_boolean({a}, {b}, kernel::BooleanOp::Intersection);
+  if (cannot_pass(a, b, d, opt.max_ratio)) return std::nullopt;
+  const auto& r = overlap_of(memo, f, g, a, b);
   if (r.size() != 1) return std::nullopt;
   p.overlap = r[0];
   p.area = kernel::area(r[0]);
   if (!(p.area > 0) || d > opt.max_ratio * std::sqrt(p.area)) return std::nullopt;
   return p;
+}
+
+/// Step 1 for one round: every pair that make_pair accepts, f before g in t.faces() order,
+/// but for the refused ones. Only faces that share an unclaimed cell are tried (make_pair
+/// takes a cell both bound: outside the layers, the open side of both), and of those only
+/// planes parallel within the angle tolerance (make_pair's outward normals are the planes'
+/// normals up to sign): a cell's faces, not all the model's, are paired with each other.
+std::vector<Pair> candidate_pairs(const AnalysisTopology& t, const vt::Translator& tr,
+                                  const std::set<vt::ABodyId>& claimed,
+                                  const std::set<std::pair<std::uint32_t, std::uint32_t>>& refused,
+                                  const ThinSheetOptions& opt, OverlapMemo& memo) {
+  const auto faces = t.faces();
+  const std::vector<FaceInfo> info = face_infos(t, tr, faces, claimed);
+  auto cells_of = [&](AFaceId x) {
+    std::vector<vt::ABodyId> cs;
+    if (!opt.along_layers) {
+      if (info[x.value()].open.valid()) cs.push_back(info[x.value()].open);
+      return cs;
+    }
+    for (vt::ABodyId c : t.face(x).cells)
+      if (c.valid() && !claimed.count(c)) cs.push_back(c);
+    return cs;
+  };
+  auto plane_of = [&](std::size_t i) { return std::get_if<kernel::Plane>(&t.face(faces[i]).surface); };
+  std::map<vt::ABodyId, std::vector<std::size_t>> of_cell;  // planar faces by index in `faces`
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if (plane_of(i))
+      for (vt::ABodyId c : cells_of(faces[i])) of_cell[c].push_back(i);
+  std::vector<Pair> candidates;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (!plane_of(i)) continue;
+    const Vec3 ni = plane_of(i)->normal;
+    auto parallel = [&](std::size_t j) {
+      const Vec3 nj = plane_of(j)->normal;
+      return !(kernel::norm(ni) > 0 && kernel::norm(nj) > 0) || std::abs(kernel::dot(ni, nj)) >= 1 - opt.angle_tolerance;
+    };
+    std::vector<std::size_t> partners;
+    for (vt::ABodyId c : cells_of(faces[i]))
+      for (std::size_t j : of_cell[c])
+        if (j > i && parallel(j)) partners.push_back(j);
+    std::sort(partners.begin(), partners.end());
+    partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+    for (std::size_t j : partners)
+      if (!refused.count({faces[i].value(), faces[j].value()}))
+        if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt, info, memo)) candidates.push_back(std::move(*p));
+  }
+  return candidates;
 }
 
 /// Depth of q below the pair's first face, towards the second (0 on f, d on g).
@@ -559,17 +703,12 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
                    const std::string& reasoner) {
   const double tol = model_tolerance(design);
   std::set<std::pair<std::uint32_t, std::uint32_t>> refused;
+  OverlapMemo memo;
   for (;;) {
     std::set<vt::ABodyId> claimed;
     for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
     const vt::Translator tr(design, t);
-    std::vector<Pair> candidates;
-    const auto faces = t.faces();
-    for (std::size_t i = 0; i < faces.size(); ++i)
-      for (std::size_t j = i + 1; j < faces.size(); ++j) {
-        if (refused.count({faces[i].value(), faces[j].value()})) continue;
-        if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt)) candidates.push_back(std::move(*p));
-      }
+    std::vector<Pair> candidates = candidate_pairs(t, tr, claimed, refused, opt, memo);
     // Largest overlap first. A pair whose slab a side face reaches into, or one with a cut
     // segment that has no surface to run along (a blind pocket's wall ends inside the slab),
     // waits until the cells around it have been cut: it is skipped in this round only.
