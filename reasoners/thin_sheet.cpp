@@ -64,13 +64,19 @@ vt::ABodyId open_side(const AnalysisTopology& t, AFaceId x, const std::set<vt::A
 }
 
 
-/// The overlaps computed in earlier rounds of extract_pairs, by pair: the operands and what
-/// the boolean gave. A pair whose two polygons come out the same again (the cuts elsewhere
-/// left both faces as they were) reuses the result instead of running the exact boolean.
+/// The overlaps computed in earlier rounds of extract_pairs, by pair: what the pair's polygons
+/// were made of (the faces' loops, the frame, the distance) and what came of them (nullopt: a
+/// slit, or refused by cannot_pass; else the boolean's result). Within one extract_pairs an
+/// edge id names one polyline for good (operators add edges, never edit one's polyline), but
+/// for the ids that a refused cut's restored backup hands out again: the memo is cleared then.
+/// A pair whose loops, frame and distance are the same as in an earlier round (the cuts
+/// elsewhere left both faces as they were) reuses the outcome: no polygons, no exact boolean.
 struct OverlapMemo {
   struct Entry {
-    kernel::Polygon2 a, b;
-    std::vector<kernel::Polygon2> overlap;
+    std::vector<vt::ALoop> loops_f, loops_g;
+    Frame frame;
+    double d = 0;
+    std::optional<std::vector<kernel::Polygon2>> overlap;
   };
   std::map<std::pair<AFaceId, AFaceId>, Entry> entries;
 };
@@ -98,16 +104,22 @@ bool cannot_pass(const kernel::Polygon2& a, const kernel::Polygon2& b, double d,
   return d > max_ratio * std::sqrt(w * h * (1 + 1e-6));
 }
 
-/// The boolean intersection of a and b, from the memo when the pair's operands are unchanged.
-const std::vector<kernel::Polygon2>& overlap_of(OverlapMemo& memo, AFaceId f, AFaceId g, kernel::Polygon2 a,
-                                                kernel::Polygon2 b) {
+
+/// The overlap of faces f and g projected into `frame` at distance d (the boolean
+/// intersection of their polygons), or nullopt where make_pair refuses the pair before it:
+/// a face is a slit, or cannot_pass. From the memo when the pair is unchanged.
+const std::optional<std::vector<kernel::Polygon2>>& overlap_of(OverlapMemo& memo, const AnalysisTopology& t,
+                                                               const vt::Translator& tr, AFaceId f, AFaceId g,
+                                                               const Frame& frame, double d, double max_ratio) {
   auto [it, fresh] = memo.entries.try_emplace({f, g});
   OverlapMemo::Entry& e = it->second;
-  if (fresh || e.a != a || e.b != b) {
-    e.overlap = kernel::polygon_boolean({a}, {b}, kernel::BooleanOp::Intersection);
-    e.a = std::move(a);
-    e.b = std::move(b);
-  }
+  if (!fresh && e.loops_f == t.face(f).loops && e.loops_g == t.face(g).loops && e.frame == frame && e.d == d)
+    return e.overlap;
+  e = {t.face(f).loops, t.face(g).loops, frame, d, std::nullopt};
+  const kernel::Polygon2 a = face_polygon(tr, f, frame), b = face_polygon(tr, g, frame);
+  if (a.outer.size() < 3 || b.outer.size() < 3) return e.overlap;  // a slit: no area to pair
+  if (cannot_pass(a, b, d, max_ratio)) return e.overlap;
+  e.overlap = kernel::polygon_boolean({a}, {b}, kernel::BooleanOp::Intersection);
   return e.overlap;
 }
 
@@ -116,6 +128,7 @@ const std::vector<kernel::Polygon2>& overlap_of(OverlapMemo& memo, AFaceId f, AF
 /// box, its open side (open_side) and its outward normal there (outward_normal at the plane's
 /// origin, as make_pair takes it).
 struct FaceInfo {
+  const kernel::Plane* plane = nullptr;
   double diagonal = 0, magnitude = 0;
   vt::ABodyId open;
   Vec3 out;
@@ -129,6 +142,7 @@ std::vector<FaceInfo> face_infos(const AnalysisTopology& t, const vt::Translator
     const auto* pl = std::get_if<kernel::Plane>(&t.face(f).surface);
     if (!pl) continue;
     FaceInfo& x = info[f.value()];
+    x.plane = pl;
     std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (const vt::ALoop& l : t.face(f).loops)
       for (const AOrientedEdge& oe : l.edges)
@@ -184,15 +198,26 @@ std::optional<Pair> make_pair(const AnalysisTopology& t, const vt::Translator& t
   // Far apart for any overlap the two faces could have: no polygons, no boolean.
   if (d > opt.max_ratio * overlap_reach(info, f, g, pf->origin)) return std::nullopt;
   Pair p{f, g, cell, d, frame_of(pf->origin, nf), {}, 0};
-  const kernel::Polygon2 a = face_polygon(tr, f, p.frame), b = face_polygon(tr, g, p.frame);
-  if (a.outer.size() < 3 || b.outer.size() < 3) return std::nullopt;  // a slit: no area to pair
-  if (cannot_pass(a, b, d, opt.max_ratio)) return std::nullopt;
-  const auto& r = overlap_of(memo, f, g, a, b);
+  const auto& overlap = overlap_of(memo, t, tr, f, g, p.frame, d, opt.max_ratio);
+  if (!overlap) return std::nullopt;
+  const std::vector<kernel::Polygon2>& r = *overlap;
   if (r.size() != 1) return std::nullopt;
   p.overlap = r[0];
   p.area = kernel::area(r[0]);
   if (!(p.area > 0) || d > opt.max_ratio * std::sqrt(p.area)) return std::nullopt;
   return p;
+}
+
+/// Whether make_pair refuses f and g on its first tests (outside the layers: the same cell,
+/// opposite outward normals, the material between them, the thickness bound), computed as
+/// make_pair computes them but from the round's FaceInfo alone.
+bool refuses_early(const std::vector<FaceInfo>& info, AFaceId f, AFaceId g, const ThinSheetOptions& opt) {
+  if (opt.along_layers) return false;
+  const FaceInfo &x = info[f.value()], &y = info[g.value()];
+  if (!x.open.valid() || y.open != x.open) return true;
+  if (kernel::dot(x.out, y.out) > -1 + opt.angle_tolerance) return true;
+  const double d = kernel::dot(x.out, x.plane->origin - y.plane->origin);
+  return d <= 0 || d > opt.max_ratio * overlap_reach(info, f, g, x.plane->origin);
 }
 
 /// Step 1 for one round: every pair that make_pair accepts, f before g in t.faces() order,
@@ -236,7 +261,7 @@ std::vector<Pair> candidate_pairs(const AnalysisTopology& t, const vt::Translato
     std::sort(partners.begin(), partners.end());
     partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
     for (std::size_t j : partners)
-      if (!refused.count({faces[i].value(), faces[j].value()}))
+      if (!refused.count({faces[i].value(), faces[j].value()}) && !refuses_early(info, faces[i], faces[j], opt))
         if (auto p = make_pair(t, tr, faces[i], faces[j], claimed, opt, info, memo)) candidates.push_back(std::move(*p));
   }
   return candidates;
@@ -751,6 +776,7 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
       }
     } catch (const Refusal& e) {
       t = backup;
+      memo.entries.clear();  // the backup hands out the refused cut's ids again
       refused.insert({p.f.value(), p.g.value()});
       out.notes.push_back(who + ": " + e.what() + "; left residual");
     }
