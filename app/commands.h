@@ -46,6 +46,8 @@ struct CommandLine {
     std::uint64_t seed = 1;
     double timeout_s = 600;
     std::string check_command;      // hidden: the program run as `vtmesh check` (tests)
+    bool update = false;            // --update: each sample an update of the defaults' run
+    std::string diff_command;       // hidden: the program run as `vtmesh diff` (tests)
   } fuzz;
   struct Update {                   // update RUN MODEL ... (app/update_command.h; RUN in run)
     bool full = false;              // --full: mesh the variant afresh

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/fuzz_campaign.h"
+#include "app/fuzz_update.h"
 #include "app/progress.h"
 
 #include <fmt/format.h>
@@ -80,13 +81,14 @@ bool killed(const io::ProgramResult& p, const char* step, double timeout_s, Samp
   return false;
 }
 
-void classify_mesh(const io::ProgramResult& p, SampleResult& r) {
+// The first step: `mesh`, or `update` with --update.
+void classify_mesh(const io::ProgramResult& p, const char* step, SampleResult& r) {
   const std::string msg = error_message(p.output);
   switch (p.exit_code) {
     case 1: r.outcome = "refused", r.reason = msg; break;
     case 3: r.environment_failure = msg, r.reason = "environment failure: " + msg; break;
-    case 4: r.outcome = "crashed", r.reason = "mesh: internal error: " + msg; break;
-    default: r.outcome = "crashed", r.reason = fmt::format("mesh exited {}: {}", p.exit_code, msg); break;
+    case 4: r.outcome = "crashed", r.reason = fmt::format("{}: internal error: {}", step, msg); break;
+    default: r.outcome = "crashed", r.reason = fmt::format("{} exited {}: {}", step, p.exit_code, msg); break;
   }
 }
 
@@ -124,6 +126,43 @@ void drop_heavy_files(const fs::path& dir) {
   std::error_code ec;
   fs::rename(dir / "run" / "report.json", dir / "report.json", ec);
   fs::remove_all(dir / "run", ec);
+}
+
+// --update, after a valid check: the update's figures, the diff step and its judgement
+// (app/fuzz_update.h). The sample's time left is what update and check did not use.
+// The sample's report.json; that of an unchanged update if the update left the run as it was.
+Json update_report(const FuzzConfig& cfg, std::size_t index) {
+  const fs::path run = sample_dir(cfg, index) / "run";
+  Json report = read_json(run / "report.json");
+  std::error_code ec;
+  if (report.is_object() && !report.contains("update") && !fs::exists(run / "previous", ec))
+    report = unchanged_report(std::move(report));
+  return report;
+}
+
+void diff_and_judge(const FuzzConfig& cfg, std::size_t index, SampleResult& r) {
+  const fs::path dir = sample_dir(cfg, index);
+  const Json report = update_report(cfg, index);
+  r.update = update_figures(report);
+  if (!r.update) {
+    r.outcome = "crashed", r.reason = "update: run/report.json has no \"update\" object";
+    return;
+  }
+  const io::ProgramResult diff = run_step(diff_argv(cfg, index), cfg.timeout_s - r.mesh_s - r.check_s, r.diff_s);
+  write_text(dir / "diff.log", diff.output);
+  if (killed(diff, "diff", cfg.timeout_s, r)) return;
+  r.diff_exit = diff.exit_code;
+  if (diff.exit_code == 3) {
+    r.environment_failure = error_message(diff.output), r.reason = "environment failure: " + r.environment_failure;
+    r.outcome.clear();
+    return;
+  }
+  if (diff.exit_code != 0) {
+    r.outcome = "crashed", r.reason = fmt::format("diff exited {}: {}", diff.exit_code, error_message(diff.output));
+    return;
+  }
+  const std::vector<std::string> problems = update_problems(report, read_json(dir / "diff.json"));
+  if (!problems.empty()) r.outcome = "invalid", r.reason = "update: " + fmt::format("{}", fmt::join(problems, "; "));
 }
 
 }  // namespace
@@ -172,15 +211,18 @@ SampleResult run_sample(const FuzzConfig& cfg, std::size_t index, const std::vec
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError(fmt::format("vtmesh fuzz: cannot create '{}': {}", dir.string(), ec.message()));
-  const auto margv = mesh_argv(cfg, index, defines), cargv = check_argv(cfg, index);
-  r.command = shell_command(margv) + " && " + shell_command(cargv);
+  const char* step = cfg.update ? "update" : "mesh";
+  const auto margv = cfg.update ? update_argv(cfg, index, defines) : mesh_argv(cfg, index, defines);
+  const auto cargv = check_argv(cfg, index);
+  r.command = cfg.update ? update_sample_command(cfg, index, defines, cargv) : shell_command(margv) + " && " + shell_command(cargv);
+  if (cfg.update) copy_base_run(cfg, index);
 
   const io::ProgramResult mesh = run_step(margv, cfg.timeout_s, r.mesh_s);
-  write_text(dir / "mesh.log", mesh.output);
-  if (!killed(mesh, "mesh", cfg.timeout_s, r)) r.mesh_exit = mesh.exit_code;
+  write_text(dir / fmt::format("{}.log", step), mesh.output);
+  if (!killed(mesh, step, cfg.timeout_s, r)) r.mesh_exit = mesh.exit_code;
   if (!r.outcome.empty()) return r;
   if (mesh.exit_code != 0) {
-    classify_mesh(mesh, r);
+    classify_mesh(mesh, step, r);
     return r;
   }
   const double left = cfg.timeout_s - r.mesh_s;
@@ -191,8 +233,30 @@ SampleResult run_sample(const FuzzConfig& cfg, std::size_t index, const std::vec
   r.counts = counts_of(read_json(dir / "run" / "report.json"), report);
   if (!r.outcome.empty()) return r;
   classify_check(check, report, r);
+  if (cfg.update && r.outcome == "valid") diff_and_judge(cfg, index, r);
+  else if (cfg.update && r.outcome == "invalid") r.update = update_figures(update_report(cfg, index));
   if (r.outcome == "valid") drop_heavy_files(dir);
   return r;
+}
+
+BaseRun run_base(const FuzzConfig& cfg, const std::vector<std::string>& pins) {
+  const fs::path dir = base_run_dir(cfg).parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("vtmesh fuzz: cannot create '{}': {}", dir.string(), ec.message()));
+  const auto argv = base_argv(cfg, pins);
+  BaseRun b;
+  b.command = shell_command(argv);
+  const io::ProgramResult p = run_step(argv, cfg.timeout_s, b.seconds);
+  write_text(dir / "mesh.log", p.output);
+  if (p.timed_out)
+    b.failure = fmt::format("still running after {} s (killed)", cfg.timeout_s);
+  else if (p.signal != 0)
+    b.failure = "killed by " + signal_name(p.signal);
+  else if (p.exit_code != 0)
+    b.failure = fmt::format("exit {}: {}", p.exit_code, error_message(p.output));
+  b.environment = p.exit_code == 3;
+  return b;
 }
 
 std::vector<SampleResult> run_campaign(const FuzzConfig& cfg, const std::vector<std::vector<std::string>>& samples,

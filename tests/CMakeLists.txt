@@ -29,7 +29,8 @@ target_sources(app_tests PRIVATE "${PROJECT_SOURCE_DIR}/app/progress.cpp"
   "${PROJECT_SOURCE_DIR}/app/mesh_verification.cpp" "${PROJECT_SOURCE_DIR}/app/mesh_command.cpp"
   "${PROJECT_SOURCE_DIR}/app/pipeline.cpp" "${PROJECT_SOURCE_DIR}/app/mesh_size.cpp" "${PROJECT_SOURCE_DIR}/app/cell_labels.cpp"
   "${PROJECT_SOURCE_DIR}/app/process_heap.cpp" "${PROJECT_SOURCE_DIR}/app/mesh_cds.cpp"
-  "${PROJECT_SOURCE_DIR}/app/update_plan.cpp")
+  "${PROJECT_SOURCE_DIR}/app/update_plan.cpp" "${PROJECT_SOURCE_DIR}/app/fuzz_campaign.cpp"
+  "${PROJECT_SOURCE_DIR}/app/fuzz_update.cpp")
 target_link_libraries(app_tests PRIVATE fmt::fmt)
 
 # Random thin-walled parts (tests/support/shape_generator.h): the generator as a program for

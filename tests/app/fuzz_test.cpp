@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -179,4 +180,121 @@ TEST_CASE("app/fuzz: the T-section end to end with vtmesh check", "[app][unit]")
   }
   CHECK(valid + j.at("summary").at("refused").at("count").get<int>() == 4);
   CHECK(j.at("summary").at("valid").at("count") == valid);
+}
+
+namespace {
+
+const fs::path kBracket = test::models_dir() / "l_bracket.scad";
+// Every parameter of the L-bracket but hole_d at its default: an update re-meshes the base
+// leg with the hole (cell 1) and keeps the upright leg and the corner.
+const std::string kBracketPins = " -D leg1=100 -D leg2=80 -D width=40 -D t=5 -D hole=true";
+
+}  // namespace
+
+TEST_CASE("app/fuzz --update: the L-bracket's hole diameter, updated from the defaults", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path dir = tmp.path() / "campaign";
+  const auto r = test::run_command(vtmesh("fuzz " + quoted(kBracket) + kBracketPins + " -n 3 --jobs 2 --seed 4 --update -o " +
+                                          quoted(dir)));
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("kept share median") != std::string::npos);
+  CHECK(r.output.find("of 3 updated locally") != std::string::npos);
+  CHECK(fs::exists(dir / "base" / "run" / "mesh.bdf"));  // the run every sample updated
+  const auto j = fuzz_json(dir);
+  CHECK(j.at("update") == true);
+  CHECK(j.at("base").at("failure").is_null());
+  REQUIRE(j.at("samples").size() == 3);
+  int local = 0;
+  std::vector<double> shares;
+  for (const auto& s : j.at("samples")) {
+    INFO(s.dump());
+    REQUIRE(s.at("outcome") == "valid");
+    CHECK(s.at("exit_codes") == nlohmann::json({{"update", 0}, {"check", 0}, {"diff", 0}}));
+    CHECK(s.at("command").get<std::string>().find(" update ") != std::string::npos);
+    const auto& u = s.at("update");
+    const auto& e = u.at("elements");
+    const double kept = e.at("kept"), added = e.at("added");
+    CHECK(u.at("kept_share").get<double>() == Approx(kept + added > 0 ? kept / (kept + added) : 0));
+    CHECK(u.at("cells") == 3);
+    shares.push_back(u.at("kept_share"));
+    const fs::path sample = dir / "samples" / fmt::format("{:04d}", s.at("index").get<int>());
+    const auto diff = nlohmann::json::parse(test::read_bytes(sample / "diff.json"));
+    CHECK(diff.at("elements").at("kept") == e.at("kept"));
+    CHECK(diff.at("elements").at("reused_id") == 0);
+    if (!u.at("fallback").is_null()) continue;
+    ++local;
+    // hole_d alone changed: the upright leg and the corner keep every element.
+    CHECK(u.at("cells_meshed").get<int>() <= 1);
+    CHECK(kept > 0);
+  }
+  const auto& sum = j.at("summary").at("update");
+  CHECK(sum.at("updated") == 3);
+  CHECK(sum.at("local") == local);
+  CHECK(sum.at("fell_back") == 3 - local);
+  std::sort(shares.begin(), shares.end());
+  CHECK(sum.at("kept_share_median").get<double>() == Approx(shares[1]));
+  SECTION("a rerun without --update replaces the base run too") {
+    const auto again = test::run_command(vtmesh("fuzz " + quoted(kBracket) + kBracketPins + " -D hole_d=8 -n 1 -o " + quoted(dir)));
+    INFO(again.output);
+    CHECK(again.exit_code == 0);
+    CHECK_FALSE(fs::exists(dir / "base"));
+    CHECK(fuzz_json(dir).at("samples")[0].at("exit_codes").at("mesh") == 0);
+  }
+}
+
+TEST_CASE("app/fuzz --update: a diff with a reused id or a touched kept cell is invalid", "[app][unit]") {
+  test::TempDir tmp;
+  struct Case {
+    std::string name, edit, outcome, reason;
+  };
+  // Each script runs the real diff, then edits its JSON (written by `vtmesh diff --json` with
+  // one figure a line). Sample 0 of seed 1 changes hole_d only: cell 1 (PID 1) is re-meshed,
+  // cells 3 and 4 (PIDs 2 and 3) are kept.
+  const std::vector<Case> cases = {
+      {"reused.sh", "sed -i 's/\"reused_id\": 0/\"reused_id\": 3/' \"$4\"", "invalid", "3 element ids reused"},
+      {"touched.sh", "sed -i '/\"untouched_properties\"/,/]/{/^  2,$/d}' \"$4\"", "invalid",
+       "kept cell 3 (PID 2) is not untouched"},
+      {"counts.sh", "sed -i '/\"elements\"/,/}/s/\"kept\": \\([0-9]*\\)/\"kept\": 1\\1/' \"$4\"", "invalid",
+       "the diff counts 1"},
+      {"agrees.sh", "true", "valid", ""},
+      {"broken.sh", "exit 2", "crashed", "diff exited 2"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const std::string body = "'" + test::vtmesh_binary().string() + "' diff \"$1\" \"$2\" --json \"$4\" > /dev/null || exit 2\n" + c.edit;
+    const fs::path diff = script(tmp.path(), c.name, body), dir = tmp.path() / ("campaign-" + c.name);
+    const auto r = test::run_command(vtmesh("fuzz " + quoted(kBracket) + kBracketPins + " -n 1 --update"
+                                            " --diff-command " + quoted(diff) + " -o " + quoted(dir)));
+    INFO(r.output);
+    CHECK(r.exit_code == (c.outcome == "valid" ? 0 : 1));
+    const auto s = fuzz_json(dir).at("samples").at(0);
+    CHECK(s.at("defines").at(5) != "hole_d=10");
+    CHECK(s.at("outcome") == c.outcome);
+    CHECK(s.at("reason").get<std::string>().find(c.reason) != std::string::npos);
+    const auto& u = s.at("update");
+    CHECK(u.at("fallback").is_null());
+    CHECK(u.at("cells_meshed") == 1);
+    const double kept = u.at("elements").at("kept"), added = u.at("elements").at("added");
+    CHECK(kept > 0);
+    CHECK(u.at("kept_share").get<double>() == Approx(kept / (kept + added)));
+    CHECK(fs::exists(dir / "samples" / "0000" / "run") == (c.outcome != "valid"));
+    if (c.outcome == "invalid") CHECK(r.output.find("reproduce: [0000: update: ") != std::string::npos);
+  }
+}
+
+TEST_CASE("app/fuzz --update: a base run that fails ends the campaign before any sample", "[app][unit]") {
+  test::TempDir tmp;
+  const fs::path model = flat_model(tmp.path()), dir = tmp.path() / "campaign";
+  const auto r = test::run_command(vtmesh("fuzz " + quoted(model) + " -n 4 --update -o " + quoted(dir)));
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("meshing the model's defaults") != std::string::npos);
+  CHECK(r.output.find("2D") != std::string::npos);  // the mesh step's own message
+  CHECK(fs::exists(dir / "base" / "mesh.log"));
+  CHECK(fs::is_empty(dir / "samples"));
+  const auto j = fuzz_json(dir);
+  CHECK(j.at("status").get<std::string>().rfind("stopped: base run failed", 0) == 0);
+  CHECK_FALSE(j.contains("samples"));
+  CHECK(j.at("base").at("failure").get<std::string>().find("exit 1") != std::string::npos);
 }
