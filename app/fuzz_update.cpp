@@ -114,7 +114,7 @@ std::optional<UpdateFigures> update_figures(const Json& report) {
 std::vector<std::string> update_problems(const Json& report, const Json& diff) {
   const auto f = update_figures(report);
   VTM_REQUIRE(f.has_value(), "update_problems: the report has no \"update\" object");
-  if (f->fallback) return {};
+  // A fallback numbers its mesh above the stored run's ids too: no id is reused either way.
   std::vector<std::string> out;
   if (const std::size_t reused = count_at(diff, "elements", "reused_id"); reused > 0) {
     const Json examples = diff["elements"].value("reused_examples", Json::array());

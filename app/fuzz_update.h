@@ -13,16 +13,15 @@
 /// (a sample whose variant is the base's leaves the run as it was: see unchanged_report).
 /// The update takes the place of `vtmesh mesh` in the outcomes (app/fuzz_campaign.h: exit 1
 /// refused, 4 crashed, ...); the diff runs on a sample that checks valid, and a diff that
-/// cannot run or read the decks makes the sample crashed. A sample that checks valid and was
-/// updated locally (report.json update.fallback null) is still invalid, with the reason, when
-/// update_problems finds anything:
+/// cannot run or read the decks makes the sample crashed. A sample that checks valid is still
+/// invalid, with the reason, when update_problems finds anything:
 ///   - an element id reused (diff elements.reused_id > 0): the paper §5.3 keeps the ids of the
 ///     kept cells and numbers the new elements above the old ones, so no id may change meaning;
 ///   - a kept cell (in report.json "cells" but not in update.remeshed_cells) whose property id
 ///     is not untouched in the diff (its old elements not all kept, or others joined it);
 ///   - report.json's elements_kept / removed / added not the diff's kept / removed / added.
-/// A fallback meshes the variant afresh and numbers it from 1 again, so its ids are reused by
-/// design and every cell is re-meshed: none of the three applies to it.
+/// A fallback meshes the variant afresh but numbers it above the old ids as well, and every cell
+/// of it is re-meshed: the first and third apply to it, the second has no kept cell to test.
 /// A sample that checks valid keeps report.json, check.json, diff.json and the logs.
 #pragma once
 
@@ -61,8 +60,8 @@ nlohmann::ordered_json unchanged_report(nlohmann::ordered_json report);
 /// The figures of report.json's "update" object; none if the report has none (or a malformed one).
 std::optional<UpdateFigures> update_figures(const nlohmann::ordered_json& report);
 
-/// What makes a locally updated sample invalid (see above), one sentence each; empty for a
-/// fallback or when nothing is wrong. `report`: the run's report.json; `diff`: diff.json.
+/// What makes an updated sample invalid (see above), one sentence each; empty when nothing is
+/// wrong. `report`: the run's report.json; `diff`: diff.json.
 std::vector<std::string> update_problems(const nlohmann::ordered_json& report, const nlohmann::ordered_json& diff);
 
 /// The median of `values` (the mean of the two middle ones for an even count); none if empty.

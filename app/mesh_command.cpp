@@ -45,7 +45,9 @@ const std::set<std::string> kRunFiles = {"mesh.bdf",    "interfaces.bdf", "mesh.
 /// (under the ids they have in mesh.bdf).
 hexmesh::Mesh interface_mesh(const hexmesh::CellMeshes& cm, std::vector<io::BdfProperty>& props) {
   hexmesh::Mesh faces;
-  std::vector<bool> used(cm.volume.nodes.size() + 1, false);
+  std::uint32_t max_node = 0;  // ids need not be 1..n (an update's fallback numbers above the old ones)
+  for (const hexmesh::Node& n : cm.volume.nodes) max_node = std::max(max_node, n.id);
+  std::vector<bool> used(max_node + 1, false);
   for (std::size_t i = 0; i < cm.faces.size(); ++i) {
     const auto pid = static_cast<std::uint32_t>(i + 1);
     props.push_back({pid, "PSHELL", fmt::format("face {}", cm.faces[i].first.value())});

@@ -335,7 +335,14 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
   const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
-  auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs);
+  // §5.3: new ids above the stored run's largest, so that no id of RUN/previous is reused.
+  hexmesh::MeshNumbering numbering;
+  for (const vt::CollectorRow& r : stored.cds.collectors)
+    if (vt::entity(stored.cds, r.cell).type == vt::EntityType::Body) {
+      numbering.first_element = std::max(numbering.first_element, r.last_element + 1);
+      if (!r.nodes.empty()) numbering.first_node = std::max(numbering.first_node, r.nodes.back() + 1);
+    }
+  auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs, numbering);
   if (!meshed) throw InputError(variant.model + ": meshing the variant: " + meshed.error().message);
   vt::Cds base = stored.cds;  // §4.2: the design entities keep their ids
   vt::update_design(base, p.model, dc);

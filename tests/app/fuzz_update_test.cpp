@@ -81,11 +81,13 @@ TEST_CASE("app/fuzz_update: what makes a local update invalid", "[app][unit]") {
   p = update_problems(report(), d);
   REQUIRE(p.size() == 1);
   CHECK(p[0] == "report.json elements_added 2544 but the diff counts 2545");
-  SECTION("a fallback numbers its mesh afresh: reused ids are no problem") {
+  SECTION("a fallback numbers its mesh above the old ids too: a reused id is a problem there as well") {
     d = diff();
-    d["elements"]["reused_id"] = 2916;
     d["untouched_properties"] = Json::array();
-    CHECK(update_problems(report("--full"), d).empty());
+    d["elements"]["reused_id"] = 2916;
+    const auto q = update_problems(report("--full"), d);
+    REQUIRE_FALSE(q.empty());
+    CHECK(q[0].find("2916 element ids reused") == 0);
   }
   SECTION("a report without an update is a broken contract") {
     CHECK_THROWS_AS(update_problems(Json::object(), diff()), ContractError);
