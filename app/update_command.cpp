@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "app/update_command.h"
 
-#include <fmt/format.h>
-
 #include <chrono>
-#include <iostream>
-#include <numeric>
 
 #include "app/mesh_command.h"
 #include "app/pipeline.h"
@@ -13,12 +9,9 @@
 #include "app/update_cds.h"
 #include "app/update_local.h"
 #include "app/update_plan.h"
-#include "hexmesh/cell_mesher.h"
 #include "io/run_folder.h"
 #include "kernel/error.h"
-#include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
-#include "vt/translator.h"
 
 namespace vtm::app {
 namespace {
