@@ -9,10 +9,13 @@
 /// other cells are meshed again, against the frozen face meshes of their kept neighbours,
 /// their new nodes and elements numbered above RUN's largest ids (app/update_plan.h,
 /// app/update_local.h). mesh.bdf and interfaces.bdf are spliced (io/bdf.h splice_bdf).
+/// The variant is decomposed with the stored run's thin-sheet pairs taken first
+/// (app/update_plan.h stored_pairs), so that a change of proportions keeps the cells.
 ///
-/// When the update cannot be local — the variant's decomposition does not continue the stored
-/// one, or --full — the variant is meshed afresh with the recorded sequence and size, and
-/// report.json says why under "fallback".
+/// When no local update is possible (a recipe the kept values make infeasible without naming a
+/// kept cell, a region that cannot be meshed or checked even when grown by rings of cells) or
+/// with --full, the variant is meshed afresh with the recorded sequence and size (its ids too
+/// above RUN's), and report.json says why under "fallback".
 ///
 /// RUN is rewritten as a whole or not at all (io/run_folder.h): the new files are written into
 /// RUN.tmp, the files RUN held are copied into RUN.tmp/previous/, and RUN.tmp replaces RUN
@@ -21,9 +24,12 @@
 /// An update with no change (the same source, the same -D values, every cell kept) changes
 /// nothing on disk.
 ///
-/// report.json: the fields of a mesh run, then "update": {"from": the stored source hash,
-/// "cells_meshed", "remeshed_cells" [cell ids], "elements_kept", "elements_removed",
-/// "elements_added", "fallback": null or the reason}.
+/// report.json: the fields of a mesh run (cells with their property ids), then "update":
+/// {"from": the stored source hash, "correspondence": "by index" | "by geometry" | null (meshed
+/// afresh), "classification" (§4.1: vertices, edges, faces, bodies; cells), "cells_meshed",
+/// "remeshed_cells" [cell ids], "elements_kept", "elements_removed", "elements_added",
+/// "region_grown": null or why the re-meshed region grew, "fallback": null or the reason}.
+/// --json prints that object on stdout instead of the summary line.
 #pragma once
 
 #include <CLI/CLI.hpp>
