@@ -237,6 +237,7 @@ Pids assign_pids(const Plan& plan, const hexmesh::CellMeshes& meshed) {
 io::BdfSpliceStats splice_volume(const StoredRun& stored, io::RunFolder& run, const hexmesh::CellMeshes& cm, const Frozen& fz,
                                  const Pids& pids, const vt::MeshAttributes& attrs) {
   io::BdfSplice sp;
+  sp.drop_emptied_properties = true;  // a stored cell that is no cell of the variant
   sp.replaced_pids = pids.replaced_cells;
   for (const auto& s : attrs.sweeps)
     if (std::find(cm.cells.begin(), cm.cells.end(), s.cell) != cm.cells.end()) {
@@ -257,6 +258,7 @@ io::BdfSpliceStats splice_volume(const StoredRun& stored, io::RunFolder& run, co
 void splice_faces(const StoredRun& stored, io::RunFolder& run, const hexmesh::CellMeshes& cm, const Frozen& fz, const Pids& pids,
                   const io::BdfDeck& faces) {
   io::BdfSplice sp;
+  sp.drop_emptied_properties = true;
   sp.replaced_pids = pids.replaced_faces;
   std::uint32_t next = max_element_id(faces.mesh) + 1;
   std::set<std::uint32_t> used;

@@ -161,6 +161,9 @@ struct BdfSplice {
   double shell_thickness = 1.;
   /// GRIDs to drop (deprecated nodes), besides those drop_unused_nodes finds.
   std::set<std::uint32_t> removed_nodes;
+  /// Also drop the property card (and its "$ PID" comment) of every replaced PID that gets no
+  /// element and no property card here: a deleted collector leaves no property behind.
+  bool drop_emptied_properties = false;
   /// Also drop every GRID that an element of the old deck used and no element of the new
   /// deck uses. (Only the six element cards count as users: a deck with loads on such nodes
   /// needs false.)

@@ -91,6 +91,7 @@ class Splicer {
   void finish();
   void write_collector(std::uint32_t pid);
   bool is_stale_comment(std::string_view raw) const;
+  bool emptied(std::uint32_t pid) const;  // BdfSplice::drop_emptied_properties applies to pid
   void flush_comments();
 
   std::filesystem::path old_;
@@ -219,8 +220,12 @@ void Splicer::plan() {
 
 bool Splicer::is_stale_comment(std::string_view raw) const {
   if (const auto pid = detail::collector_header_pid(raw)) return replaced(*pid);
-  if (const auto pc = detail::property_comment(raw)) return new_properties_.count(pc->first) != 0;
+  if (const auto pc = detail::property_comment(raw)) return new_properties_.count(pc->first) != 0 || emptied(pc->first);
   return false;
+}
+
+bool Splicer::emptied(std::uint32_t pid) const {
+  return s_.drop_emptied_properties && replaced(pid) && !new_by_pid_.count(pid) && !new_properties_.count(pid);
 }
 
 void Splicer::flush_comments() {
@@ -303,7 +308,9 @@ void Splicer::card(const BdfItem& c) {
     element(c, parser_.element(c, *detail::element_type_of(c.name)));
   } else if (run == Run::Property) {
     const auto p = new_properties_.find(parser_.property(c).id);
-    if (p == new_properties_.end()) out_->write(c.raw);
+    if (emptied(parser_.property(c).id)) {
+      // a deleted collector: its property card goes with it
+    } else if (p == new_properties_.end()) out_->write(c.raw);
     else detail::write_property(out_->buffer(), *p->second, s_.material_id, s_.shell_thickness);
   } else {
     out_->write(c.raw);

@@ -219,6 +219,31 @@ TEST_CASE("io/bdf_splice: drop_unused_nodes = false keeps the deprecated GRIDs",
   CHECK(read_bdf(d.new_deck).mesh.nodes.size() == 44 + 18);
 }
 
+TEST_CASE("io/bdf_splice: a deleted collector's property card goes with it when asked", "[io][unit]") {
+  Decks d;
+  BdfSplice s;  // PID 3 deleted: its elements dropped, nothing in its place
+  s.replaced_pids = {3};
+  SECTION("by default its card stays") {
+    splice_bdf(d.old_deck, d.new_deck, s);
+    const BdfDeck back = read_bdf(d.new_deck);
+    CHECK(back.properties.size() == 3);
+    CHECK(back.mesh.elements.size() == 12);
+  }
+  SECTION("drop_emptied_properties: its card and its comment go, the others stay byte for byte") {
+    s.drop_emptied_properties = true;
+    splice_bdf(d.old_deck, d.new_deck, s);
+    const BdfDeck back = read_bdf(d.new_deck);
+    REQUIRE(back.properties.size() == 2);
+    CHECK(back.properties[0].id == 1);
+    CHECK(back.properties[1].id == 2);
+    CHECK(back.mesh.elements.size() == 12);
+    const std::string text = test::read_bytes(d.new_deck);
+    CHECK(text.find("$ PID 3:") == std::string::npos);
+    CHECK(text.find("PSOLID         3") == std::string::npos);
+    CHECK(text.find("$ PID 2:") != std::string::npos);
+  }
+}
+
 TEST_CASE("io/bdf_splice: inconsistent splices fail and leave the new deck alone", "[io][unit]") {
   Decks d;
   std::ofstream(d.new_deck) << "previous";
