@@ -14,6 +14,8 @@
 #include "io/bdf.h"
 #include "io/bdf_diff.h"
 #include "io/cds_store.h"
+#include "io/scad_params.h"
+#include "tests/support/corpus.h"
 #include "tests/support/test_paths.h"
 
 using namespace vtm;
@@ -111,7 +113,55 @@ void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_
     if (!old_ids.count(e.id)) CHECK(e.id > old_max);
 }
 
+/// What every update must show, local or not: a valid deck of the variant, no id reused, and
+/// every cell outside remeshed_cells untouched.
+void require_valid_update(const fs::path& run) {
+  const nlohmann::json report = read_json(run / "report.json");
+  const auto& u = report["update"];
+  INFO(u.dump());
+  const auto check = test::run_command(vtmesh("check " + quoted(run / "mesh.bdf") + " --ref " + quoted(run / "model.stl")));
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  const io::BdfDiff d = io::diff_bdf(run / "previous" / "mesh.bdf", run / "mesh.bdf");
+  CHECK(d.elements.reused_id == 0);
+  std::set<std::int64_t> remeshed(u["remeshed_cells"].begin(), u["remeshed_cells"].end());
+  CHECK(u["cells_meshed"].get<std::size_t>() == remeshed.size());
+  for (const auto& c : report["cells"])
+    if (!remeshed.count(c["id"].get<std::int64_t>())) {
+      const auto pid = c["property_id"].get<std::uint32_t>();
+      INFO("kept PID " << pid);
+      REQUIRE(d.pids.count(pid));
+      CHECK(d.pids.at(pid).untouched());
+    }
+}
+
 }  // namespace
+
+TEST_CASE("app/update: every feature toggled and every range's end, on every model, updates to a valid mesh",
+          "[app][update][property]") {
+  for (const test::CorpusModel& cm : test::corpus()) {
+    test::TempDir dir;
+    const fs::path base = dir.path() / "base";
+    REQUIRE(test::run_command(vtmesh("mesh " + quoted(cm.scad) + " -o " + quoted(base))).exit_code == 0);
+    std::vector<std::string> changes;
+    for (const io::ModelParameter& p : io::read_parameters(cm.scad)) {
+      if (p.group == "Hidden") continue;
+      if (p.kind == "bool") changes.push_back(p.name + "=" + (p.default_value == "true" ? "false" : "true"));
+      else if (p.kind == "number" && p.range) changes.push_back(p.name + "=" + test::range_samples(p).back());
+    }
+    for (const std::string& change : changes) {
+      INFO(cm.name << " -D " << change);
+      const fs::path run = dir.path() / "run";
+      fs::remove_all(run);
+      fs::copy(base, run, fs::copy_options::recursive);
+      const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(cm.scad) + " -D " + change));
+      INFO(r.output);
+      REQUIRE(r.exit_code == 0);
+      if (r.output.find("no change") != std::string::npos) continue;  // a range ending at the default
+      require_valid_update(run);
+    }
+  }
+}
 
 TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the hole only", "[app][update]") {
   test::TempDir dir;
