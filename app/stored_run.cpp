@@ -34,6 +34,8 @@ StoredMesh stored_mesh(const vt::Cds& cds) {
     if (e.type == vt::EntityType::Body) {
       m.cell_pid[vt::ABodyId(e.analysis_index)] = c.property_id;
       m.max_cell_pid = std::max(m.max_cell_pid, c.property_id);
+      m.max_element = std::max(m.max_element, c.last_element);
+      if (!c.nodes.empty()) m.max_node = std::max(m.max_node, c.nodes.back());  // ascending
     } else {
       m.face_pid[vt::AFaceId(e.analysis_index)] = c.property_id;
       m.max_face_pid = std::max(m.max_face_pid, c.property_id);

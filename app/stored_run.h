@@ -32,6 +32,7 @@ struct StoredMesh {
   std::map<vt::ABodyId, std::uint32_t> cell_pid;
   std::map<vt::AFaceId, std::uint32_t> face_pid;
   std::uint32_t max_cell_pid = 0, max_face_pid = 0;
+  std::uint32_t max_node = 0, max_element = 0;  // the largest GRID and element ids of mesh.bdf
 };
 
 /// The stored run's mesh in its analysis ids (cds's collectors, bands and divisions rows).

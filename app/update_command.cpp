@@ -61,8 +61,7 @@ int run_update(const CommandLine& cl) {
   if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
-  const auto box = p.model.bounding_box();
-  const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
+  const double tol = unchanged_tolerance(p.model);
   const std::string gap = continuation_gap(stored.cds, before, p.model, p.analysis);
   const Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
   return update_locally(variant, run, stored, before, c, dc, p, progress, t0);

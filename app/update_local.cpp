@@ -149,10 +149,8 @@ Frozen frozen_faces(const Plan& plan, const io::BdfDeck& volume, const io::BdfDe
   for (const hexmesh::Node& n : volume.mesh.nodes)
     if (nodes.count(n.id)) out.numbering.frozen.push_back(n);
   if (out.numbering.frozen.size() != nodes.size()) throw NotLocal{"interfaces.bdf uses nodes that mesh.bdf lacks"};
-  std::uint32_t max_node = 0;
-  for (const hexmesh::Node& n : volume.mesh.nodes) max_node = std::max(max_node, n.id);
-  out.numbering.first_node = max_node + 1;
-  out.numbering.first_element = max_element_id(volume.mesh) + 1;
+  out.numbering.first_node = plan.sm.max_node + 1;
+  out.numbering.first_element = plan.sm.max_element + 1;
   for (const auto& s : p.decomposition.sweeps)
     if (!plan.kept(s.cell)) out.selection.cells.push_back(s.cell);
   return out;
@@ -172,18 +170,14 @@ std::set<vt::ABodyId> misfit_walls(const Plan& plan, const vt::MeshAttributes& a
   std::set<vt::ABodyId> out;
   for (const auto& s : attrs.sweeps) {
     if (plan.kept(s.cell)) continue;
-    std::vector<double> heights;
-    for (const vt::Band& b : attrs.bands)
-      if (b.cell == s.cell)
-        for (int k = 0; k <= b.layers; ++k) heights.push_back(b.from + (b.to - b.from) * k / b.layers);
-    const kernel::Vec3 origin = t.vertex(t.edge(t.face(s.source).loops[0].edges[0].edge).start).point;
+    const std::vector<double> heights = hexmesh::layer_heights(attrs, s);
     for (vt::AFaceId w : s.walls) {
       const auto it = frozen.find(w);
       if (it == frozen.end()) continue;
       bool fits = true;
       for (const auto& q : it->second->quads)
         for (std::uint32_t n : q) {
-          const double h = kernel::dot(point.at(n) - origin, s.direction);
+          const double h = hexmesh::sweep_height(t, s, point.at(n));
           fits = fits && std::any_of(heights.begin(), heights.end(), [&](double x) { return std::abs(x - h) <= tol; });
         }
       if (fits) continue;
@@ -338,12 +332,10 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   const vt::Translator tr(p.model, p.analysis);
   const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
   // §5.3: new ids above the stored run's largest, so that no id of RUN/previous is reused.
+  const StoredMesh sm = stored_mesh(stored.cds);
   hexmesh::MeshNumbering numbering;
-  for (const vt::CollectorRow& r : stored.cds.collectors)
-    if (vt::entity(stored.cds, r.cell).type == vt::EntityType::Body) {
-      numbering.first_element = std::max(numbering.first_element, r.last_element + 1);
-      if (!r.nodes.empty()) numbering.first_node = std::max(numbering.first_node, r.nodes.back() + 1);
-    }
+  numbering.first_node = sm.max_node + 1;
+  numbering.first_element = sm.max_element + 1;
   auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs, numbering);
   if (!meshed) throw InputError(variant.model + ": meshing the variant: " + meshed.error().message);
   vt::Cds base = stored.cds;  // §4.2: the design entities keep their ids
@@ -369,15 +361,27 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
 
 namespace {
 
+/// The stored run's decks, read side by side: the frozen faces' quads (interfaces.bdf) and
+/// the nodes' ids and coordinates as written (mesh.bdf).
+struct StoredDecks {
+  io::BdfDeck volume, faces;
+};
+
+StoredDecks read_decks(const StoredRun& stored) {
+  auto faces = std::async(std::launch::async, [&] { return io::read_bdf(stored.folder / "interfaces.bdf"); });
+  StoredDecks d;
+  d.volume = io::read_bdf(stored.folder / "mesh.bdf");
+  d.faces = faces.get();
+  return d;
+}
+
 /// One try of the local update with the region plan.remesh: RUN.tmp written and committed.
 /// Throws NotLocal when it cannot be done with this region.
-int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Plan& plan, const std::string& grown,
-                Progress& progress, std::chrono::steady_clock::time_point t0) {
+int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const StoredDecks& decks, Plan& plan,
+                const std::string& grown, Progress& progress, std::chrono::steady_clock::time_point t0) {
+  const io::BdfDeck &old_volume = decks.volume, &old_faces = decks.faces;
   Pipeline& p = plan.p;
   const Correspondence& c = plan.c;
-  auto old_faces_read = std::async(std::launch::async, [&] { return io::read_bdf(stored.folder / "interfaces.bdf"); });
-  const io::BdfDeck old_volume = io::read_bdf(stored.folder / "mesh.bdf");
-  const io::BdfDeck old_faces = old_faces_read.get();
   const auto t_recipe0 = std::chrono::steady_clock::now();
   Frozen fz;
   for (;;) {
@@ -493,8 +497,7 @@ std::set<vt::ABodyId> ring(const Pipeline& p, const std::set<vt::ABodyId>& regio
 int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
                    const Correspondence& c, const vt::DesignClassification& dc, Pipeline& p, Progress& progress,
                    std::chrono::steady_clock::time_point t0) {
-  const auto box = p.model.bounding_box();
-  const double tol = 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
+  const double tol = unchanged_tolerance(p.model);
   const StoredMesh sm = stored_mesh(stored.cds);
   auto fates = cell_fates(before, reasoners::load_sweeps(stored.cds), p.analysis, p.decomposition, c, tol);
   mark_recipe_drift(variant, p, c, sm, fates);
@@ -515,10 +518,11 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
     else std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
     return 0;
   }
+  const StoredDecks decks = read_decks(stored);  // once: every try of the region reads them
   std::string grown;
   for (;;) {
     try {
-      return write_local(variant, run, stored, plan, grown, progress, t0);
+      return write_local(variant, run, stored, decks, plan, grown, progress, t0);
     } catch (const NotLocal& n) {
       run.abandon();
       progress.finish();

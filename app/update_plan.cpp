@@ -154,6 +154,11 @@ std::optional<Id> bounded_by(const std::vector<Id>& candidates, std::vector<std:
 
 }  // namespace
 
+double unchanged_tolerance(const kernel::Model& design) {
+  const auto box = design.bounding_box();
+  return 1e-9 * std::max(kernel::distance(box[0], box[1]), 1e-300);
+}
+
 Correspondence same_indices(const AnalysisTopology& fresh) {
   Correspondence c;
   c.by_index = true;

@@ -34,6 +34,10 @@
 
 namespace vtm::app {
 
+/// The distance below which a point of the variant is the stored point: 1e-9 of the model's
+/// bounding-box diagonal (an untouched feature comes out of the booleans bit for bit).
+double unchanged_tolerance(const kernel::Model& design);
+
 /// Empty when `fresh` continues `stored` (above): equal counts of entities, dead ones
 /// included, every entity with the same kind, host, liveness and boundary (edge ends, face
 /// loops and cells, body faces), the same VT history, and the design entities of the same

@@ -279,15 +279,7 @@ class Mesher {
   }
 
  private:
-  /// The heights of the cell's layer boundaries above its source: each band divided evenly.
-  std::vector<double> heights(const vt::SweepAttributes& s) const {
-    std::vector<double> h;
-    for (const vt::Band& b : a_.bands)
-      if (b.cell == s.cell)
-        for (int k = h.empty() ? 0 : 1; k <= b.layers; ++k) h.push_back(b.from + (b.to - b.from) * k / b.layers);
-    if (!h.empty()) h.front() = 0, h.back() = s.length;
-    return h;
-  }
+  std::vector<double> heights(const vt::SweepAttributes& s) const { return layer_heights(a_, s); }
   /// The layer heights within [lo, hi].
   std::vector<double> heights_between(const vt::SweepAttributes& s, double lo, double hi) const {
     std::vector<double> out;
@@ -338,9 +330,7 @@ class Mesher {
     }
     return out;
   }
-  double height(const vt::SweepAttributes& s, Vec3 p) const {
-    return kernel::dot(p - t_.vertex(t_.edge(t_.face(s.source).loops[0].edges[0].edge).start).point, s.direction);
-  }
+  double height(const vt::SweepAttributes& s, Vec3 p) const { return sweep_height(t_, s, p); }
 
   FaceMesh register_mesh(const QuadMesh& q) {
     FaceMesh fm;
@@ -756,6 +746,19 @@ class Mesher {
 };
 
 }  // namespace
+
+std::vector<double> layer_heights(const vt::MeshAttributes& a, const vt::SweepAttributes& s) {
+  std::vector<double> h;
+  for (const vt::Band& b : a.bands)
+    if (b.cell == s.cell)
+      for (int k = h.empty() ? 0 : 1; k <= b.layers; ++k) h.push_back(b.from + (b.to - b.from) * k / b.layers);
+  if (!h.empty()) h.front() = 0, h.back() = s.length;
+  return h;
+}
+
+double sweep_height(const vt::AnalysisTopology& t, const vt::SweepAttributes& s, kernel::Vec3 p) {
+  return kernel::dot(p - t.vertex(t.edge(t.face(s.source).loops[0].edges[0].edge).start).point, s.direction);
+}
 
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
                                 const MeshNumbering& numbering, const MeshSelection& selection) {

@@ -98,4 +98,13 @@ struct MeshNumbering {
 Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Translator& tr, const vt::MeshAttributes& a,
                                 const MeshNumbering& numbering = {}, const MeshSelection& selection = {});
 
+/// The heights above s's source at which mesh_cells puts the layer nodes of s's cell: each of
+/// its bands in `a` divided evenly, the first at 0 and the last at s.length (empty when `a`
+/// has no band of the cell). An update asks it before meshing whether a frozen wall meets the
+/// layers of a re-meshed cell.
+std::vector<double> layer_heights(const vt::MeshAttributes& a, const vt::SweepAttributes& s);
+/// The height of p above s's source along s.direction, measured from the start of the first
+/// edge of the source's outer loop (the reference of layer_heights). Pre: s.source alive.
+double sweep_height(const vt::AnalysisTopology& t, const vt::SweepAttributes& s, kernel::Vec3 p);
+
 }  // namespace vtm::hexmesh

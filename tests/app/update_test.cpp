@@ -62,60 +62,9 @@ std::uint32_t max_id(const std::vector<hexmesh::Element>& es) {
   return m;
 }
 
-/// What every successful local update must show (the acceptance): the variant's mesh
-/// is valid against its surface; every cell not in remeshed_cells keeps its elements (diff),
-/// its collector's card lines byte for byte; the mesher meshed exactly remeshed_cells; new ids
-/// lie above the old maxima; the counts of report.json are those of the diff.
-void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_most) {
-  const nlohmann::json report = read_json(run / "report.json");
-  INFO(report.dump(2));
-  const auto& u = report["update"];
-  REQUIRE(u["fallback"].is_null());
-  const std::size_t meshed = u["cells_meshed"].get<std::size_t>();
-  CHECK(meshed == u["remeshed_cells"].size());
-  CHECK(meshed >= 1);
-  CHECK(meshed <= expected_remeshed_at_most);
-  CHECK(meshed < report["cells"].size());
-  // Valid against the variant's own surface.
-  const auto check = test::run_command(vtmesh("check " + quoted(run / "mesh.bdf") + " --ref " + quoted(run / "model.stl")));
-  INFO(check.output);
-  CHECK(check.exit_code == 0);
-  // Kept cells: their PIDs untouched in the diff, their card lines byte-identical.
-  std::set<std::uint32_t> remeshed_pids;
-  std::set<std::int64_t> remeshed(u["remeshed_cells"].begin(), u["remeshed_cells"].end());
-  for (const auto& c : report["cells"])
-    if (remeshed.count(c["id"].get<std::int64_t>())) remeshed_pids.insert(c["property_id"].get<std::uint32_t>());
-  REQUIRE(remeshed_pids.size() == meshed);
-  const io::BdfDiff d = io::diff_bdf(run / "previous" / "mesh.bdf", run / "mesh.bdf");
-  CHECK(d.elements.reused_id == 0);
-  CHECK(d.elements.kept == u["elements_kept"].get<std::size_t>());
-  CHECK(d.elements.removed == u["elements_removed"].get<std::size_t>());
-  CHECK(d.elements.added == u["elements_added"].get<std::size_t>());
-  const auto before = collector_lines(run / "previous" / "mesh.bdf"), after = collector_lines(run / "mesh.bdf");
-  std::size_t kept_pids = 0;
-  for (const auto& c : report["cells"]) {
-    const auto pid = c["property_id"].get<std::uint32_t>();
-    INFO("PID " << pid);
-    if (remeshed_pids.count(pid)) continue;
-    ++kept_pids;
-    REQUIRE(d.pids.count(pid));
-    CHECK(d.pids.at(pid).untouched());
-    REQUIRE(before.count(pid));
-    CHECK(before.at(pid) == after.at(pid));
-  }
-  CHECK(kept_pids + meshed == report["cells"].size());
-  // New ids above the old maxima.
-  const io::BdfDeck old_deck = io::read_bdf(run / "previous" / "mesh.bdf"), new_deck = io::read_bdf(run / "mesh.bdf");
-  std::set<std::uint32_t> old_ids;
-  for (const auto& e : old_deck.mesh.elements) old_ids.insert(e.id);
-  const std::uint32_t old_max = max_id(old_deck.mesh.elements);
-  for (const auto& e : new_deck.mesh.elements)
-    if (!old_ids.count(e.id)) CHECK(e.id > old_max);
-}
-
 /// What every update must show, local or not: a valid deck of the variant, no id reused, and
-/// every cell outside remeshed_cells untouched.
-void require_valid_update(const fs::path& run) {
+/// every cell outside remeshed_cells untouched. Returns the diff of the decks.
+io::BdfDiff require_valid_update(const fs::path& run) {
   const nlohmann::json report = read_json(run / "report.json");
   const auto& u = report["update"];
   INFO(u.dump());
@@ -133,6 +82,50 @@ void require_valid_update(const fs::path& run) {
       REQUIRE(d.pids.count(pid));
       CHECK(d.pids.at(pid).untouched());
     }
+  return d;
+}
+
+/// What every successful local update must show (the acceptance): what every update
+/// must show (require_valid_update), and: the mesher meshed exactly remeshed_cells, some but
+/// not all cells; the kept collectors' card lines byte for byte; new ids above the old
+/// maxima; the counts of report.json are those of the diff.
+void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_most) {
+  const nlohmann::json report = read_json(run / "report.json");
+  INFO(report.dump(2));
+  const auto& u = report["update"];
+  REQUIRE(u["fallback"].is_null());
+  const std::size_t meshed = u["cells_meshed"].get<std::size_t>();
+  CHECK(meshed >= 1);
+  CHECK(meshed <= expected_remeshed_at_most);
+  CHECK(meshed < report["cells"].size());
+  const io::BdfDiff d = require_valid_update(run);
+  CHECK(d.elements.kept == u["elements_kept"].get<std::size_t>());
+  CHECK(d.elements.removed == u["elements_removed"].get<std::size_t>());
+  CHECK(d.elements.added == u["elements_added"].get<std::size_t>());
+  // Kept cells: their card lines byte-identical.
+  std::set<std::int64_t> remeshed(u["remeshed_cells"].begin(), u["remeshed_cells"].end());
+  std::set<std::uint32_t> remeshed_pids;
+  for (const auto& c : report["cells"])
+    if (remeshed.count(c["id"].get<std::int64_t>())) remeshed_pids.insert(c["property_id"].get<std::uint32_t>());
+  REQUIRE(remeshed_pids.size() == meshed);
+  const auto before = collector_lines(run / "previous" / "mesh.bdf"), after = collector_lines(run / "mesh.bdf");
+  std::size_t kept_pids = 0;
+  for (const auto& c : report["cells"]) {
+    if (remeshed.count(c["id"].get<std::int64_t>())) continue;
+    const auto pid = c["property_id"].get<std::uint32_t>();
+    INFO("PID " << pid);
+    ++kept_pids;
+    REQUIRE(before.count(pid));
+    CHECK(before.at(pid) == after.at(pid));
+  }
+  CHECK(kept_pids + meshed == report["cells"].size());
+  // New ids above the old maxima.
+  const io::BdfDeck old_deck = io::read_bdf(run / "previous" / "mesh.bdf"), new_deck = io::read_bdf(run / "mesh.bdf");
+  std::set<std::uint32_t> old_ids;
+  for (const auto& e : old_deck.mesh.elements) old_ids.insert(e.id);
+  const std::uint32_t old_max = max_id(old_deck.mesh.elements);
+  for (const auto& e : new_deck.mesh.elements)
+    if (!old_ids.count(e.id)) CHECK(e.id > old_max);
 }
 
 }  // namespace
