@@ -51,8 +51,14 @@ int run_update(const CommandLine& cl) {
   Pipeline p = build_design(variant, &progress);
   const vt::DesignClassification dc = classify_variant(stored.cds, p);  // §4.1.1-§4.1.4
   const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
-  p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);  // §4.4: the stored pairs first
-  decompose_built(p, &progress);
+  // §4.2-§4.4: the stored decomposition carried onto the variant; where it does not hold, the
+  // variant decomposed afresh with the stored pairs first.
+  progress.stage("carrying the decomposition forward");
+  const std::string not_carried = cl.update.full ? std::string("--full") : carry_decomposition(stored.cds, before, p);
+  if (!not_carried.empty()) {
+    p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);  // §4.4: the stored pairs first
+    decompose_built(p, &progress);
+  }
   if (!p.decomposition.residual.empty()) {
     progress.finish();
     throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
@@ -63,7 +69,8 @@ int run_update(const CommandLine& cl) {
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
   const double tol = unchanged_tolerance(p.model);
   const std::string gap = continuation_gap(stored.cds, before, p.model, p.analysis);
-  const Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
+  Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
+  c.decomposition = not_carried.empty() ? "carried forward" : "decomposed afresh: " + not_carried;
   return update_locally(variant, run, stored, before, c, dc, p, progress, t0);
 }
 

@@ -26,7 +26,8 @@
 ///
 /// report.json: the fields of a mesh run (cells with their property ids), then "update":
 /// {"from": the stored source hash, "correspondence": "by index" | "by geometry" | null (meshed
-/// afresh), "classification" (§4.1: vertices, edges, faces, bodies; cells), "cells_meshed",
+/// afresh), "decomposition": "carried forward" (the stored VT history replayed on the variant,
+/// vt/carry_forward.h) | "decomposed afresh: " and why | null (meshed afresh), "classification" (§4.1: vertices, edges, faces, bodies; cells), "cells_meshed",
 /// "remeshed_cells" [cell ids], "elements_kept", "elements_removed", "elements_added",
 /// "region_grown": null or why the re-meshed region grew, "fallback": null or the reason}.
 /// --json prints that object on stdout instead of the summary line.

@@ -345,6 +345,7 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   for (vt::ABodyId c : meshed.value().cells) cells.push_back(c.value());
   record.report["update"] = {{"from", stored.cds.source_hash},
                              {"correspondence", nlohmann::ordered_json()},
+                             {"decomposition", nlohmann::ordered_json()},
                              {"classification", classification_json(dc, nullptr, nullptr, 0)},
                              {"cells_meshed", meshed.value().cells.size()},
                              {"remeshed_cells", cells},
@@ -436,6 +437,7 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
     for (vt::ABodyId cell : meshed.value().cells) cells.push_back(cell.value());
     report["update"] = {{"from", stored.cds.source_hash},
                         {"correspondence", c.by_index ? "by index" : "by geometry"},
+                        {"decomposition", c.decomposition},
                         {"classification", plan.classification},
                         {"cells_meshed", meshed.value().cells.size()},
                         {"remeshed_cells", cells},

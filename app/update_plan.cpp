@@ -4,43 +4,23 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <set>
 
 #include "kernel/error.h"
+#include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
+#include "reasoners/sheet_geometry.h"
 #include "reasoners/strategy_cds.h"
+#include "vt/carry_forward.h"
 
 namespace vtm::app {
 namespace {
 
 using vt::AnalysisTopology;
-
-/// An entity's structure: everything but its geometry. A dead entity (a tombstone) is
-/// compared by kind and host only: the CDS keeps no boundary of it (load_analysis).
-template <class E>
-bool same_identity(const E& a, const E& b) {
-  return a.kind == b.kind && a.host == b.host && a.alive == b.alive;
-}
-bool same_structure(const vt::AVertex& a, const vt::AVertex& b) { return same_identity(a, b); }
-bool same_structure(const vt::AEdge& a, const vt::AEdge& b) {
-  return same_identity(a, b) && (!a.alive || (a.start == b.start && a.end == b.end));
-}
-bool same_structure(const vt::AFace& a, const vt::AFace& b) {
-  return same_identity(a, b) &&
-         (!a.alive || (a.loops == b.loops && a.cells == b.cells && a.sense == b.sense && a.surface.index() == b.surface.index()));
-}
-bool same_structure(const vt::ABody& a, const vt::ABody& b) { return same_identity(a, b) && (!a.alive || a.faces == b.faces); }
-
-template <class T>
-std::string first_difference(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
-  if (a.size() != b.size()) return fmt::format("the stored decomposition has {} {}, the variant's {}", a.size(), what, b.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same_structure(a[i], b[i])) return fmt::format("analysis {} {} differs in kind, host or boundary", what, i);
-  return {};
-}
 
 /// The design entities' names per kernel index, as the CDS holds them.
 std::string design_names_gap(const vt::Cds& cds, const kernel::Model& design) {
@@ -48,16 +28,16 @@ std::string design_names_gap(const vt::Cds& cds, const kernel::Model& design) {
   for (const vt::Entity& e : cds.entities)
     if (e.origin == vt::Origin::Design) stored[{e.type, e.design_index}] = &e.name;
   auto check = [&](vt::EntityType type, std::size_t count, auto name_of) -> std::string {
+    const std::string kind(vt::to_string(type));
+    const std::string kinds = type == vt::EntityType::Vertex ? "vertices" : type == vt::EntityType::Body ? "bodies" : kind + "s";
+    const auto n = std::count_if(stored.begin(), stored.end(), [&](const auto& kv) { return kv.first.first == type; });
+    if (static_cast<std::size_t>(n) != count) return fmt::format("the stored design has {} {}, the variant {}", n, kinds, count);
     for (std::size_t i = 0; i < count; ++i) {
       const auto it = stored.find({type, static_cast<std::uint32_t>(i)});
-      if (it == stored.end()) return fmt::format("the variant has more {}s than the stored design", vt::to_string(type));
+      if (it == stored.end()) return fmt::format("design {} {} is not in the stored design", kind, i);
       if (*it->second != name_of(i))
-        return fmt::format("design {} {} is '{}' in the stored design and '{}' in the variant", vt::to_string(type), i,
-                           *it->second, name_of(i));
+        return fmt::format("design {} {} is '{}' in the stored design and '{}' in the variant", kind, i, *it->second, name_of(i));
     }
-    const auto n = std::count_if(stored.begin(), stored.end(), [&](const auto& kv) { return kv.first.first == type; });
-    if (static_cast<std::size_t>(n) != count)
-      return fmt::format("the stored design has {} {}s, the variant {}", n, vt::to_string(type), count);
     return {};
   };
   using kernel::EdgeId, kernel::FaceId, kernel::BodyId;
@@ -208,11 +188,23 @@ Correspondence same_geometry(const AnalysisTopology& stored, const AnalysisTopol
 std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored, const kernel::Model& design,
                              const AnalysisTopology& fresh) {
   if (std::string gap = design_names_gap(cds, design); !gap.empty()) return gap;
-  const AnalysisTopology::Parts a = stored.parts(), b = fresh.parts();
-  for (const std::string& gap : {first_difference(a.vertices, b.vertices, "vertices"), first_difference(a.edges, b.edges, "edges"),
-                                 first_difference(a.faces, b.faces, "faces"), first_difference(a.bodies, b.bodies, "bodies")})
-    if (!gap.empty()) return gap;
-  if (a.history != b.history) return "the VT history differs (the reasoners split the variant otherwise)";
+  if (std::string gap = vt::structure_gap(stored, fresh); !gap.empty()) return gap;
+  if (stored.history() != fresh.history()) return "the VT history differs (the reasoners split the variant otherwise)";
+  return {};
+}
+
+std::string carry_decomposition(const vt::Cds& cds, const AnalysisTopology& stored, Pipeline& p) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (std::string gap = design_names_gap(cds, p.model); !gap.empty()) return gap;
+  const double tol = reasoners::model_tolerance(p.model);
+  Expected<AnalysisTopology> carried = vt::carry_forward(stored, p.model, tol);
+  if (!carried) return carried.error().message;
+  Expected<reasoners::Decomposition> d =
+      reasoners::continue_decomposition(p.model, stored, carried.value(), reasoners::load_sweeps(cds), cds.reasoners);
+  if (!d) return "the stored strategies do not hold on the variant: " + d.error().message;
+  p.analysis = std::move(carried).value();
+  p.decomposition = std::move(d).value();
+  p.decompose_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {};
 }
 

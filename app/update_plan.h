@@ -46,10 +46,20 @@ double unchanged_tolerance(const kernel::Model& design);
 std::string continuation_gap(const vt::Cds& cds, const vt::AnalysisTopology& stored, const kernel::Model& design,
                              const vt::AnalysisTopology& fresh);
 
+/// §4.2–§4.4: the stored decomposition carried onto the variant instead of decomposing it
+/// afresh. When the variant's design entities are the stored ones, index for index and name
+/// for name, the stored VT history is replayed on the variant (vt/carry_forward.h) and the
+/// stored plans re-checked on it (reasoners::continue_decomposition); on success p.analysis,
+/// p.decomposition and p.decompose_s are set and "" returned. Else why not, in words, and p is
+/// left as it was (the caller decomposes the variant afresh).
+/// Pre: p built (build_design), not decomposed; `stored` = vt::load_analysis(cds).
+std::string carry_decomposition(const vt::Cds& cds, const vt::AnalysisTopology& stored, Pipeline& p);
+
 /// The variant's analysis entities that are stored entities (§4.1): a cell, face or edge of
 /// the variant -> the stored entity it is.
 struct Correspondence {
   bool by_index = false;  // the decomposition continues the stored one (every entity is the stored one of its index)
+  std::string decomposition;  // "carried forward", or "decomposed afresh: " and why it was not
   std::map<vt::ABodyId, vt::ABodyId> cells;
   std::map<vt::AFaceId, vt::AFaceId> faces;
   std::map<vt::AEdgeId, vt::AEdgeId> edges;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/expected.h"
 #include "kernel/model.h"
 #include "reasoners/strategy.h"
 #include "reasoners/thin_sheet.h"
@@ -38,5 +39,20 @@ struct DecomposeOptions {
 /// Post: t valid; out.sweeps sorted by cell; out.residual = alive cells without a plan;
 /// out.sequence = the sequence that made it.
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});
+
+/// §4.4 on a decomposition carried forward (vt/carry_forward.h): the stored plans on the
+/// carried topology t, each read again from its cell's alive faces (refresh_plan) with its
+/// length measured on the variant. A cell whose points moved (against `before`, the stored
+/// topology, beyond the reasoners' tolerance) is checked again as decompose() checks the plans
+/// it makes: its ends match, its plan passes plan_check.h, and neither it nor a cell across
+/// one of its faces overlaps another; a cell that did not move passed these when it was made.
+/// The first plan that fails makes the carried decomposition unusable: the Diagnostic (code
+/// "not_carried") names its cell and why, and the caller decomposes the variant afresh.
+/// Pre: t = carry_forward(before, design, ...); `stored` the plans made on `before`,
+/// `sequence` the reasoners that made them.
+/// Post: out.sweeps sorted by cell, one per alive cell of t; out.residual empty; t unchanged.
+Expected<Decomposition> continue_decomposition(const kernel::Model& design, const vt::AnalysisTopology& before,
+                                               const vt::AnalysisTopology& t, const std::vector<SweepPlan>& stored,
+                                               const std::vector<std::string>& sequence);
 
 }  // namespace vtm::reasoners

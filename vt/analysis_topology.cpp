@@ -694,3 +694,43 @@ SplitBodyResult AnalysisTopology::split_body(ABodyId b, std::vector<CutPiece> pi
 }
 
 }  // namespace vtm::vt
+
+namespace vtm::vt {
+namespace {
+
+/// An entity's structure: everything but its geometry; a dead entity (a tombstone) by kind,
+/// host and liveness only.
+template <class E>
+bool same_identity(const E& a, const E& b) {
+  return a.kind == b.kind && a.host == b.host && a.alive == b.alive;
+}
+bool same_structure(const AVertex& a, const AVertex& b) { return same_identity(a, b); }
+bool same_structure(const AEdge& a, const AEdge& b) {
+  return same_identity(a, b) && (!a.alive || (a.start == b.start && a.end == b.end));
+}
+bool same_structure(const AFace& a, const AFace& b) {
+  return same_identity(a, b) &&
+         (!a.alive || (a.loops == b.loops && a.cells == b.cells && a.sense == b.sense && a.surface.index() == b.surface.index()));
+}
+bool same_structure(const ABody& a, const ABody& b) { return same_identity(a, b) && (!a.alive || a.faces == b.faces); }
+
+template <class T>
+std::string first_difference(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
+  if (a.size() != b.size())
+    return "the first topology has " + std::to_string(a.size()) + " " + what + ", the second " + std::to_string(b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_structure(a[i], b[i])) return std::string("analysis ") + what + " " + std::to_string(i) + " differs in kind, host or boundary";
+  return {};
+}
+
+}  // namespace
+
+std::string structure_gap(const AnalysisTopology& x, const AnalysisTopology& y) {
+  const AnalysisTopology::Parts a = x.parts(), b = y.parts();
+  for (std::string gap : {first_difference(a.vertices, b.vertices, "vertices"), first_difference(a.edges, b.edges, "edges"),
+                          first_difference(a.faces, b.faces, "faces"), first_difference(a.bodies, b.bodies, "bodies")})
+    if (!gap.empty()) return gap;
+  return {};
+}
+
+}  // namespace vtm::vt

@@ -278,4 +278,11 @@ class AnalysisTopology {
   bool checking_ = false;
 };
 
+/// Empty when b is a's structure: as many entities of each dimension, dead ones included,
+/// each with the same kind, host and liveness, and, when alive, the same boundary (edge ends;
+/// face loops, cells, sense and kind of surface; body faces). Else the first difference, in
+/// words. Geometry (points, polylines, surfaces' positions) is not compared; nor is the
+/// boundary of a dead entity (the CDS keeps none, vt/analysis_cds.h).
+std::string structure_gap(const AnalysisTopology& a, const AnalysisTopology& b);
+
 }  // namespace vtm::vt

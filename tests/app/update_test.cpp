@@ -172,6 +172,8 @@ TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the h
   CHECK(std::abs(na - nb) <= 0.1 * nb);
   CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
   CHECK(a["quality"]["scaled_jacobian_min"].get<double>() > 0);
+  // §4.2-§4.4: the stored decomposition carried onto the variant, not decomposed afresh.
+  CHECK(a["update"]["decomposition"] == "carried forward");
 
   // The classification: the hole's two vertices, edges and three faces modified, nothing else.
   const auto& cl = a["update"]["classification"];
@@ -211,6 +213,8 @@ TEST_CASE("app/update: a hole removed and added again keeps the cells away from 
   require_local_update(run, 1);
   const nlohmann::json a = read_json(run / "report.json");
   CHECK(a["update"]["correspondence"] == "by geometry");
+  // Other design entities: the decomposition cannot be replayed by index, and says why.
+  CHECK_THAT(a["update"]["decomposition"].get<std::string>(), Catch::StartsWith("decomposed afresh: the stored design has"));
   const auto& cl = a["update"]["classification"];
   CHECK(cl["faces"]["deprecated"] == 1);  // the hole's side
   CHECK(cl["edges"]["deprecated"] == 2);  // its two rims
@@ -231,7 +235,7 @@ TEST_CASE("app/update: a hole removed and added again keeps the cells away from 
 
 TEST_CASE("app/update: the legs' lengths swapped keep the cell structure and every property id", "[app][update]") {
   // A fresh decomposition of the variant gives the corner block to the other leg's sheet; the
-  // update decomposes it as the stored run was (the stored pairs first) and matches by index.
+  // update carries the stored decomposition forward and matches by index.
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
   REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -D hole=false -o " + quoted(run))).exit_code == 0);
@@ -242,6 +246,8 @@ TEST_CASE("app/update: the legs' lengths swapped keep the cell structure and eve
   require_local_update(run, 2);
   const nlohmann::json after = read_json(run / "report.json");
   CHECK(after["update"]["correspondence"] == "by index");
+  // The stored cells carried onto the variant: the corner block stays with the first leg.
+  CHECK(after["update"]["decomposition"] == "carried forward");
   CHECK(after["update"]["classification"]["cells"]["original"] == 1);  // the corner block
   CHECK(after["update"]["classification"]["cells"]["modified"] == 2);  // the two legs
   REQUIRE(after["cells"].size() == before["cells"].size());

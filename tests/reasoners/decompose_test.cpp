@@ -8,11 +8,13 @@
 
 #include "kernel/build_model.h"
 #include "reasoners/decompose.h"
+#include "reasoners/sheet_geometry.h"
 #include "reasoners/strategy_cds.h"
 #include "reasoners/sweepable.h"
 #include "tests/support/corpus.h"
 #include "tests/support/vt_fixtures.h"
 #include "vt/analysis_cds.h"
+#include "vt/carry_forward.h"
 #include "vt/translator.h"
 
 using namespace vtm;
@@ -224,5 +226,42 @@ TEST_CASE("reasoners/decompose: the decomposition holds over the parameter range
         if (m.num_faces() == base.num_faces() && m.num_edges() == base.num_edges())
           CHECK(d.residual.size() == db.residual.size());
       }
+  }
+}
+
+TEST_CASE("reasoners/decompose: the L-bracket's decomposition carried onto a thicker upright keeps its plans, re-measured",
+          "[reasoners][update]") {
+  const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  const Decomposition d = decompose(m, t);
+  REQUIRE(d.sweeps.size() == 3);
+  const kernel::Model thicker =
+      kernel::build_model("union() { cube(size = [100, 40, 5]); cube(size = [6, 40, 80]); }", "l6.csg").model;
+  const Expected<vt::AnalysisTopology> carried = vt::carry_forward(t, thicker, model_tolerance(thicker));
+  INFO(carried.error().message);
+  REQUIRE(carried);
+  const Expected<Decomposition> again = continue_decomposition(thicker, t, carried.value(), d.sweeps, d.sequence);
+  REQUIRE(again);
+  const Decomposition& c = again.value();
+  REQUIRE(c.sweeps.size() == 3);
+  CHECK(c.residual.empty());
+  check_plans(thicker, carried.value(), c);
+  // The same cells and faces; the upright's sheet is 6 thick now, the base's 5 as before.
+  std::vector<double> lengths;
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(c.sweeps[i].cell == d.sweeps[i].cell);
+    CHECK(c.sweeps[i].source == d.sweeps[i].source);
+    CHECK(c.sweeps[i].walls == d.sweeps[i].walls);
+    lengths.push_back(c.sweeps[i].length);
+  }
+  std::sort(lengths.begin(), lengths.end());
+  CHECK(lengths[0] == Approx(5));
+  CHECK(std::count_if(lengths.begin(), lengths.end(), [](double x) { return std::abs(x - 6) < 1e-9; }) >= 1);
+  SECTION("a stored plan whose cell the variant does not have is refused, naming the cell") {
+    std::vector<SweepPlan> stale = d.sweeps;
+    stale[0].cell = vt::ABodyId(0);  // the design body, split by the decomposition
+    const Expected<Decomposition> no = continue_decomposition(thicker, t, carried.value(), stale, d.sequence);
+    REQUIRE_FALSE(no);
+    CHECK_THAT(no.error().message, Catch::Contains("cell 0") && Catch::Contains("not a cell of the variant"));
   }
 }
