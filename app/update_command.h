@@ -3,14 +3,15 @@
 ///
 /// The design-change update (paper §4–§5): RUN holds the mesh of an earlier variant of MODEL
 /// (written by `vtmesh mesh` or an earlier update); the variant given by the -D values (as
-/// `vtmesh mesh` would read them) replaces it. The variant is decomposed with the reasoner
-/// sequence and element size RUN recorded; every cell whose sweep and geometry are those of
+/// `vtmesh mesh` would read them) replaces it. The stored decomposition is carried onto the
+/// variant (app/update_plan.h carry_decomposition, vt/carry_forward.h); where it does not
+/// hold, the variant is decomposed afresh with the reasoner sequence and element size RUN
+/// recorded, the stored run's thin-sheet pairs taken first (app/update_plan.h stored_pairs),
+/// so that a change of proportions keeps the cells. Every cell whose sweep and geometry are those of
 /// the stored run keeps its mesh — nodes, elements and cards byte for byte — and only the
 /// other cells are meshed again, against the frozen face meshes of their kept neighbours,
 /// their new nodes and elements numbered above RUN's largest ids (app/update_plan.h,
 /// app/update_local.h). mesh.bdf and interfaces.bdf are spliced (io/bdf.h splice_bdf).
-/// The variant is decomposed with the stored run's thin-sheet pairs taken first
-/// (app/update_plan.h stored_pairs), so that a change of proportions keeps the cells.
 ///
 /// When no local update is possible (a recipe the kept values make infeasible without naming a
 /// kept cell, a region that cannot be meshed or checked even when grown by rings of cells) or
