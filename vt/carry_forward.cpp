@@ -40,17 +40,18 @@ Vec3 onto_surface(const kernel::Surface& s, Vec3 p) {
   return p;
 }
 
-/// Where the polyline crosses the plane, strictly between its ends: the crossing nearest `near`.
-std::optional<Vec3> crossing(const std::vector<Vec3>& poly, const kernel::Plane& pl, Vec3 near) {
-  std::optional<Vec3> best;
+/// Where the polyline crosses the plane (a segment lying in it crosses nowhere).
+std::vector<Vec3> crossings(const std::vector<Vec3>& poly, const kernel::Plane& pl) {
+  std::vector<Vec3> out;
   for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
     const double a = kernel::dot(pl.normal, poly[i] - pl.origin), b = kernel::dot(pl.normal, poly[i + 1] - pl.origin);
     if ((a > 0 && b > 0) || (a < 0 && b < 0) || a == b) continue;
-    const Vec3 q = poly[i] + (a / (a - b)) * (poly[i + 1] - poly[i]);
-    if (!best || kernel::distance(q, near) < kernel::distance(*best, near)) best = q;
+    out.push_back(poly[i] + (a / (a - b)) * (poly[i + 1] - poly[i]));
   }
-  return best;
+  return out;
 }
+
+std::string str(Vec3 p) { return fmt::format("({:.4g}, {:.4g}, {:.4g})", p.x, p.y, p.z); }
 
 /// Why a replayed operation cannot stand on the variant, or nothing.
 using Refusal = std::optional<std::string>;
@@ -64,9 +65,10 @@ using Refusal = std::optional<std::string>;
 ///    generator's surface crossed with the variant's edge (two-way, Figure 10(b)); without a
 ///    generator, its point, or where the edge moved, its place along it as a fraction of its
 ///    length (one-way, 10(a));
-///  - a parasite edge's path follows its ends (each point moved by the blend of their moves,
-///    by arc length) and is put back on its face's surface; an imprinted ring is put back on
-///    its face's surface.
+///  - a parasite edge's path, or an imprinted ring, follows the vertices it passes through and
+///    the vertices across its (planar) face from its points (a loop projected through a sheet
+///    follows the loop it is the projection of): each point between moves by the blend of
+///    their moves, by arc length; then it is put back on its face's surface.
 /// Each result is then checked: on its surface, within tol more than twice as far as the
 /// stored one was (the fit of a faceted surface is no closer).
 class Replay {
@@ -78,6 +80,7 @@ class Replay {
           faces_at_[oe.edge].push_back(f);
           if (s_.face(f).kind == Kind::Parasite && s_.face(f).host.dim == 3) pieces_at_[s_.start_of(oe)].push_back(f);
         }
+    for (std::uint32_t v = 0; v < s_.vertex_count(); ++v) vertices_near_[cell_of(s_.vertex(AVertexId(v)).point)].push_back(AVertexId(v));
   }
 
   /// Replays the records of one operation (all with one operation number).
@@ -98,23 +101,27 @@ class Replay {
     if (!t_.edge(e).alive) return fmt::format("edge {} is not there to split", e.value());
     const std::vector<Vec3>& poly = t_.edge(e).polyline;
     const Vec3 was = s_.vertex(v).point;
-    // The stored point where it still lies on the edge and on the first planar piece through
-    // it, else where that piece's plane crosses the edge, else its nearest point on the edge.
-    const bool on_edge = kernel::dist_to_polyline(was, poly) <= tol_;
+    // The vertex lies on its edge and on the plane of every planar piece through it: of the
+    // stored point (if still on the edge) and the points where those planes cross the edge,
+    // the one on the most of them, then the nearest the stored point.
+    std::vector<const kernel::Plane*> planes;
+    for (AFaceId pf : pieces_at_[v])
+      if (const auto* pl = std::get_if<kernel::Plane>(&piece_surface(pf))) planes.push_back(pl);
+    std::vector<Vec3> candidates;
+    if (kernel::dist_to_polyline(was, poly) <= tol_) candidates.push_back(was);
+    for (const kernel::Plane* pl : planes)
+      for (const Vec3& q : crossings(poly, *pl)) candidates.push_back(q);
+    auto on_planes = [&](Vec3 q) { return std::count_if(planes.begin(), planes.end(), [&](const kernel::Plane* pl) { return *off_surface(*pl, q) <= tol_; }); };
     std::optional<Vec3> p;
-    for (AFaceId pf : pieces_at_[v]) {
-      const auto* pl = std::get_if<kernel::Plane>(&piece_surface(pf));
-      if (!pl) continue;
-      p = on_edge && *off_surface(*pl, was) <= tol_ ? std::optional(was) : crossing(poly, *pl, was);
-      if (p) break;
-    }
-    if (!p && on_edge) p = was;
+    for (const Vec3& q : candidates)
+      if (!p || on_planes(q) > on_planes(*p) || (on_planes(q) == on_planes(*p) && kernel::distance(q, was) < kernel::distance(*p, was))) p = q;
     if (!p) {  // its place along its host, as a fraction of the host's length
       const std::vector<Vec3>& then = s_.edge(e).polyline;
       p = kernel::polyline_point_at(poly, kernel::arc_length_at(then, was) / kernel::polyline_length(then));
     }
     if (std::min(kernel::distance(*p, poly.front()), kernel::distance(*p, poly.back())) <= tol_)
-      return fmt::format("parasite vertex {} falls on an end of its host edge {} on the variant", v.value(), e.value());
+      return fmt::format("parasite vertex {} (stored at {}) falls on an end of its host edge {} (from {} to {}) on the variant",
+                         v.value(), str(was), e.value(), str(poly.front()), str(poly.back()));
     t_.split_edge(e, *p);
     return {};
   }
@@ -124,9 +131,9 @@ class Replay {
     const AFaceId f(r.host.id);
     if (!t_.face(f).alive) return fmt::format("face {} is not there to split", f.value());
     const AEdge& pe = s_.edge(AEdgeId(r.virtual_id));
-    std::vector<Vec3> path = followed(pe);
-    if (!(t_.face(f).surface == s_.face(f).surface))
-      for (Vec3& q : path) q = onto_surface(t_.face(f).surface, q);
+    std::vector<Vec3> path = followed(pe, &s_.face(f).surface);
+    if (!(t_.face(f).surface == s_.face(f).surface) || path != pe.polyline)
+      for (std::size_t i = 1; i + 1 < path.size(); ++i) path[i] = onto_surface(t_.face(f).surface, path[i]);
     if (Refusal no = on_surface(t_.face(f).surface, path, s_.face(f).surface, pe.polyline, r.virtual_id)) return no;
     t_.split_face(f, pe.start, pe.end, std::vector<Vec3>(path.begin() + 1, path.end() - 1));
     return {};
@@ -144,8 +151,16 @@ class Replay {
         breaks.push_back(was.size());
         was.insert(was.end(), poly.begin(), poly.end() - 1);
       }
-    const bool same = t_.face(f).surface == s_.face(f).surface;
-    for (const Vec3& q : was) ring.push_back(same ? q : onto_surface(t_.face(f).surface, q));
+    // Each ring point at a vertex, or across the face from one (a projected loop), follows it;
+    // the points between blend the moves of the two nearest such, by arc length round the ring.
+    std::vector<std::optional<Vec3>> move(was.size());
+    const auto* plane = std::get_if<kernel::Plane>(&s_.face(f).surface);
+    for (std::size_t i = 0; i < was.size(); ++i)
+      if (const auto v = vertex_at(was[i])) move[i] = t_.vertex(*v).point - s_.vertex(*v).point;
+      else if (const auto u = plane ? vertex_across(was[i], *plane) : std::nullopt) move[i] = t_.vertex(*u).point - s_.vertex(*u).point;
+    ring = blended(was, move, true);
+    if (!(t_.face(f).surface == s_.face(f).surface) || ring != was)
+      for (Vec3& q : ring) q = onto_surface(t_.face(f).surface, q);
     if (Refusal no = on_surface(t_.face(f).surface, ring, s_.face(f).surface, was, rs.front().virtual_id)) return no;
     t_.imprint_loop(f, ring, breaks);
     return {};
@@ -220,21 +235,85 @@ class Replay {
     return surface_.emplace(pf, now).first->second;
   }
 
-  /// A stored edge's polyline on the variant: its ends where the variant has them, every point
-  /// between moved by the blend of their moves (by arc length).
-  std::vector<Vec3> followed(const AEdge& e) const {
-    const Vec3 da = t_.vertex(e.start).point - s_.vertex(e.start).point, db = t_.vertex(e.end).point - s_.vertex(e.end).point;
-    if (da == Vec3{} && db == Vec3{}) return e.polyline;
-    const double length = kernel::polyline_length(e.polyline);
-    std::vector<Vec3> out;
-    double at = 0;
-    for (std::size_t i = 0; i < e.polyline.size(); ++i) {
-      if (i > 0) at += kernel::distance(e.polyline[i - 1], e.polyline[i]);
-      const double w = length > 0 ? at / length : 0;
-      out.push_back(e.polyline[i] + (1 - w) * da + w * db);
-    }
+  /// A stored edge's polyline on the variant. Its ends, and every point of it at a stored
+  /// vertex the variant has already (a corner of a path where it turns at a design vertex),
+  /// go where the variant has those vertices; every point between two of them moves by the
+  /// blend of their moves, by arc length.
+  std::vector<Vec3> followed(const AEdge& e, const kernel::Surface* on = nullptr) const {
+    const std::vector<Vec3>& poly = e.polyline;
+    std::vector<std::optional<Vec3>> move(poly.size());
+    move.front() = t_.vertex(e.start).point - s_.vertex(e.start).point;
+    move.back() = t_.vertex(e.end).point - s_.vertex(e.end).point;
+    const auto* plane = on ? std::get_if<kernel::Plane>(on) : nullptr;
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+      if (const auto v = vertex_at(poly[i])) move[i] = t_.vertex(*v).point - s_.vertex(*v).point;
+      else if (const auto u = plane ? vertex_across(poly[i], *plane) : std::nullopt)
+        move[i] = t_.vertex(*u).point - s_.vertex(*u).point;  // a projected corner moves with its vertex, along the normal
+    std::vector<Vec3> out = blended(poly, move, false);
     out.front() = t_.vertex(e.start).point, out.back() = t_.vertex(e.end).point;
     return out;
+  }
+
+  /// The points moved: those with a move by it, the others by the blend of the moves of the
+  /// nearest before and after them that have one, by arc length (round a closed ring). No
+  /// move at all, or only zero ones: the points as they are.
+  static std::vector<Vec3> blended(const std::vector<Vec3>& pts, const std::vector<std::optional<Vec3>>& move, bool closed) {
+    const std::size_t n = pts.size();
+    if (std::all_of(move.begin(), move.end(), [](const auto& m) { return !m || *m == Vec3{}; })) return pts;
+    std::vector<double> at(n + 1, 0);  // arc length to point i; at[n]: round the ring back to 0
+    for (std::size_t i = 1; i <= n; ++i) at[i] = at[i - 1] + kernel::distance(pts[i - 1], pts[i % n]);
+    std::vector<Vec3> out(pts);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (move[i]) {
+        out[i] = pts[i] + *move[i];
+        continue;
+      }
+      // The nearest points with a move before and after i (an open polyline has both ends).
+      std::size_t a = i, b = i;
+      double da = 0, db = 0;
+      do {
+        da += at[a == 0 ? n : a] - at[a == 0 ? n - 1 : a - 1];
+        a = a == 0 ? n - 1 : a - 1;
+      } while (!move[a] && (closed || a > 0));
+      do {
+        db += at[b + 1] - at[b];
+        b = (b + 1) % n;
+      } while (!move[b] && (closed || b + 1 < n));
+      const double w = da + db > 0 ? da / (da + db) : 0;
+      out[i] = pts[i] + (1 - w) * move[a].value_or(Vec3{}) + w * move[b].value_or(Vec3{});
+    }
+    return out;
+  }
+
+  /// The stored vertex nearest p on the line through p along the plane's normal (a point a
+  /// projection put on the plane: the sheet's far side seen through it), that the variant
+  /// has already, if any. O(vertices).
+  std::optional<AVertexId> vertex_across(Vec3 p, const kernel::Plane& pl) const {
+    std::optional<AVertexId> best;
+    double best_d = 0;
+    for (std::uint32_t i = 0; i < t_.vertex_count() && i < s_.vertex_count(); ++i) {
+      const Vec3 d = s_.vertex(AVertexId(i)).point - p;
+      const double along = kernel::dot(d, pl.normal);
+      if (kernel::norm(d - along * pl.normal) > tol_ || std::abs(along) <= tol_) continue;
+      if (!best || std::abs(along) < best_d) best = AVertexId(i), best_d = std::abs(along);
+    }
+    return best;
+  }
+
+  /// The stored vertex at p (within tol) that the variant has already, if any.
+  std::optional<AVertexId> vertex_at(Vec3 p) const {
+    const auto [i, j, k] = cell_of(p);
+    for (long di = -1; di <= 1; ++di)
+      for (long dj = -1; dj <= 1; ++dj)
+        for (long dk = -1; dk <= 1; ++dk)
+          if (const auto it = vertices_near_.find({i + di, j + dj, k + dk}); it != vertices_near_.end())
+            for (AVertexId v : it->second)
+              if (v.value() < t_.vertex_count() && kernel::distance(s_.vertex(v).point, p) <= tol_) return v;
+    return std::nullopt;
+  }
+  std::array<long, 3> cell_of(Vec3 p) const {
+    const double q = 10 * tol_;
+    return {std::lround(p.x / q), std::lround(p.y / q), std::lround(p.z / q)};
   }
 
   /// A loop as the operation that made it saw it: edges the topology did not hold yet (made
@@ -268,7 +347,8 @@ class Replay {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double d = measurable ? *off_surface(surface, points[i]) : kernel::distance(points[i], stored_points[i]);
       if (d > slack + tol_)
-        return fmt::format("virtual entity {} is {:.3g} off its {} on the variant", entity, d, kernel::surface_kind(surface));
+        return fmt::format("virtual entity {} is {:.3g} off its {} on the variant (at {})", entity, d, kernel::surface_kind(surface),
+                           str(points[i]));
     }
     return {};
   }
@@ -278,6 +358,7 @@ class Replay {
   double tol_;
   std::map<AVertexId, std::vector<AFaceId>> pieces_at_;  // stored vertex -> the cutting pieces through it
   std::map<AEdgeId, std::vector<AFaceId>> faces_at_;     // stored edge -> the alive stored faces using it
+  std::map<std::array<long, 3>, std::vector<AVertexId>> vertices_near_;  // grid cell (10 tol) -> stored vertices in it
   std::map<AFaceId, kernel::Surface> surface_;            // cutting piece -> its surface on the variant
 };
 
