@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include <fmt/format.h>
+
 #include "app/mesh_command.h"
 #include "app/pipeline.h"
 #include "app/stored_run.h"
@@ -53,12 +55,25 @@ int run_update(const CommandLine& cl) {
   const vt::AnalysisTopology before = vt::load_analysis(stored.cds);
   // §4.2-§4.4: the stored decomposition carried onto the variant; where it does not hold, the
   // variant decomposed afresh with the stored pairs first.
+  // Either way the thin-sheet reasoner takes the stored run's pairs first (§4.4: a cell's own
+  // reasoner re-run on its face pair, Figure 12(d)).
   progress.stage("carrying the decomposition forward");
-  const std::string not_carried = cl.update.full ? std::string("--full") : carry_decomposition(stored.cds, before, p);
-  if (!not_carried.empty()) {
-    p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);  // §4.4: the stored pairs first
-    decompose_built(p, &progress);
+  p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);
+  CarriedDecomposition carried =
+      cl.update.full ? CarriedDecomposition{false, false, "--full"} : carry_decomposition(stored.cds, before, dc, p);
+  bool decomposed = carried.carried;
+  if (carried.partial) {
+    // A feature added or removed: the carried cells may keep cuts the change made pointless
+    // (a removed slot's level through the plate). A fresh decomposition of fewer cells wins.
+    Pipeline fresh = p;
+    decompose_built(fresh, &progress);
+    if (fresh.decomposition.residual.empty() && fresh.decomposition.sweeps.size() < p.decomposition.sweeps.size()) {
+      carried = {false, false, fmt::format("the carried decomposition has {} cells, a fresh one {}", p.decomposition.sweeps.size(),
+                                           fresh.decomposition.sweeps.size())};
+      p = std::move(fresh);
+    }
   }
+  if (!decomposed) decompose_built(p, &progress);
   if (!p.decomposition.residual.empty()) {
     progress.finish();
     throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
@@ -70,7 +85,7 @@ int run_update(const CommandLine& cl) {
   const double tol = unchanged_tolerance(p.model);
   const std::string gap = continuation_gap(stored.cds, before, p.model, p.analysis);
   Correspondence c = gap.empty() ? same_indices(p.analysis) : same_geometry(before, p.analysis, tol);
-  c.decomposition = not_carried.empty() ? "carried forward" : "decomposed afresh: " + not_carried;
+  c.decomposition = carried.carried ? carried.text : "decomposed afresh: " + carried.text;
   return update_locally(variant, run, stored, before, c, dc, p, progress, t0);
 }
 

@@ -193,19 +193,30 @@ std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored,
   return {};
 }
 
-std::string carry_decomposition(const vt::Cds& cds, const AnalysisTopology& stored, Pipeline& p) {
+CarriedDecomposition carry_decomposition(const vt::Cds& cds, const AnalysisTopology& stored, const vt::DesignClassification& dc,
+                                         Pipeline& p) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (std::string gap = design_names_gap(cds, p.model); !gap.empty()) return gap;
+  // By index when the design entities are the stored ones, index for index and name for
+  // name; else through the classification.
+  const bool by_index = design_names_gap(cds, p.model).empty();
+  const vt::DesignMap map = by_index ? vt::DesignMap{} : vt::design_map(cds, dc);
   const double tol = reasoners::model_tolerance(p.model);
-  Expected<AnalysisTopology> carried = vt::carry_forward(stored, p.model, tol);
-  if (!carried) return carried.error().message;
-  Expected<reasoners::Decomposition> d =
-      reasoners::continue_decomposition(p.model, stored, carried.value(), reasoners::load_sweeps(cds), cds.reasoners);
-  if (!d) return "the stored strategies do not hold on the variant: " + d.error().message;
-  p.analysis = std::move(carried).value();
+  Expected<vt::CarriedTopology> carried = vt::carry_forward(stored, p.model, map, tol);
+  if (!carried) return {false, false, carried.error().message};
+  vt::CarriedTopology c = std::move(carried).value();
+  const std::size_t skipped = c.skipped.size();
+  Expected<reasoners::Decomposition> d = reasoners::continue_decomposition(p.model, stored, c, reasoners::load_sweeps(cds), p.options);
+  if (!d) return {false, false, "the carried decomposition leaves a cell without a strategy: " + d.error().message};
+  p.analysis = std::move(c.topology);
   p.decomposition = std::move(d).value();
   p.decompose_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {};
+  std::size_t again = 0;
+  for (const std::string& n : p.decomposition.notes) again += n.ends_with("decomposed again");
+  std::string text = "carried forward";
+  if (skipped + again > 0)
+    text += fmt::format(" ({} operations not replayed, {} stored cells decomposed again; first: {})", skipped, again,
+                        p.decomposition.notes.front());
+  return {true, skipped + again > 0, text};
 }
 
 std::vector<std::pair<kernel::FaceId, kernel::FaceId>> stored_pairs(const vt::Cds& cds, const AnalysisTopology& stored,

@@ -47,13 +47,22 @@ std::string continuation_gap(const vt::Cds& cds, const vt::AnalysisTopology& sto
                              const vt::AnalysisTopology& fresh);
 
 /// §4.2–§4.4: the stored decomposition carried onto the variant instead of decomposing it
-/// afresh. When the variant's design entities are the stored ones, index for index and name
-/// for name, the stored VT history is replayed on the variant (vt/carry_forward.h) and the
-/// stored plans re-checked on it (reasoners::continue_decomposition); on success p.analysis,
-/// p.decomposition and p.decompose_s are set and "" returned. Else why not, in words, and p is
-/// left as it was (the caller decomposes the variant afresh).
+/// afresh. The stored VT history is replayed on the variant (vt/carry_forward.h): by index
+/// when the variant's design entities are the stored ones, index for index and name for
+/// name, else on the entities the design classification `dc` matched. Then the stored plans
+/// are re-checked on it and what the replay left whole decomposed again
+/// (reasoners::continue_decomposition). On success p.analysis, p.decomposition and
+/// p.decompose_s are set, and `text` is "carried forward", with how many operations were
+/// not replayed and cells decomposed again when there were any. Else `text` says why not,
+/// and p is left as it was (the caller decomposes the variant afresh).
 /// Pre: p built (build_design), not decomposed; `stored` = vt::load_analysis(cds).
-std::string carry_decomposition(const vt::Cds& cds, const vt::AnalysisTopology& stored, Pipeline& p);
+struct CarriedDecomposition {
+  bool carried = false;
+  bool partial = false;  // some operations not replayed, or stored cells decomposed again
+  std::string text;
+};
+CarriedDecomposition carry_decomposition(const vt::Cds& cds, const vt::AnalysisTopology& stored,
+                                         const vt::DesignClassification& dc, Pipeline& p);
 
 /// The variant's analysis entities that are stored entities (§4.1): a cell, face or edge of
 /// the variant -> the stored entity it is.

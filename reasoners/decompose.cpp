@@ -2,6 +2,8 @@
 #include "reasoners/decompose.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -106,11 +108,8 @@ std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepabl
 
 namespace {
 
-/// One sequence of reasoners on t, then the plans read again and the sweeps' ends matched.
-Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<std::string>& sequence,
-                           const DecomposeOptions& options) {
-  Decomposition out;
-  out.sequence = sequence;
+void run_reasoners(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<std::string>& sequence,
+                   const DecomposeOptions& options, Decomposition& out) {
   for (const std::string& r : sequence) {
     if (r == "thin-sheet") run_thin_sheet(design, t, out, options.thin_sheet);
     if (r == "sweepable") run_sweepable(design, t, out);
@@ -118,6 +117,13 @@ Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t,
     if (r == "layers") run_layers(design, t, out);
     if (r == "columns") run_layers(design, t, out, LayersOptions{true});
   }
+}
+
+/// The plans read again and the sweeps' ends matched, then checked (plan_check.h, overlaps),
+/// and the residual cells listed. Plans of cells in `trusted` (checked when they were made,
+/// and not moved since) are not checked again, but the cells beside an untrusted one are
+/// checked for overlaps with it.
+void settle(const kernel::Model& design, vt::AnalysisTopology& t, Decomposition& out, const std::set<vt::ABodyId>& trusted) {
   // Later operators may have split faces of a claimed cell (not the cell itself): read its
   // source, target and walls again from the cell's alive faces.
   std::vector<SweepPlan> fresh;
@@ -130,17 +136,44 @@ Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t,
   }
   match_sources_and_targets(design, t, fresh);
   // A plan the sweep cannot mesh (reasoners/plan_check.h) leaves its cell residual.
-  for (const PlanDefect& d : plan_defects(t, fresh, model_tolerance(design))) {
+  std::vector<SweepPlan> untrusted;
+  std::set<vt::ABodyId> near;  // the untrusted cells and the cells across their faces
+  for (const SweepPlan& s : fresh)
+    if (!trusted.count(s.cell)) {
+      untrusted.push_back(s);
+      for (const vt::AOrientedFace& of : t.body(s.cell).faces)
+        for (vt::ABodyId c : t.face(of.face).cells)
+          if (c.valid()) near.insert(c);
+    }
+  for (const PlanDefect& d : plan_defects(t, untrusted, model_tolerance(design))) {
     out.notes.push_back("cell " + std::to_string(d.cell.value()) + ": not a sweep: " + d.reason + "; left residual");
     std::erase_if(fresh, [&](const SweepPlan& s) { return s.cell == d.cell; });
   }
-  drop_inconsistent(design, t, fresh, out.notes);
+  std::vector<SweepPlan> around;
+  for (const SweepPlan& s : fresh)
+    if (near.count(s.cell)) around.push_back(s);
+  std::vector<SweepPlan> consistent = around;
+  drop_inconsistent(design, t, consistent, out.notes);
+  std::set<vt::ABodyId> dropped;
+  for (const SweepPlan& s : around) dropped.insert(s.cell);
+  for (const SweepPlan& s : consistent) dropped.erase(s.cell);
+  std::erase_if(fresh, [&](const SweepPlan& s) { return dropped.count(s.cell) > 0; });
   out.sweeps = std::move(fresh);
   std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
   std::set<vt::ABodyId> claimed;
   for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
+  out.residual.clear();
   for (vt::ABodyId b : t.bodies())
     if (!claimed.count(b)) out.residual.push_back(b);
+}
+
+/// One sequence of reasoners on t, then the plans settled.
+Decomposition run_sequence(const kernel::Model& design, vt::AnalysisTopology& t, const std::vector<std::string>& sequence,
+                           const DecomposeOptions& options) {
+  Decomposition out;
+  out.sequence = sequence;
+  run_reasoners(design, t, sequence, options, out);
+  settle(design, t, out, {});
   return out;
 }
 
@@ -178,15 +211,21 @@ namespace vtm::reasoners {
 
 namespace {
 
-/// Whether any point of cell b (its faces' edges, their polylines, and its faces' surfaces)
-/// lies elsewhere in t than in `before` (beyond tol).
-bool cell_moved(const vt::AnalysisTopology& before, const vt::AnalysisTopology& t, vt::ABodyId b, double tol) {
+/// Whether cell b of the carried topology t is the stored cell it carries, point for point:
+/// every face and edge of it a carried stored one (`stored_of`: carried id -> stored id, per
+/// dimension) with the stored surface and polyline (within tol).
+bool cell_moved(const vt::AnalysisTopology& before, const vt::AnalysisTopology& t, vt::ABodyId b,
+                const std::array<std::map<std::uint32_t, std::uint32_t>, 4>& stored_of, double tol) {
   for (const vt::AOrientedFace& of : t.body(b).faces) {
-    if (!kernel::same_surface(t.face(of.face).surface, before.face(of.face).surface, 1e-9, tol)) return true;
+    const auto f = stored_of[2].find(of.face.value());
+    if (f == stored_of[2].end()) return true;
+    if (!kernel::same_surface(t.face(of.face).surface, before.face(vt::AFaceId(f->second)).surface, 1e-9, tol)) return true;
     for (const vt::ALoop& l : t.face(of.face).loops)
       for (const vt::AOrientedEdge& oe : l.edges) {
+        const auto e = stored_of[1].find(oe.edge.value());
+        if (e == stored_of[1].end()) return true;
         const auto& now = t.edge(oe.edge).polyline;
-        const auto& was = before.edge(oe.edge).polyline;
+        const auto& was = before.edge(vt::AEdgeId(e->second)).polyline;
         if (now.size() != was.size()) return true;
         for (std::size_t i = 0; i < now.size(); ++i)
           if (kernel::distance(now[i], was[i]) > tol) return true;
@@ -195,50 +234,130 @@ bool cell_moved(const vt::AnalysisTopology& before, const vt::AnalysisTopology& 
   return false;
 }
 
+/// A stored plan on the carried topology: its cell and faces as carried, or nullopt.
+std::optional<SweepPlan> carried_plan(const SweepPlan& s, const std::array<std::map<std::uint32_t, std::uint32_t>, 4>& ids) {
+  auto face = [&](vt::AFaceId f) -> std::optional<vt::AFaceId> {
+    const auto it = ids[2].find(f.value());
+    return it == ids[2].end() ? std::nullopt : std::optional(vt::AFaceId(it->second));
+  };
+  const auto cell = ids[3].find(s.cell.value());
+  const auto source = face(s.source), target = face(s.target);
+  if (cell == ids[3].end() || !source || !target) return std::nullopt;
+  SweepPlan p = s;
+  p.cell = vt::ABodyId(cell->second), p.source = *source, p.target = *target, p.walls.clear();
+  for (vt::AFaceId w : s.walls) {
+    const auto x = face(w);
+    if (!x) return std::nullopt;
+    p.walls.push_back(*x);
+  }
+  std::sort(p.walls.begin(), p.walls.end());
+  return p;
+}
+
+/// §4.4: connected cells without a strategy merged into one superset across the virtual
+/// faces between them (merge_bodies), keeping the imprints of the cells beside them; then the
+/// superset's own faces cleaned of the virtual edges and vertices no kept cell needs (what a
+/// skipped split left behind: merge_faces across a parasite edge between two pieces of one
+/// face of the superset alone, merge_edges at a parasite vertex that only the superset's
+/// faces see), so that the reasoners see the superset as the variant's design has it.
+void merge_unclaimed(vt::AnalysisTopology& t, const Decomposition& d, double tol) {
+  std::set<vt::ABodyId> claimed;
+  for (const SweepPlan& s : d.sweeps) claimed.insert(s.cell);
+  auto free = [&](vt::AFaceId f) {
+    return std::none_of(t.face(f).cells.begin(), t.face(f).cells.end(), [&](vt::ABodyId c) { return c.valid() && claimed.count(c); });
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (vt::AFaceId f : t.faces()) {
+      const auto c = t.face(f).cells;
+      if (t.face(f).kind == vt::Kind::Original || !c[0].valid() || !c[1].valid() || c[0] == c[1] || !free(f)) continue;
+      t.merge_bodies(f);
+      merged = true;
+      break;
+    }
+  }
+  auto shared = [&](vt::AFaceId a, vt::AFaceId b) {
+    std::size_t n = 0;
+    for (const vt::ALoop& la : t.face(a).loops)
+      for (const vt::AOrientedEdge& x : la.edges)
+        for (const vt::ALoop& lb : t.face(b).loops)
+          for (const vt::AOrientedEdge& y : lb.edges) n += x.edge == y.edge;
+    return n;
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (vt::AEdgeId e : t.edges()) {
+      if (t.edge(e).kind != vt::Kind::Parasite || t.edge(e).host.dim != 2) continue;
+      const auto fs = t.faces_of(e);
+      if (fs.size() != 2 || !free(fs[0]) || !free(fs[1]) || t.face(fs[0]).cells != t.face(fs[1]).cells) continue;
+      if (t.design_host(2, fs[0].value()) != t.design_host(2, fs[1].value()) || shared(fs[0], fs[1]) != 1 ||
+          !kernel::same_surface(t.face(fs[0]).surface, t.face(fs[1]).surface, 1e-9, tol))
+        continue;
+      t.merge_faces(e);
+      merged = true;
+      break;
+    }
+  }
+  for (vt::AVertexId v : t.vertices()) {
+    if (t.vertex(v).kind != vt::Kind::Parasite) continue;
+    const auto es = t.edges_of(v);
+    if (es.size() != 2 || es[0] == es[1] || t.edge(es[0]).start == t.edge(es[0]).end || t.edge(es[1]).start == t.edge(es[1]).end)
+      continue;
+    bool only_free = true;
+    for (vt::AEdgeId e : es)
+      for (vt::AFaceId f : t.faces_of(e)) only_free = only_free && free(f);
+    if (only_free) t.merge_edges(v);
+  }
+}
+
 }  // namespace
 
 Expected<Decomposition> continue_decomposition(const kernel::Model& design, const vt::AnalysisTopology& before,
-                                               const vt::AnalysisTopology& t, const std::vector<SweepPlan>& stored,
-                                               const std::vector<std::string>& sequence) {
+                                               vt::CarriedTopology& carried, const std::vector<SweepPlan>& stored,
+                                               const DecomposeOptions& options) {
+  vt::AnalysisTopology& t = carried.topology;
   const double tol = model_tolerance(design);
-  auto refused = [](vt::ABodyId cell, const std::string& why) {
-    return Diagnostic{"not_carried", "cell " + std::to_string(cell.value()) + ": " + why, {}};
-  };
+  std::array<std::map<std::uint32_t, std::uint32_t>, 4> stored_of;  // carried id -> stored id
+  for (std::size_t d = 0; d < 4; ++d)
+    for (const auto& [from, to] : carried.ids[d]) stored_of[d][to] = from;
   Decomposition out;
-  out.sequence = sequence;
-  std::vector<SweepPlan> moved;  // checked again: a cell none of whose points moved passed when it was made
-  std::set<vt::ABodyId> near;    // the moved cells and the cells across their faces
+  out.sequence = options.sequence;
+  out.notes = carried.skipped;
+  std::set<vt::ABodyId> trusted;  // cells carried point for point: their plans stand as checked
   for (const SweepPlan& s : stored) {
-    if (!t.body(s.cell).alive) return refused(s.cell, "the stored cell is not a cell of the variant");
-    std::optional<SweepPlan> plan = refresh_plan(t, s);
-    if (!plan) return refused(s.cell, "its source, target or walls no longer make a sweep");
+    std::optional<SweepPlan> plan = carried_plan(s, carried.ids);
+    if (plan && t.body(plan->cell).alive) plan = refresh_plan(t, *plan);
+    else plan.reset();
+    if (!plan) {
+      out.notes.push_back("stored cell " + std::to_string(s.cell.value()) + " is not carried whole; decomposed again");
+      continue;
+    }
     // The sweep's length on the variant: from the source's plane to the target's along the
     // stored direction (plan_defect checks that both lie in those planes).
     const kernel::Vec3 from = vertices_of(t, plan->source).front(), to = vertices_of(t, plan->target).front();
     plan->length = kernel::dot(to - from, plan->direction);
-    if (!(plan->length > tol)) return refused(s.cell, "its target no longer lies beyond its source along the sweep");
-    if (cell_moved(before, t, s.cell, tol)) {
-      if (!ends_match(t, *plan, tol))
-        return refused(s.cell, "a vertex of its source, moved along the sweep, falls inside an edge of its target");
-      if (auto d = plan_defect(t, *plan, tol)) return refused(s.cell, "not a sweep: " + d->reason);
-      moved.push_back(*plan);
-      for (const vt::AOrientedFace& of : t.body(s.cell).faces)
-        for (vt::ABodyId c : t.face(of.face).cells)
-          if (c.valid()) near.insert(c);
+    const bool moved = cell_moved(before, t, plan->cell, stored_of, tol);
+    std::string why;
+    if (!(plan->length > tol)) why = "its target no longer lies beyond its source along the sweep";
+    else if (moved && !ends_match(t, *plan, tol)) why = "a vertex of its source, moved along the sweep, falls inside an edge of its target";
+    else if (const auto d = moved ? plan_defect(t, *plan, tol) : std::nullopt) why = "not a sweep: " + d->reason;
+    if (!why.empty()) {  // §4.4: an invalid cell, decomposed again
+      out.notes.push_back("cell " + std::to_string(plan->cell.value()) + ": " + why + "; decomposed again");
+      continue;
     }
+    if (!moved) trusted.insert(plan->cell);
     out.sweeps.push_back(std::move(*plan));
   }
-  std::sort(out.sweeps.begin(), out.sweeps.end(), [](const SweepPlan& a, const SweepPlan& b) { return a.cell < b.cell; });
-  std::set<vt::ABodyId> claimed;
-  for (const SweepPlan& s : out.sweeps) claimed.insert(s.cell);
-  for (vt::ABodyId b : t.bodies())
-    if (!claimed.count(b)) return refused(b, "a cell of the carried decomposition has no stored strategy");
-  std::vector<SweepPlan> around;
-  for (const SweepPlan& s : out.sweeps)
-    if (near.count(s.cell)) around.push_back(s);
-  std::vector<std::string> notes;
-  drop_inconsistent(design, t, around, notes);
-  if (!notes.empty()) return Diagnostic{"not_carried", notes.front(), {}};
+  if (out.sweeps.size() < t.bodies().size()) {
+    merge_unclaimed(t, out, tol);
+    run_reasoners(design, t, options.sequence, options, out);
+  }
+  settle(design, t, out, trusted);
+  if (!out.residual.empty()) {
+    std::string why = "cell " + std::to_string(out.residual.front().value()) + " is left without a strategy";
+    if (!out.notes.empty()) why += " (" + out.notes.back() + ")";
+    return Diagnostic{"not_carried", why, {}};
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "reasoners/strategy.h"
 #include "reasoners/thin_sheet.h"
 #include "vt/analysis_topology.h"
+#include "vt/carry_forward.h"
 
 namespace vtm::reasoners {
 
@@ -41,18 +42,22 @@ struct DecomposeOptions {
 Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, const DecomposeOptions& options = {});
 
 /// §4.4 on a decomposition carried forward (vt/carry_forward.h): the stored plans on the
-/// carried topology t, each read again from its cell's alive faces (refresh_plan) with its
-/// length measured on the variant. A cell whose points moved (against `before`, the stored
-/// topology, beyond the reasoners' tolerance) is checked again as decompose() checks the plans
-/// it makes: its ends match, its plan passes plan_check.h, and neither it nor a cell across
-/// one of its faces overlaps another; a cell that did not move passed these when it was made.
-/// The first plan that fails makes the carried decomposition unusable: the Diagnostic (code
-/// "not_carried") names its cell and why, and the caller decomposes the variant afresh.
-/// Pre: t = carry_forward(before, design, ...); `stored` the plans made on `before`,
-/// `sequence` the reasoners that made them.
-/// Post: out.sweeps sorted by cell, one per alive cell of t; out.residual empty; t unchanged.
+/// carried topology, each on the cell and faces its stored ones were carried to, read again
+/// from the cell's alive faces (refresh_plan), with its length measured on the variant. A cell
+/// carried point for point keeps its plan as it was checked when made; one that moved is
+/// checked again as decompose() checks a new plan (its ends match, plan_check.h). A cell the
+/// carry did not make whole, or whose plan fails, is invalid: connected invalid cells are
+/// merged into one superset across the virtual faces between them (keeping the imprints of
+/// the cells beside them, the paper's Figure 11), and the reasoner sequence decomposes the
+/// supersets again (the claimed cells are left as they are). Then every plan is settled as
+/// decompose() settles its own (sweep ends matched, new and moved plans checked, overlaps).
+/// Notes: the operations the carry skipped, the cells decomposed again and why, and the
+/// reasoners' own notes. A cell left without a strategy gives a Diagnostic (code
+/// "not_carried") naming it; the caller then decomposes the variant afresh.
+/// Pre: carried = vt::carry_forward(before, design, ...); `stored` the plans made on `before`.
+/// Post: out.sweeps sorted by cell, one per alive cell of carried.topology; out.residual empty.
 Expected<Decomposition> continue_decomposition(const kernel::Model& design, const vt::AnalysisTopology& before,
-                                               const vt::AnalysisTopology& t, const std::vector<SweepPlan>& stored,
-                                               const std::vector<std::string>& sequence);
+                                               vt::CarriedTopology& carried, const std::vector<SweepPlan>& stored,
+                                               const DecomposeOptions& options);
 
 }  // namespace vtm::reasoners

@@ -56,6 +56,9 @@ std::string str(Vec3 p) { return fmt::format("({:.4g}, {:.4g}, {:.4g})", p.x, p.
 /// Why a replayed operation cannot stand on the variant, or nothing.
 using Refusal = std::optional<std::string>;
 
+/// A stored analysis id -> its carried id, per dimension (vertex, edge, face, body).
+using IdMaps = std::array<std::map<std::uint32_t, std::uint32_t>, 4>;
+
 /// One operation of the stored history, read back as the operator call that made it, and
 /// replayed on the variant's topology `t` with its virtual geometry re-projected (§4.3.1):
 ///  - a cutting piece that lay on a design face's surface (a sheet cut along the face of the
@@ -73,7 +76,18 @@ using Refusal = std::optional<std::string>;
 /// stored one was (the fit of a faceted surface is no closer).
 class Replay {
  public:
-  Replay(const AnalysisTopology& stored, AnalysisTopology& t, double tol) : s_(stored), t_(t), tol_(tol) {
+  Replay(const AnalysisTopology& stored, AnalysisTopology& t, const DesignMap& design, double tol)
+      : s_(stored), t_(t), design_(design), tol_(tol) {
+    // The design entities: each stored one is the variant's it maps to (its own index when
+    // the map is the identity).
+    auto count = [&](int dim) { return std::array{t.vertex_count(), t.edge_count(), t.face_count(), t.body_count()}[dim]; };
+    const AnalysisTopology::Parts p = stored.parts();
+    auto seed = [&](int dim, const auto& entities) {
+      for (std::uint32_t i = 0; i < entities.size(); ++i)
+        if (entities[i].host.design)
+          if (const auto to = design_index(dim, entities[i].host.id); to && *to < count(dim)) ids_[dim][i] = *to;
+    };
+    seed(0, p.vertices), seed(1, p.edges), seed(2, p.faces), seed(3, p.bodies);
     for (AFaceId f : s_.faces())
       for (const ALoop& l : s_.face(f).loops)
         for (const AOrientedEdge& oe : l.edges) {
@@ -83,8 +97,30 @@ class Replay {
     for (std::uint32_t v = 0; v < s_.vertex_count(); ++v) vertices_near_[cell_of(s_.vertex(AVertexId(v)).point)].push_back(AVertexId(v));
   }
 
-  /// Replays the records of one operation (all with one operation number).
-  Refusal operation(std::span<const VtRecord> rs) {
+  const IdMaps& ids() const { return ids_; }
+
+  /// Records what a replayed operation made as the stored entities it stands for; false when
+  /// it made another number or kind of entity (then the topologies part ways).
+  bool made(std::span<const VtRecord> stored, std::span<const VtRecord> now) {
+    if (stored.size() != now.size()) return false;
+    for (std::size_t k = 0; k < stored.size(); ++k) {
+      if (stored[k].virtual_dim != now[k].virtual_dim || stored[k].kind != now[k].kind) return false;
+      ids_[static_cast<std::size_t>(stored[k].virtual_dim)][stored[k].virtual_id] = now[k].virtual_id;
+    }
+    return true;
+  }
+
+  /// The variant's design entity a stored design entity (kernel index) is, if any.
+  std::optional<std::uint32_t> design_index(int dim, std::uint32_t stored) const {
+    const auto& to = design_.to[static_cast<std::size_t>(dim)];
+    if (design_.identity()) return stored;
+    return stored < to.size() ? to[stored] : std::nullopt;
+  }
+
+  /// Replays the records of one operation (all with one operation number); `stored_edges`:
+  /// how many edges the stored topology had before it.
+  Refusal operation(std::span<const VtRecord> rs, std::size_t stored_edges) {
+    stored_edges_ = stored_edges;
     const VtRecord& r = rs.front();
     switch (r.kind) {
       case VtOperation::SplitEdge: return split_edge(r);
@@ -95,11 +131,24 @@ class Replay {
   }
 
  private:
+  template <class IdT>
+  std::optional<IdT> carried(int dim, IdT stored) const {
+    const auto it = ids_[static_cast<std::size_t>(dim)].find(stored.value());
+    return it == ids_[static_cast<std::size_t>(dim)].end() ? std::nullopt : std::optional(IdT(it->second));
+  }
+  std::optional<AVertexId> V(AVertexId v) const { return carried(0, v); }
+  std::optional<AEdgeId> E(AEdgeId e) const { return carried(1, e); }
+  std::optional<AFaceId> F(AFaceId f) const { return carried(2, f); }
+  std::optional<ABodyId> B(ABodyId b) const { return carried(3, b); }
+  /// How far a stored vertex the variant has moved.
+  Vec3 moved(AVertexId v) const { return t_.vertex(*V(v)).point - s_.vertex(v).point; }
+
   Refusal split_edge(const VtRecord& r) {
-    const AEdgeId e(r.host.id);
+    const AEdgeId se(r.host.id);
     const AVertexId v(r.virtual_id);
-    if (!t_.edge(e).alive) return fmt::format("edge {} is not there to split", e.value());
-    const std::vector<Vec3>& poly = t_.edge(e).polyline;
+    const auto e = E(se);
+    if (!e || !t_.edge(*e).alive) return fmt::format("its host edge {} is not on the variant", se.value());
+    const std::vector<Vec3>& poly = t_.edge(*e).polyline;
     const Vec3 was = s_.vertex(v).point;
     // The vertex lies on its edge and on the plane of every planar piece through it: of the
     // stored point (if still on the edge) and the points where those planes cross the edge,
@@ -116,33 +165,39 @@ class Replay {
     for (const Vec3& q : candidates)
       if (!p || on_planes(q) > on_planes(*p) || (on_planes(q) == on_planes(*p) && kernel::distance(q, was) < kernel::distance(*p, was))) p = q;
     if (!p) {  // its place along its host, as a fraction of the host's length
-      const std::vector<Vec3>& then = s_.edge(e).polyline;
+      const std::vector<Vec3>& then = s_.edge(se).polyline;
       p = kernel::polyline_point_at(poly, kernel::arc_length_at(then, was) / kernel::polyline_length(then));
     }
     if (std::min(kernel::distance(*p, poly.front()), kernel::distance(*p, poly.back())) <= tol_)
       return fmt::format("parasite vertex {} (stored at {}) falls on an end of its host edge {} (from {} to {}) on the variant",
-                         v.value(), str(was), e.value(), str(poly.front()), str(poly.back()));
-    t_.split_edge(e, *p);
+                         v.value(), str(was), se.value(), str(poly.front()), str(poly.back()));
+    t_.split_edge(*e, *p);
     return {};
   }
 
   /// split_face: a chord (or a bridge between two loops) along the parasite edge's path.
   Refusal split_face(const VtRecord& r) {
-    const AFaceId f(r.host.id);
-    if (!t_.face(f).alive) return fmt::format("face {} is not there to split", f.value());
+    const AFaceId sf(r.host.id);
+    const auto f = F(sf);
+    if (!f || !t_.face(*f).alive) return fmt::format("face {} is not on the variant", sf.value());
     const AEdge& pe = s_.edge(AEdgeId(r.virtual_id));
-    std::vector<Vec3> path = followed(pe, &s_.face(f).surface);
-    if (!(t_.face(f).surface == s_.face(f).surface) || path != pe.polyline)
-      for (std::size_t i = 1; i + 1 < path.size(); ++i) path[i] = onto_surface(t_.face(f).surface, path[i]);
-    if (Refusal no = on_surface(t_.face(f).surface, path, s_.face(f).surface, pe.polyline, r.virtual_id)) return no;
-    t_.split_face(f, pe.start, pe.end, std::vector<Vec3>(path.begin() + 1, path.end() - 1));
+    const auto a = V(pe.start), b = V(pe.end);
+    if (!a || !b) return fmt::format("an end of parasite edge {} is not on the variant", r.virtual_id);
+    const kernel::Surface& surface = t_.face(*f).surface;
+    std::vector<Vec3> path = followed(pe, &s_.face(sf).surface);
+    if (!(surface == s_.face(sf).surface) || path != pe.polyline)
+      for (std::size_t i = 1; i + 1 < path.size(); ++i) path[i] = onto_surface(surface, path[i]);
+    if (Refusal no = on_surface(surface, path, s_.face(sf).surface, pe.polyline, r.virtual_id)) return no;
+    t_.split_face(*f, *a, *b, std::vector<Vec3>(path.begin() + 1, path.end() - 1));
     return {};
   }
 
   /// imprint_loop: the ring of its parasite edges, broken at its parasite vertices.
   Refusal imprint(std::span<const VtRecord> rs) {
-    const AFaceId f(rs.front().host.id);
-    if (!t_.face(f).alive) return fmt::format("face {} is not there to split", f.value());
+    const AFaceId sf(rs.front().host.id);
+    const auto fc = F(sf);
+    if (!fc || !t_.face(*fc).alive) return fmt::format("face {} is not on the variant", sf.value());
+    const AFaceId f = *fc;
     std::vector<Vec3> was, ring;
     std::vector<std::size_t> breaks;
     for (const VtRecord& x : rs)
@@ -154,29 +209,33 @@ class Replay {
     // Each ring point at a vertex, or across the face from one (a projected loop), follows it;
     // the points between blend the moves of the two nearest such, by arc length round the ring.
     std::vector<std::optional<Vec3>> move(was.size());
-    const auto* plane = std::get_if<kernel::Plane>(&s_.face(f).surface);
+    const auto* plane = std::get_if<kernel::Plane>(&s_.face(sf).surface);
     for (std::size_t i = 0; i < was.size(); ++i)
-      if (const auto v = vertex_at(was[i])) move[i] = t_.vertex(*v).point - s_.vertex(*v).point;
-      else if (const auto u = plane ? vertex_across(was[i], *plane) : std::nullopt) move[i] = t_.vertex(*u).point - s_.vertex(*u).point;
+      if (const auto v = vertex_at(was[i])) move[i] = moved(*v);
+      else if (const auto u = plane ? vertex_across(was[i], *plane) : std::nullopt) move[i] = moved(*u);
     ring = blended(was, move, true);
-    if (!(t_.face(f).surface == s_.face(f).surface) || ring != was)
+    if (!(t_.face(f).surface == s_.face(sf).surface) || ring != was)
       for (Vec3& q : ring) q = onto_surface(t_.face(f).surface, q);
-    if (Refusal no = on_surface(t_.face(f).surface, ring, s_.face(f).surface, was, rs.front().virtual_id)) return no;
+    if (Refusal no = on_surface(t_.face(f).surface, ring, s_.face(sf).surface, was, rs.front().virtual_id)) return no;
     t_.imprint_loop(f, ring, breaks);
     return {};
   }
 
   Refusal orphan_edge(const VtRecord& r) {
     const AEdge& oe = s_.edge(AEdgeId(r.virtual_id));
+    const auto a = V(oe.start), b = V(oe.end);
+    if (!a || !b) return fmt::format("an end of orphan edge {} is not on the variant", r.virtual_id);
     const std::vector<Vec3> path = followed(oe);
-    t_.add_orphan_edge(oe.start, oe.end, std::vector<Vec3>(path.begin() + 1, path.end() - 1));
+    t_.add_orphan_edge(*a, *b, std::vector<Vec3>(path.begin() + 1, path.end() - 1));
     return {};
   }
 
   /// split_body: each parasite face's loops as they were made (the edges later splits cut
   /// into subsets read back as the edge they came from) on its surface on the variant.
   Refusal split_body(std::span<const VtRecord> rs) {
-    const ABodyId b(rs.front().host.id);
+    const ABodyId sb(rs.front().host.id);
+    const auto b = B(sb);
+    if (!b || !t_.body(*b).alive) return fmt::format("body {} is not on the variant", sb.value());
     std::vector<CutPiece> pieces;
     for (const VtRecord& x : rs) {
       if (x.virtual_dim != 2) continue;
@@ -187,7 +246,7 @@ class Replay {
       std::vector<Vec3> points, was;
       for (const ALoop& l : pf.loops) {
         auto loop = as_made(l);
-        if (!loop) return fmt::format("parasite face {}: an edge of its loops has no ancestor on the variant", x.virtual_id);
+        if (!loop) return fmt::format("parasite face {}: an edge of its loops is not on the variant", x.virtual_id);
         for (const AOrientedEdge& oe : loop->edges) {
           const auto& now = t_.edge(oe.edge).polyline;
           points.insert(points.end(), now.begin(), now.end());
@@ -201,9 +260,7 @@ class Replay {
       if (Refusal no = on_surface(piece.surface, points, pf.surface, was, x.virtual_id)) return no;
       pieces.push_back(std::move(piece));
     }
-    if (!t_.body(b).alive) return fmt::format("body {} is not there to split", b.value());
-    if (!t_.separates(b, pieces)) return fmt::format("the cutting pieces no longer separate body {}", b.value());
-    t_.split_body(b, std::move(pieces));
+    t_.split_body(*b, std::move(pieces));  // its precondition (the pieces separate b) is checked there
     return {};
   }
 
@@ -225,9 +282,10 @@ class Replay {
       if (s_.face(AFaceId(d)).host.design) candidates.push_back(d);
     for (std::uint32_t d : candidates) {
       const AFace& design = s_.face(AFaceId(d));
-      if (d >= t_.face_count() || !kernel::same_surface(design.surface, was, 1e-9, tol_)) continue;
-      if (kernel::same_surface(t_.face(AFaceId(d)).surface, was, 1e-9, tol_)) break;
-      now = t_.face(AFaceId(d)).surface;
+      const auto to = F(AFaceId(d));
+      if (!to || !kernel::same_surface(design.surface, was, 1e-9, tol_)) continue;
+      if (kernel::same_surface(t_.face(*to).surface, was, 1e-9, tol_)) break;
+      now = t_.face(*to).surface;
       if (auto* pl = std::get_if<kernel::Plane>(&now); pl && kernel::dot(pl->normal, std::get<kernel::Plane>(was).normal) < 0)
         pl->normal = -1.0 * pl->normal;
       break;
@@ -242,15 +300,15 @@ class Replay {
   std::vector<Vec3> followed(const AEdge& e, const kernel::Surface* on = nullptr) const {
     const std::vector<Vec3>& poly = e.polyline;
     std::vector<std::optional<Vec3>> move(poly.size());
-    move.front() = t_.vertex(e.start).point - s_.vertex(e.start).point;
-    move.back() = t_.vertex(e.end).point - s_.vertex(e.end).point;
+    move.front() = moved(e.start);
+    move.back() = moved(e.end);
     const auto* plane = on ? std::get_if<kernel::Plane>(on) : nullptr;
     for (std::size_t i = 1; i + 1 < poly.size(); ++i)
-      if (const auto v = vertex_at(poly[i])) move[i] = t_.vertex(*v).point - s_.vertex(*v).point;
+      if (const auto v = vertex_at(poly[i])) move[i] = moved(*v);
       else if (const auto u = plane ? vertex_across(poly[i], *plane) : std::nullopt)
-        move[i] = t_.vertex(*u).point - s_.vertex(*u).point;  // a projected corner moves with its vertex, along the normal
+        move[i] = moved(*u);  // a projected corner moves with its vertex, along the normal
     std::vector<Vec3> out = blended(poly, move, false);
-    out.front() = t_.vertex(e.start).point, out.back() = t_.vertex(e.end).point;
+    out.front() = t_.vertex(*V(e.start)).point, out.back() = t_.vertex(*V(e.end)).point;
     return out;
   }
 
@@ -291,7 +349,7 @@ class Replay {
   std::optional<AVertexId> vertex_across(Vec3 p, const kernel::Plane& pl) const {
     std::optional<AVertexId> best;
     double best_d = 0;
-    for (std::uint32_t i = 0; i < t_.vertex_count() && i < s_.vertex_count(); ++i) {
+    for (const auto& [i, to] : ids_[0]) {
       const Vec3 d = s_.vertex(AVertexId(i)).point - p;
       const double along = kernel::dot(d, pl.normal);
       if (kernel::norm(d - along * pl.normal) > tol_ || std::abs(along) <= tol_) continue;
@@ -308,7 +366,7 @@ class Replay {
         for (long dk = -1; dk <= 1; ++dk)
           if (const auto it = vertices_near_.find({i + di, j + dj, k + dk}); it != vertices_near_.end())
             for (AVertexId v : it->second)
-              if (v.value() < t_.vertex_count() && kernel::distance(s_.vertex(v).point, p) <= tol_) return v;
+              if (V(v) && kernel::distance(s_.vertex(v).point, p) <= tol_) return v;
     return std::nullopt;
   }
   std::array<long, 3> cell_of(Vec3 p) const {
@@ -319,16 +377,17 @@ class Replay {
   /// A loop as the operation that made it saw it: edges the topology did not hold yet (made
   /// by later splits) become the edge they are subsets of, a run of them one edge.
   std::optional<ALoop> as_made(const ALoop& l) const {
-    const std::size_t existing = t_.edge_count();
     ALoop out;
     for (const AOrientedEdge& oe : l.edges) {
       AEdgeId e = oe.edge;
-      while (e.value() >= existing) {
+      while (e.value() >= stored_edges_) {
         const AEdge& x = s_.edge(e);
         if (x.kind != Kind::Subset || x.host.dim != 1 || x.host.design) return std::nullopt;
         e = AEdgeId(x.host.id);
       }
-      if (out.edges.empty() || !(out.edges.back() == AOrientedEdge{e, oe.sense})) out.edges.push_back({e, oe.sense});
+      const auto to = E(e);
+      if (!to) return std::nullopt;
+      if (out.edges.empty() || !(out.edges.back() == AOrientedEdge{*to, oe.sense})) out.edges.push_back({*to, oe.sense});
     }
     if (out.edges.size() > 1 && out.edges.front() == out.edges.back()) out.edges.pop_back();
     return out;
@@ -355,7 +414,10 @@ class Replay {
 
   const AnalysisTopology& s_;
   AnalysisTopology& t_;
+  const DesignMap& design_;
   double tol_;
+  IdMaps ids_;
+  std::size_t stored_edges_ = 0;
   std::map<AVertexId, std::vector<AFaceId>> pieces_at_;  // stored vertex -> the cutting pieces through it
   std::map<AEdgeId, std::vector<AFaceId>> faces_at_;     // stored edge -> the alive stored faces using it
   std::map<std::array<long, 3>, std::vector<AVertexId>> vertices_near_;  // grid cell (10 tol) -> stored vertices in it
@@ -366,41 +428,68 @@ Diagnostic refused(std::string why) { return {"not_carried", "decomposition not 
 
 }  // namespace
 
-Expected<AnalysisTopology> carry_forward(const AnalysisTopology& stored, const kernel::Model& variant, double tol) {
-  AnalysisTopology t = AnalysisTopology::from_design(variant);
-  // The operations name their hosts by index: the variant's design topology must have the
-  // stored design's entities, as many of each (their boundaries are compared at the end).
+Expected<CarriedTopology> carry_forward(const AnalysisTopology& stored, const kernel::Model& variant, const DesignMap& design,
+                                        double tol) {
+  CarriedTopology out{AnalysisTopology::from_design(variant), {}, {}};
+  AnalysisTopology& t = out.topology;
   const AnalysisTopology::Parts a = stored.parts();
   auto designed = [](const auto& v) { return std::count_if(v.begin(), v.end(), [](const auto& x) { return x.host.design; }); };
-  const std::array<std::ptrdiff_t, 4> was{designed(a.vertices), designed(a.edges), designed(a.faces), designed(a.bodies)};
-  const std::array<std::size_t, 4> is{t.vertex_count(), t.edge_count(), t.face_count(), t.body_count()};
-  static constexpr std::array<const char*, 4> kinds{"vertices", "edges", "faces", "bodies"};
-  for (int d = 0; d < 4; ++d)
-    if (static_cast<std::size_t>(was[d]) != is[d])
-      return refused(fmt::format("the stored design has {} {}, the variant {}", was[d], kinds[d], is[d]));
+  if (design.identity()) {
+    // The operations name their hosts by index: the variant's design topology must have the
+    // stored design's entities, as many of each.
+    const std::array<std::ptrdiff_t, 4> was{designed(a.vertices), designed(a.edges), designed(a.faces), designed(a.bodies)};
+    const std::array<std::size_t, 4> is{t.vertex_count(), t.edge_count(), t.face_count(), t.body_count()};
+    static constexpr std::array<const char*, 4> kinds{"vertices", "edges", "faces", "bodies"};
+    for (int d = 0; d < 4; ++d)
+      if (static_cast<std::size_t>(was[d]) != is[d])
+        return refused(fmt::format("the stored design has {} {}, the variant {}", was[d], kinds[d], is[d]));
+  }
   const auto& history = stored.history();
-  Replay replay(stored, t, tol);
+  Replay replay(stored, t, design, tol);
+  std::size_t stored_edges = static_cast<std::size_t>(designed(a.edges));
   for (std::size_t i = 0; i < history.size();) {
     std::size_t j = i;
     while (j < history.size() && history[j].operation == history[i].operation) ++j;
     const std::span<const VtRecord> rs(history.data() + i, j - i);
+    const VtRecord& r = rs.front();
     const std::size_t before = t.history().size();
+    const std::array<std::size_t, 4> size{t.vertex_count(), t.edge_count(), t.face_count(), t.body_count()};
     Refusal no;
     try {
-      no = replay.operation(rs);
+      no = replay.operation(rs, stored_edges);
     } catch (const ContractError& e) {  // the operator's own precondition, on the variant's geometry
       no = e.what();
+      // An operator checks its preconditions before it changes anything; one that threw
+      // half way would leave the topology unusable.
+      if (size != std::array{t.vertex_count(), t.edge_count(), t.face_count(), t.body_count()} || t.history().size() != before)
+        return refused(fmt::format("operation {} ({}) failed half way on the variant: {}", r.operation, to_string(r.kind), *no));
     }
-    const VtRecord& r = rs.front();
-    if (!no && !std::equal(rs.begin(), rs.end(), t.history().begin() + static_cast<std::ptrdiff_t>(before), t.history().end()))
-      no = "it made other entities than the stored ones";
-    if (no)
-      return refused(fmt::format("operation {} ({} of {} {}): {}", r.operation, to_string(r.kind), r.host.dim < 0 ? "no" : "entity",
-                                 r.host.dim < 0 ? 0 : r.host.id, *no));
+    const std::string what = fmt::format("operation {} ({} of {} {})", r.operation, to_string(r.kind),
+                                         r.host.dim < 0 ? "no" : "entity", r.host.dim < 0 ? 0 : r.host.id);
+    if (no) out.skipped.push_back(what + ": " + *no);
+    else if (!replay.made(rs, std::span(t.history()).subspan(before)))
+      return refused(what + ": it made other entities on the variant than on the stored design");
+    for (const VtRecord& x : rs)
+      if (x.virtual_dim == 1) stored_edges = std::max<std::size_t>(stored_edges, x.virtual_id + 1);
     i = j;
   }
-  if (std::string gap = structure_gap(stored, t); !gap.empty()) return refused(gap);
-  return t;
+  out.ids = replay.ids();
+  return out;
+}
+
+DesignMap design_map(const Cds& cds, const DesignClassification& dc) {
+  DesignMap m;
+  for (const Entity& e : cds.entities) {
+    if (e.origin != Origin::Design) continue;
+    const int dim = e.type == EntityType::Vertex ? 0 : e.type == EntityType::Edge ? 1 : e.type == EntityType::Face ? 2
+                  : e.type == EntityType::Body   ? 3 : -1;
+    if (dim < 0) continue;
+    auto& to = m.to[static_cast<std::size_t>(dim)];
+    if (to.size() <= e.design_index) to.resize(e.design_index + 1);
+    const StoredEntityClass& c = stored_class(dc, e.id);
+    if (c.change != DesignChange::Deprecated) to[e.design_index] = fresh_class(dc, c.fresh).design_index;
+  }
+  return m;
 }
 
 }  // namespace vtm::vt

@@ -8,34 +8,81 @@
 /// back as the operator calls that made it and replayed, in order, on the design topology of
 /// a variant. Operators number what they make one after the other, so on a variant whose
 /// design topology is the stored one entity for entity (a change of dimensions: the paper's
-/// Figure 5(c)) the replay makes every virtual entity again under its stored id.
+/// Figure 5(c)) the replay makes every virtual entity again under its stored id. When a feature
+/// was added or removed, the design classification (§4.1) says which variant entity each
+/// stored design entity is (DesignMap), and each operation is replayed on the entities its
+/// inputs map to: the ids differ, and CarriedTopology says which is which.
 ///
 /// The virtual geometry is the stored one, on the variant's hosts (§4.3.1): a parasite vertex
 /// is put back at its point, projected onto its host edge; a parasite edge follows its path
 /// between its (possibly moved) ends; a cutting piece keeps its surface. Each is checked on the
 /// variant: a parasite vertex must still lie on its host edge, a path, ring or cutting piece on
 /// a plane must still lie on it, and one on a curved surface must find that surface and its
-/// points where they were. Where a check fails the replay stops with the operation, the entity
-/// and the reason: the variant's own geometry has moved away from the stored virtual geometry
-/// (a cut that followed a face which moved, a hole imprinted at its old size), and the caller
-/// decomposes the variant afresh. The strategies of the cells are re-checked by the reasoners
-/// (reasoners/decompose.h continue_decomposition).
+/// points where they were. Where a check fails, or an input of the operation is not on the
+/// variant (a deprecated design entity, or what a skipped operation would have made), the
+/// operation is skipped, with the reason: the variant's own geometry has moved away from the
+/// stored virtual geometry there (a cut that followed a face which moved otherwise, a feature
+/// removed). The strategies of the cells are re-checked, and the cells the skipped operations
+/// leave whole decomposed again, by the reasoners (reasoners/decompose.h
+/// continue_decomposition).
 #pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "kernel/expected.h"
 #include "kernel/model.h"
 #include "vt/analysis_topology.h"
+#include "vt/cds.h"
+#include "vt/design_classification.h"
 
 namespace vtm::vt {
 
-/// Pre: stored is a valid analysis topology whose history holds split operations only (its
-/// merges, if any, are refused with a Diagnostic); tol > 0 (the distance within which a point
-/// lies on a curve or surface).
-/// Post, on success: the result is valid, made from from_design(variant) by stored's history;
-/// its entities are stored's, id for id, with the same kinds, hosts, boundaries and history,
-/// and the variant's geometry. On failure a Diagnostic (code "not_carried") names the first
-/// operation that does not replay, its entity, and why; nothing else is changed.
+/// Which of the variant's design entities each stored design entity is, by kernel index, per
+/// dimension (vertices, edges, faces, bodies); nullopt: it has none (deprecated). All empty:
+/// the identity (the variant's design topology is the stored one, entity for entity).
+struct DesignMap {
+  std::array<std::vector<std::optional<std::uint32_t>>, 4> to;
+  bool identity() const {
+    return std::all_of(to.begin(), to.end(), [](const auto& v) { return v.empty(); });
+  }
+};
+
+/// The design classification (§4.1) as a DesignMap: each stored design entity of `cds` that
+/// is not deprecated -> the kernel index of the variant entity it is.
+DesignMap design_map(const Cds& cds, const DesignClassification& dc);
+
+/// The stored decomposition on the variant: the topology, which stored analysis entity each
+/// carried one is, and the operations that were not replayed.
+struct CarriedTopology {
+  AnalysisTopology topology;
+  /// Per dimension (vertex, edge, face, body): stored analysis id -> carried id, for every
+  /// stored entity the carried topology has (the variant's design entities it maps to, and
+  /// what the replayed operations made).
+  std::array<std::map<std::uint32_t, std::uint32_t>, 4> ids;
+  /// One line per operation not replayed: its number, kind and host, and why (an input the
+  /// variant does not have, or virtual geometry the variant left behind). An operation whose
+  /// input was not replayed is not replayed either, so what a skipped split would have made
+  /// stays whole: a superset of the stored cells there (§4.4), for the reasoners to decompose
+  /// again.
+  std::vector<std::string> skipped;
+};
+
+/// Pre: stored is a valid analysis topology whose history holds split operations (a merge is
+/// skipped); tol > 0 (the distance within which a point lies on a curve or surface); design
+/// maps stored design entities to the variant's (identity: the same by index, and then the
+/// variant must have as many of each, else a Diagnostic).
+/// Post: the carried topology is valid; an operation is replayed on the entities its inputs
+/// map to, with its virtual geometry re-projected and checked, or skipped (above). A
+/// Diagnostic (code "not_carried") only when the replay cannot go on: an operation made
+/// other entities than the stored one, or an operator failed half way.
 /// Complexity: O(operations x faces) (each split rewrites the loops that use its edge).
-Expected<AnalysisTopology> carry_forward(const AnalysisTopology& stored, const kernel::Model& variant, double tol);
+Expected<CarriedTopology> carry_forward(const AnalysisTopology& stored, const kernel::Model& variant, const DesignMap& design,
+                                        double tol);
 
 }  // namespace vtm::vt

@@ -213,8 +213,10 @@ TEST_CASE("app/update: a hole removed and added again keeps the cells away from 
   require_local_update(run, 1);
   const nlohmann::json a = read_json(run / "report.json");
   CHECK(a["update"]["correspondence"] == "by geometry");
-  // Other design entities: the decomposition cannot be replayed by index, and says why.
-  CHECK_THAT(a["update"]["decomposition"].get<std::string>(), Catch::StartsWith("decomposed afresh: the stored design has"));
+  // Other design entities: the decomposition is replayed through the design classification,
+  // and the cell that had the hole (its plan names the hole's face) is decomposed again.
+  CHECK_THAT(a["update"]["decomposition"].get<std::string>(),
+             Catch::StartsWith("carried forward") && Catch::Contains("1 stored cells decomposed again"));
   const auto& cl = a["update"]["classification"];
   CHECK(cl["faces"]["deprecated"] == 1);  // the hole's side
   CHECK(cl["edges"]["deprecated"] == 2);  // its two rims

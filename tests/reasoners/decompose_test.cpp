@@ -237,15 +237,20 @@ TEST_CASE("reasoners/decompose: the L-bracket's decomposition carried onto a thi
   REQUIRE(d.sweeps.size() == 3);
   const kernel::Model thicker =
       kernel::build_model("union() { cube(size = [100, 40, 5]); cube(size = [6, 40, 80]); }", "l6.csg").model;
-  const Expected<vt::AnalysisTopology> carried = vt::carry_forward(t, thicker, model_tolerance(thicker));
+  Expected<vt::CarriedTopology> carried = vt::carry_forward(t, thicker, {}, model_tolerance(thicker));
   INFO(carried.error().message);
   REQUIRE(carried);
-  const Expected<Decomposition> again = continue_decomposition(thicker, t, carried.value(), d.sweeps, d.sequence);
+  vt::CarriedTopology k = std::move(carried).value();
+  DecomposeOptions options;
+  options.fallbacks.clear();
+  options.sequence = d.sequence;
+  const Expected<Decomposition> again = continue_decomposition(thicker, t, k, d.sweeps, options);
+  INFO(again.error().message);
   REQUIRE(again);
   const Decomposition& c = again.value();
   REQUIRE(c.sweeps.size() == 3);
   CHECK(c.residual.empty());
-  check_plans(thicker, carried.value(), c);
+  check_plans(thicker, k.topology, c);
   // The same cells and faces; the upright's sheet is 6 thick now, the base's 5 as before.
   std::vector<double> lengths;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -257,11 +262,34 @@ TEST_CASE("reasoners/decompose: the L-bracket's decomposition carried onto a thi
   std::sort(lengths.begin(), lengths.end());
   CHECK(lengths[0] == Approx(5));
   CHECK(std::count_if(lengths.begin(), lengths.end(), [](double x) { return std::abs(x - 6) < 1e-9; }) >= 1);
-  SECTION("a stored plan whose cell the variant does not have is refused, naming the cell") {
-    std::vector<SweepPlan> stale = d.sweeps;
-    stale[0].cell = vt::ABodyId(0);  // the design body, split by the decomposition
-    const Expected<Decomposition> no = continue_decomposition(thicker, t, carried.value(), stale, d.sequence);
-    REQUIRE_FALSE(no);
-    CHECK_THAT(no.error().message, Catch::Contains("cell 0") && Catch::Contains("not a cell of the variant"));
-  }
+}
+
+TEST_CASE("reasoners/decompose: a stored cell the carry did not make whole is decomposed again", "[reasoners][update]") {
+  // The L-bracket carried onto itself, but one cell left out of what was carried (as when the
+  // split that made it was skipped): that cell has no stored plan to stand on, the reasoners
+  // decompose it again (§4.4), and the other two keep their plans as stored.
+  const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  const Decomposition d = decompose(m, t);
+  REQUIRE(d.sweeps.size() == 3);
+  Expected<vt::CarriedTopology> carried = vt::carry_forward(t, m, {}, model_tolerance(m));
+  REQUIRE(carried);
+  vt::CarriedTopology k = std::move(carried).value();
+  const vt::ABodyId lost = d.sweeps[0].cell;
+  k.ids[3].erase(lost.value());
+  DecomposeOptions options;
+  options.fallbacks.clear();
+  options.sequence = d.sequence;
+  const Expected<Decomposition> again = continue_decomposition(m, t, k, d.sweeps, options);
+  INFO(again.error().message);
+  REQUIRE(again);
+  const Decomposition& c = again.value();
+  CHECK(c.residual.empty());
+  REQUIRE(c.sweeps.size() == 3);
+  check_plans(m, k.topology, c);
+  CHECK(std::find(c.notes.begin(), c.notes.end(),
+                  "stored cell " + std::to_string(lost.value()) + " is not carried whole; decomposed again") != c.notes.end());
+  for (std::size_t i = 1; i < 3; ++i)
+    CHECK(std::any_of(c.sweeps.begin(), c.sweeps.end(), [&](const SweepPlan& s) { return s == d.sweeps[i]; }));
+  CHECK(std::any_of(c.sweeps.begin(), c.sweeps.end(), [&](const SweepPlan& s) { return s.cell == lost; }));
 }

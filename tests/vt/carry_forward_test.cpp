@@ -40,26 +40,30 @@ constexpr double kTol = 1e-6;
 TEST_CASE("vt/carry_forward: on the same design the replay gives the stored topology back", "[vt][update]") {
   const kernel::Model m = model_of(test::kLBracketCsg);
   const AnalysisTopology t = decomposed(m);
-  const Expected<AnalysisTopology> again = carry_forward(t, m, kTol);
+  const Expected<CarriedTopology> again = carry_forward(t, m, {}, kTol);
   REQUIRE(again);
-  CHECK(again.value() == t);  // geometry and history included
+  CHECK(again.value().skipped.empty());
+  CHECK(again.value().topology == t);  // geometry and history included
+  for (std::size_t d = 0; d < 4; ++d)
+    for (const auto& [from, to] : again.value().ids[d]) CHECK(from == to);
   // From the CDS, whose tombstones have no boundary: the same structure and alive geometry.
   Cds cds = make_cds(m, "hash");
   store_analysis(cds, m, t);
   const AnalysisTopology loaded = load_analysis(cds);
-  const Expected<AnalysisTopology> carried = carry_forward(loaded, m, kTol);
+  const Expected<CarriedTopology> carried = carry_forward(loaded, m, {}, kTol);
   REQUIRE(carried);
-  CHECK(structure_gap(loaded, carried.value()).empty());
-  CHECK(carried.value().history() == t.history());
-  for (AVertexId v : t.vertices()) CHECK(carried.value().vertex(v).point == t.vertex(v).point);
+  CHECK(structure_gap(loaded, carried.value().topology).empty());
+  CHECK(carried.value().topology.history() == t.history());
+  for (AVertexId v : t.vertices()) CHECK(carried.value().topology.vertex(v).point == t.vertex(v).point);
 }
 
 TEST_CASE("vt/carry_forward: a longer base leg keeps every parasite where it was", "[vt][update]") {
   const AnalysisTopology t = decomposed(model_of(test::kLBracketCsg));
   const kernel::Model longer = model_of(l_bracket(120, 5));
-  const Expected<AnalysisTopology> carried = carry_forward(t, longer, kTol);
+  const Expected<CarriedTopology> carried = carry_forward(t, longer, {}, kTol);
   REQUIRE(carried);
-  const AnalysisTopology& c = carried.value();
+  CHECK(carried.value().skipped.empty());
+  const AnalysisTopology& c = carried.value().topology;
   CHECK(structure_gap(t, c).empty());
   CHECK(c.check_valid().empty());
   for (AVertexId v : t.vertices())
@@ -72,9 +76,10 @@ TEST_CASE("vt/carry_forward: a longer base leg keeps every parasite where it was
 
 TEST_CASE("vt/carry_forward: a thicker upright moves the cut with the upright's face (two-way projection)", "[vt][update]") {
   const AnalysisTopology t = decomposed(model_of(test::kLBracketCsg));
-  const Expected<AnalysisTopology> carried = carry_forward(t, model_of(l_bracket(100, 6)), kTol);
+  const Expected<CarriedTopology> carried = carry_forward(t, model_of(l_bracket(100, 6)), {}, kTol);
   REQUIRE(carried);
-  const AnalysisTopology& c = carried.value();
+  CHECK(carried.value().skipped.empty());
+  const AnalysisTopology& c = carried.value().topology;
   CHECK(structure_gap(t, c).empty());
   CHECK(c.check_valid().empty());
   // The parasite vertices on the bottom edges and the cutting piece follow the face at x = 6.
@@ -89,43 +94,67 @@ TEST_CASE("vt/carry_forward: a thicker upright moves the cut with the upright's 
     }
 }
 
-TEST_CASE("vt/carry_forward: a cut the variant leaves behind, or another design topology, is refused with the reason", "[vt][update]") {
-  SECTION("a cut across the base at x = 50 (no design face beside it) on a base 40 long") {
-    // The parasite vertices keep their place along their edges (half way along the bottom
-    // ones), which leaves the cutting plane x = 50 behind: refused.
-    const kernel::Model m = model_of(test::kLBracketCsg);
-    AnalysisTopology t = AnalysisTopology::from_design(m);
-    const AVertexId a = t.split_edge(test::edge_through(t, {50, 0, 0}), {50, 0, 0}).vertex;
-    const AVertexId b = t.split_edge(test::edge_through(t, {50, 40, 0}), {50, 40, 0}).vertex;
-    const AVertexId c = t.split_edge(test::edge_through(t, {50, 0, 5}), {50, 0, 5}).vertex;
-    const AVertexId d = t.split_edge(test::edge_through(t, {50, 40, 5}), {50, 40, 5}).vertex;
-    const AEdgeId bottom = t.split_face(test::face_with(t, a, b, {0, 0, -1}), a, b).edge;
-    const AEdgeId top = t.split_face(test::face_with(t, c, d, {0, 0, 1}), c, d).edge;
-    const AEdgeId side0 = t.split_face(test::face_with(t, a, c, {0, -1, 0}), a, c).edge;
-    const AEdgeId side1 = t.split_face(test::face_with(t, b, d, {0, 1, 0}), b, d).edge;
-    t.split_body(t.bodies().front(),
-                 {test::from_to(t, bottom, a), test::from_to(t, side1, b), test::from_to(t, top, d), test::from_to(t, side0, c)},
-                 kernel::Plane{{50, 20, 2.5}, {1, 0, 0}});
-    test::require_valid(t);
-    const Expected<AnalysisTopology> carried = carry_forward(t, model_of(l_bracket(40, 5)), kTol);
+TEST_CASE("vt/carry_forward: a cut the variant leaves behind is skipped, and its body stays whole", "[vt][update]") {
+  // A cut across the base at x = 50 (no design face beside it) on a base 40 long: the
+  // parasite vertices keep their place along their edges (half way along the bottom ones),
+  // which leaves the cutting plane x = 50 behind.
+  const kernel::Model m = model_of(test::kLBracketCsg);
+  AnalysisTopology t = AnalysisTopology::from_design(m);
+  const AVertexId a = t.split_edge(test::edge_through(t, {50, 0, 0}), {50, 0, 0}).vertex;
+  const AVertexId b = t.split_edge(test::edge_through(t, {50, 40, 0}), {50, 40, 0}).vertex;
+  const AVertexId c = t.split_edge(test::edge_through(t, {50, 0, 5}), {50, 0, 5}).vertex;
+  const AVertexId d = t.split_edge(test::edge_through(t, {50, 40, 5}), {50, 40, 5}).vertex;
+  const AEdgeId bottom = t.split_face(test::face_with(t, a, b, {0, 0, -1}), a, b).edge;
+  const AEdgeId top = t.split_face(test::face_with(t, c, d, {0, 0, 1}), c, d).edge;
+  const AEdgeId side0 = t.split_face(test::face_with(t, a, c, {0, -1, 0}), a, c).edge;
+  const AEdgeId side1 = t.split_face(test::face_with(t, b, d, {0, 1, 0}), b, d).edge;
+  const SplitBodyResult cut =
+      t.split_body(t.bodies().front(),
+                   {test::from_to(t, bottom, a), test::from_to(t, side1, b), test::from_to(t, top, d), test::from_to(t, side0, c)},
+                   kernel::Plane{{50, 20, 2.5}, {1, 0, 0}});
+  test::require_valid(t);
+  const Expected<CarriedTopology> carried = carry_forward(t, model_of(l_bracket(40, 5)), {}, kTol);
+  REQUIRE(carried);
+  const CarriedTopology& k = carried.value();
+  REQUIRE(k.skipped.size() == 1);
+  CHECK_THAT(k.skipped[0], Catch::Contains("split_body") && Catch::Contains("off its plane"));
+  CHECK(k.topology.check_valid().empty());
+  CHECK(k.topology.bodies().size() == 1);  // the split was not made: one cell, for the reasoners
+  CHECK_FALSE(k.ids[3].count(cut.bodies[0].value()));
+  CHECK_FALSE(k.ids[2].count(cut.face.value()));
+  // What came before the cut was carried: a at x = 20, half way along its edge as stored.
+  REQUIRE(k.ids[0].count(a.value()));
+  CHECK(k.topology.vertex(AVertexId(k.ids[0].at(a.value()))).point.x == Approx(20));
+}
+
+TEST_CASE("vt/carry_forward: through the design classification, the cut is carried onto a bracket with a hole added", "[vt][update]") {
+  const kernel::Model m = model_of(test::kLBracketCsg);
+  const AnalysisTopology t = decomposed(m);
+  const std::string holed = "difference() { " + l_bracket(100, 5) +
+                            " multmatrix([[1,0,0,60],[0,1,0,20],[0,0,1,-1],[0,0,0,1]]) { cylinder($fn = 12, $fa = 12, $fs = 2, "
+                            "h = 7, r1 = 4, r2 = 4); } }";
+  const kernel::Model variant = model_of(holed);
+  SECTION("by index, the other design entities are refused") {
+    const Expected<CarriedTopology> carried = carry_forward(t, variant, {}, kTol);
     REQUIRE_FALSE(carried);
     CHECK(carried.error().code == "not_carried");
-    CHECK_THAT(carried.error().message, Catch::Contains("split_body") && Catch::Contains("off its plane"));
-    // Up to the cut the replay held: on the variant the split would have put a at x = 20.
-    AnalysisTopology only_a = AnalysisTopology::from_design(m);
-    only_a.split_edge(test::edge_through(only_a, {50, 0, 0}), {50, 0, 0});
-    const Expected<AnalysisTopology> half = carry_forward(only_a, model_of(l_bracket(40, 5)), kTol);
-    REQUIRE(half);
-    CHECK(half.value().vertex(only_a.vertices().back()).point.x == Approx(20));
-  }
-  SECTION("a hole through the base: other design entities") {
-    const AnalysisTopology t = decomposed(model_of(test::kLBracketCsg));
-    const std::string holed = "difference() { " + l_bracket(100, 5) +
-                              " multmatrix([[1,0,0,60],[0,1,0,20],[0,0,1,-1],[0,0,0,1]]) { cylinder($fn = 12, $fa = 12, $fs = 2, "
-                              "h = 7, r1 = 4, r2 = 4); } }";
-    const Expected<AnalysisTopology> carried = carry_forward(t, model_of(holed), kTol);
-    REQUIRE_FALSE(carried);
     CHECK_THAT(carried.error().message, Catch::Contains("the stored design has"));
+  }
+  SECTION("through the classification, every operation is replayed on the entities it names") {
+    Cds cds = make_cds(m, "hash");
+    store_analysis(cds, m, t);
+    const DesignClassification dc = classify_design(cds, make_cds(variant, "other"));
+    const Expected<CarriedTopology> carried = carry_forward(load_analysis(cds), variant, design_map(cds, dc), kTol);
+    REQUIRE(carried);
+    const CarriedTopology& k = carried.value();
+    CHECK(k.skipped.empty());
+    CHECK(k.topology.check_valid().empty());
+    CHECK(k.topology.bodies().size() == 2);  // the base sheet (with the hole) and the rest
+    for (AVertexId v : t.vertices())
+      if (t.vertex(v).kind == Kind::Parasite) {
+        REQUIRE(k.ids[0].count(v.value()));
+        CHECK(k.topology.vertex(AVertexId(k.ids[0].at(v.value()))).point == t.vertex(v).point);
+      }
   }
 }
 
