@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "kernel/boolean_plan.h"
 #include "kernel/error.h"
 
 namespace vtm::kernel {
@@ -54,9 +55,37 @@ struct CorefinementVisitor : PMP::Corefinement::Default_visitor<Mesh> {
   }
 };
 
+/// A solid under evaluation and a box that encloses it (boolean_plan.h).
+struct Solid {
+  Mesh mesh;
+  Box3 box;
+};
+
+/// A box enclosing every point of m, from interval bounds of the exact coordinates.
+Box3 box_of(const Mesh& m) {
+  Box3 box;
+  for (Mesh::Vertex_index v : m.vertices()) {
+    const K::Point_3& p = m.point(v);
+    const auto x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y()), z = CGAL::to_interval(p.z());
+    box.add(Vec3{x.first, y.first, z.first}, Vec3{x.second, y.second, z.second});
+  }
+  return box;
+}
+
+PlanOp plan_op(SolidNode::Op op) {
+  switch (op) {
+    case SolidNode::Op::Union: return PlanOp::Union;
+    case SolidNode::Op::Difference: return PlanOp::Difference;
+    case SolidNode::Op::Intersection: return PlanOp::Intersection;
+    case SolidNode::Op::Leaf: break;
+  }
+  throw ContractError("plan_op: a leaf is no boolean");
+}
+
 class Evaluator {
  public:
-  explicit Evaluator(const SolidProgram& p) : program_(p) {
+  Evaluator(const SolidProgram& p, const BooleanOptions& options, BooleanStats& stats)
+      : program_(p), options_(options), stats_(stats) {
     for (std::uint32_t l = 0; l < p.leaves.size(); ++l) {
       first_source_.push_back(static_cast<std::uint32_t>(sources_.size()));
       for (std::uint32_t f = 0; f < p.leaves[l].mesh.faces.size(); ++f) sources_.push_back({l, f});
@@ -64,7 +93,7 @@ class Evaluator {
   }
 
   TriangleSoup run() {
-    Mesh result = eval(program_.root);
+    Mesh result = eval(program_.root).mesh;
     if (result.is_empty() || result.number_of_faces() == 0)
       throw InputError("empty result: the model's booleans leave no solid");
     return to_soup(result);
@@ -100,14 +129,53 @@ class Evaluator {
     return m;
   }
 
-  Mesh eval(const SolidNode& n) {
-    if (n.op == SolidNode::Op::Leaf) return build_leaf(static_cast<std::uint32_t>(n.leaf));
-    Mesh acc = eval(n.children.at(0));
-    for (std::size_t i = 1; i < n.children.size(); ++i) {
-      Mesh operand = eval(n.children[i]);
-      combine(n, acc, operand);
+  Solid eval(const SolidNode& n) {
+    if (n.op == SolidNode::Op::Leaf) {
+      const auto leaf = static_cast<std::uint32_t>(n.leaf);
+      const auto [lo, hi] = bounding_box(program_.leaves.at(leaf).mesh.points);
+      Solid s{build_leaf(leaf), {}};
+      s.box.add(lo, hi);
+      return s;
     }
+    std::vector<Solid> operands;
+    std::vector<Box3> boxes;
+    for (const SolidNode& child : n.children) {
+      operands.push_back(eval(child));
+      boxes.push_back(operands.back().box);
+    }
+    Solid acc = std::move(operands.at(0));
+    for (const PlanStep& step : plan_boolean(plan_op(n.op), boxes, options_.group_disjoint))
+      apply(n, step, acc, operands);
     return acc;
+  }
+
+  /// One step of the plan on the accumulator; operands used are left empty.
+  void apply(const SolidNode& n, const PlanStep& step, Solid& acc, std::vector<Solid>& operands) {
+    if (step.kind == PlanStep::Kind::Skip) {
+      ++stats_.skipped;
+      return;
+    }
+    if (step.kind == PlanStep::Kind::Add) {
+      ++stats_.added;
+      join(acc, operands.at(step.operands.at(0)));
+      return;
+    }
+    Solid tool = std::move(operands.at(step.operands.at(0)));
+    for (std::size_t k = 1; k < step.operands.size(); ++k) join(tool, operands.at(step.operands[k]));
+    combine(n, acc.mesh, tool.mesh);
+    if (n.op == SolidNode::Op::Union) acc.box.add(tool.box);
+    if (n.op == SolidNode::Op::Intersection) acc.box = box_of(acc.mesh);
+  }
+
+  /// a := a and b side by side (b's surface becomes more components of a), b emptied.
+  static void join(Solid& a, Solid& b) {
+    if (a.mesh.number_of_faces() == 0) {
+      a.mesh = std::move(b.mesh);
+    } else if (b.mesh.number_of_faces() > 0) {
+      a.mesh.join(b.mesh);  // also appends b's "f:src" values
+    }
+    a.box.add(b.box);
+    b.mesh.clear();
   }
 
   /// acc := acc (op) operand, in place.
@@ -122,6 +190,9 @@ class Evaluator {
       acc.clear();
       return;
     }
+    for (Mesh* m : {&acc, &operand})
+      if (m->has_garbage()) m->collect_garbage();
+    ++stats_.corefinements;
     ProvenanceState st{{{&acc, source_map(acc)}, {&operand, source_map(operand)}}, kNoSource};
     CorefinementVisitor vis;
     vis.st = &st;
@@ -168,12 +239,19 @@ class Evaluator {
   }
 
   const SolidProgram& program_;
+  const BooleanOptions& options_;
+  BooleanStats& stats_;
   std::vector<std::uint32_t> first_source_;  // per leaf: global id of its first face
   std::vector<FaceSource> sources_;          // global id -> (leaf, face)
 };
 
 }  // namespace
 
-TriangleSoup evaluate_booleans(const SolidProgram& program) { return Evaluator(program).run(); }
+TriangleSoup evaluate_booleans(const SolidProgram& program, const BooleanOptions& options, BooleanStats* stats) {
+  BooleanStats local;
+  TriangleSoup soup = Evaluator(program, options, local).run();
+  if (stats) *stats = local;
+  return soup;
+}
 
 }  // namespace vtm::kernel

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -30,10 +31,26 @@ struct TriangleSoup {
   std::vector<FaceSource> source;                        // one per triangle
 };
 
+struct BooleanOptions {
+  /// Gather operands whose boxes are apart into one corefinement (boolean_plan.h). false:
+  /// the plain left fold, one corefinement per operand (kept for tests and comparisons).
+  bool group_disjoint = true;
+};
+
+/// What the evaluation did, for tests and timings.
+struct BooleanStats {
+  std::size_t corefinements = 0;  // calls of CGAL's corefine_and_compute_*
+  std::size_t added = 0;          // union operands concatenated without a corefinement
+  std::size_t skipped = 0;        // difference tools apart from what they would cut
+};
+
 /// Pre: every leaf mesh is closed and outward oriented (as flatten_csg makes them).
-/// Post: a closed, outward-oriented triangle soup in which every triangle has a source.
-/// Throws InputError naming the .csg line for an open polyhedron, a non-manifold boolean
-/// result (solids that touch along an edge or at a point) and an empty result.
-TriangleSoup evaluate_booleans(const SolidProgram& program);
+/// Post: a closed, outward-oriented triangle soup in which every triangle has a source; the
+/// same solid and the same provenance with or without grouping (the triangulation inside a
+/// face may differ). Throws InputError naming the .csg line for an open polyhedron, a
+/// non-manifold boolean result (solids that touch along an edge or at a point) and an empty
+/// result.
+TriangleSoup evaluate_booleans(const SolidProgram& program, const BooleanOptions& options = {},
+                               BooleanStats* stats = nullptr);
 
 }  // namespace vtm::kernel
