@@ -3,12 +3,16 @@
 #include "kernel/boolean_eval.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -55,6 +59,122 @@ struct CorefinementVisitor : PMP::Corefinement::Default_visitor<Mesh> {
   }
 };
 
+using Tri = std::array<int, 3>;  // indices into a leaf's points
+
+/// p0p2 - p1p3 of CGAL's quad rule below, in the number type NT, from double coordinates.
+template <class NT>
+NT quad_criterion(const std::array<Vec3, 4>& q) {
+  struct V {
+    NT x, y, z;
+  };
+  const auto pt = [&](int i) {
+    const Vec3& v = q[static_cast<std::size_t>(i)];
+    return V{NT(v.x), NT(v.y), NT(v.z)};
+  };
+  const auto sub = [](const V& a, const V& b) { return V{a.x - b.x, a.y - b.y, a.z - b.z}; };
+  const auto cross = [](const V& a, const V& b) {
+    return V{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  };
+  const auto dot = [](const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  const V p0 = pt(0), p1 = pt(1), p2 = pt(2), p3 = pt(3);
+  const NT p1p3 = dot(cross(sub(p2, p1), sub(p3, p2)), cross(sub(p0, p3), sub(p1, p0)));
+  const NT p0p2 = dot(cross(sub(p1, p0), sub(p1, p2)), cross(sub(p3, p2), sub(p3, p0)));
+  return p0p2 - p1p3;
+}
+
+/// CGAL's rule for a quad (PMP::triangulate_faces, CGAL 5.5): the diagonal whose two
+/// triangles' area normals have the larger dot product, p0-p2 only when strictly larger;
+/// p[0] is the target of the face's halfedge, which Surface_mesh::add_face makes the
+/// polygon's first point. Decided exactly: interval arithmetic, and exact multiprecision
+/// floats (Mpzf: +, -, * of doubles are exact) for ties, as every rectangle is.
+std::array<Tri, 2> split_quad(const std::vector<Vec3>& points, const std::vector<int>& q) {
+  std::array<Vec3, 4> p;
+  for (std::size_t i = 0; i < 4; ++i) p[i] = points.at(static_cast<std::size_t>(q[i]));
+  int sign = 0;
+  {
+    CGAL::Protect_FPU_rounding<true> protect;
+    const CGAL::Interval_nt<false> d = quad_criterion<CGAL::Interval_nt<false>>(p);
+    sign = d.inf() > 0 ? 1 : (d.sup() < 0 ? -1 : 0);
+  }
+  if (sign == 0) sign = static_cast<int>(CGAL::sign(quad_criterion<CGAL::Mpzf>(p)));
+  if (sign > 0) return {Tri{q[0], q[1], q[2]}, Tri{q[2], q[3], q[0]}};
+  return {Tri{q[1], q[2], q[3]}, Tri{q[3], q[0], q[1]}};
+}
+
+/// A polygon of more than four points cut into triangles by CGAL's own face triangulation
+/// (a constrained Delaunay triangulation in the polygon's plane) run on doubles: the input
+/// points are doubles, the predicates exact, only the plane's normal is rounded. Much
+/// cheaper than on the exact kernel's lazy numbers. nullopt when CGAL cannot do it.
+std::optional<std::vector<Tri>> split_polygon(const std::vector<Vec3>& points, const std::vector<int>& poly) {
+  using EMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  EMesh em;
+  std::vector<EMesh::Vertex_index> vs;
+  for (int i : poly) {
+    const Vec3& v = points.at(static_cast<std::size_t>(i));
+    vs.push_back(em.add_vertex({v.x, v.y, v.z}));
+  }
+  if (em.add_face(vs) == EMesh::null_face() || !PMP::triangulate_faces(em)) return std::nullopt;
+  std::vector<Tri> tris;
+  for (EMesh::Face_index f : em.faces()) {
+    Tri t{};
+    int k = 0;
+    for (EMesh::Vertex_index v : CGAL::vertices_around_face(em.halfedge(f), em))
+      if (k < 3) t[static_cast<std::size_t>(k++)] = poly.at(v.idx());
+    if (k != 3) return std::nullopt;
+    tris.push_back(t);
+  }
+  return tris;
+}
+
+/// The leaf's polygons as triangles, with each triangle's polygon; nullopt when a polygon
+/// cannot be split here (the caller then lets CGAL triangulate on the exact kernel).
+std::optional<std::pair<std::vector<Tri>, std::vector<std::size_t>>> leaf_triangles(const PolyMesh& mesh) {
+  std::vector<Tri> tris;
+  std::vector<std::size_t> polygon_of;
+  for (std::size_t i = 0; i < mesh.polygons.size(); ++i) {
+    const std::vector<int>& poly = mesh.polygons[i];
+    std::vector<Tri> pieces;
+    if (poly.size() == 3) {
+      pieces = {Tri{poly[0], poly[1], poly[2]}};
+    } else if (poly.size() == 4) {
+      const auto two = split_quad(mesh.points, poly);
+      pieces.assign(two.begin(), two.end());
+    } else {
+      auto split = split_polygon(mesh.points, poly);
+      if (!split) return std::nullopt;
+      pieces = std::move(*split);
+    }
+    for (const Tri& t : pieces) {
+      tris.push_back(t);
+      polygon_of.push_back(i);
+    }
+  }
+  return std::make_pair(std::move(tris), std::move(polygon_of));
+}
+
+/// Sign of the volume of a closed triangle mesh whose points are doubles: interval
+/// arithmetic (rigorous bounds), the exact kernel only when the interval holds zero.
+bool has_positive_volume(const Mesh& m) {
+  using I = CGAL::Interval_nt<false>;
+  {
+    CGAL::Protect_FPU_rounding<true> protect;
+    const K::Point_3& o = m.point(*m.vertices().begin());
+    auto rel = [&](Mesh::Vertex_index v, int k) { return I(CGAL::to_interval(m.point(v)[k])) - I(CGAL::to_interval(o[k])); };
+    I six_v = 0;
+    for (FaceIndex f : m.faces()) {
+      std::array<Mesh::Vertex_index, 3> c{};
+      int k = 0;
+      for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) c[static_cast<std::size_t>(k++ % 3)] = v;
+      const I ax = rel(c[0], 0), ay = rel(c[0], 1), az = rel(c[0], 2), bx = rel(c[1], 0), by = rel(c[1], 1),
+              bz = rel(c[1], 2), cx = rel(c[2], 0), cy = rel(c[2], 1), cz = rel(c[2], 2);
+      six_v += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    }
+    if (six_v.inf() > 0) return true;
+    if (six_v.sup() <= 0) return false;
+  }
+  return PMP::volume(m) > 0;
+}
+
 /// A solid under evaluation and a box that encloses it (boolean_plan.h).
 struct Solid {
   Mesh mesh;
@@ -100,7 +220,39 @@ class Evaluator {
   }
 
  private:
+  /// The leaf as a closed, outward, triangulated CGAL mesh with a source per triangle.
   Mesh build_leaf(std::uint32_t leaf_index) {
+    const SolidLeaf& leaf = program_.leaves[leaf_index];
+    std::optional<Mesh> fast;
+    if (options_.fast_leaves)
+      if (auto tris = leaf_triangles(leaf.mesh)) fast = mesh_of_triangles(leaf_index, tris->first, tris->second);
+    Mesh m = fast ? std::move(*fast) : triangulated_by_cgal(leaf_index);
+    if (!has_positive_volume(m))
+      throw InputError("line " + std::to_string(leaf.line) + ": " + leaf.name +
+                       ": the solid has no volume or its faces point inwards");
+    return m;
+  }
+
+  /// nullopt when the triangles do not form a closed 2-manifold (the polygons may still).
+  std::optional<Mesh> mesh_of_triangles(std::uint32_t leaf_index, const std::vector<Tri>& tris,
+                                        const std::vector<std::size_t>& polygon_of) {
+    const PolyMesh& mesh = program_.leaves[leaf_index].mesh;
+    Mesh m;
+    SourceMap src = source_map(m);
+    m.reserve(mesh.points.size(), 3 * tris.size() / 2, tris.size());
+    for (const Vec3& p : mesh.points) m.add_vertex(K::Point_3(p.x, p.y, p.z));
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      const auto v = [&](int k) { return Mesh::Vertex_index(static_cast<Mesh::size_type>(tris[i][static_cast<std::size_t>(k)])); };
+      const FaceIndex f = m.add_face(v(0), v(1), v(2));
+      if (f == Mesh::null_face()) return std::nullopt;
+      src[f] = first_source_[leaf_index] + static_cast<std::uint32_t>(mesh.polygon_face.at(polygon_of[i]));
+    }
+    if (!CGAL::is_closed(m)) return std::nullopt;
+    return m;
+  }
+
+  /// The polygons as faces of the exact kernel's mesh, triangulated there by CGAL.
+  Mesh triangulated_by_cgal(std::uint32_t leaf_index) {
     const SolidLeaf& leaf = program_.leaves[leaf_index];
     Mesh m;
     SourceMap src = source_map(m);
@@ -123,9 +275,6 @@ class Evaluator {
     tv.st = &st;
     tv.mesh = &m;
     PMP::triangulate_faces(m, CGAL::parameters::visitor(tv));
-    if (PMP::volume(m) <= 0)
-      throw InputError("line " + std::to_string(leaf.line) + ": " + leaf.name +
-                       ": the solid has no volume or its faces point inwards");
     return m;
   }
 

@@ -211,3 +211,75 @@ TEST_CASE("kernel/boolean_eval: nested booleans and an intersection keep their r
   const Evaluated e = require_same_solid(csg);
   CHECK(e.stats.corefinements == 3);  // union: 1, difference: 1, intersection: 1
 }
+
+TEST_CASE("kernel/boolean_eval: leaves triangulated on doubles give CGAL's exact-kernel triangles", "[kernel]") {
+  // Quads (cylinder bands: rectangles, an exact tie of CGAL's quad rule), n-gons (caps, a
+  // non-convex extrusion), a cone's apex, a tilted frame (rounded plane normals), a sphere,
+  // and a polyhedron whose side quads are not planar (the diagonal changes the solid) with
+  // pentagonal caps.
+  const std::string tilt = "multmatrix([[1, 0, 0, 30], [0, 0.992546, -0.121869, 0], [0, 0.121869, 0.992546, 0], [0, 0, 0, 1]])";
+  const std::string twisted_prism =
+      "polyhedron(points = [[0, 0, 0], [4, 0, 0], [4, 3, 0], [2, 5, 0], [0, 3, 0],"
+      " [0.3, -0.2, 3], [4.2, 0.3, 3], [3.9, 3.2, 3], [1.8, 5.1, 3], [-0.2, 2.9, 3]],"
+      " faces = [[0, 1, 2, 3, 4], [9, 8, 7, 6, 5], [0, 5, 6, 1], [1, 6, 7, 2], [2, 7, 8, 3], [3, 8, 9, 4], [4, 9, 5, 0]],"
+      " convexity = 1);";
+  const std::string csg =
+      "union() { cylinder($fn = 24, $fa = 12, $fs = 2, h = 6, r1 = 3, r2 = 3, center = false);\n" +
+      at(10, 0, 0, "cylinder($fn = 7, $fa = 12, $fs = 2, h = 5, r1 = 3, r2 = 0, center = false);") +
+      at(20, 0, 0, "sphere($fn = 12, $fa = 12, $fs = 2, r = 3);") + tilt + " { " +
+      "cylinder($fn = 19, $fa = 12, $fs = 2, h = 4, r1 = 2.77, r2 = 2.77, center = false); }\n" +
+      at(40, 0, 0,
+         "linear_extrude(height = 3, center = false, convexity = 1, scale = [1.5, 0.5], $fn = 0, $fa = 12, $fs = 2) {"
+         " polygon(points = [[1.11, 7.28], [0, 7.28], [-5.86, 0], [-5.86, -1.11], [1.11, -1.11]], paths = undef, convexity = 1); }") +
+      at(60, 0, 0, twisted_prism) + "}";
+  const SolidProgram p = program_of(csg);
+  BooleanOptions fast, exact;
+  exact.fast_leaves = false;
+  const TriangleSoup a = canonical_order(evaluate_booleans(p, fast)), b = canonical_order(evaluate_booleans(p, exact));
+  CHECK(a.points == b.points);
+  CHECK(a.triangles == b.triangles);
+  CHECK(a.source == b.source);
+  CHECK(volume(a) > 0);
+}
+
+namespace {
+
+/// A program of one leaf: the given polygons over the given points, one primitive face each.
+SolidProgram one_leaf(std::vector<Vec3> points, std::vector<std::vector<int>> polygons) {
+  SolidProgram p;
+  SolidLeaf leaf;
+  leaf.name = "polyhedron0";
+  leaf.line = 1;
+  leaf.mesh.points = std::move(points);
+  leaf.mesh.polygons = std::move(polygons);
+  for (std::size_t i = 0; i < leaf.mesh.polygons.size(); ++i) {
+    leaf.mesh.polygon_face.push_back(static_cast<int>(i));
+    leaf.mesh.faces.push_back({"face" + std::to_string(i), Plane{}});
+    leaf.face_names.push_back(leaf.name + ":face" + std::to_string(i));
+  }
+  p.leaves.push_back(std::move(leaf));
+  p.root.op = SolidNode::Op::Leaf;
+  p.root.leaf = 0;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("kernel/boolean_eval: a leaf of no volume or turned inside out is rejected", "[kernel]") {
+  // (The primitives reject these first; the evaluator checks again, on both leaf paths.)
+  // Two copies of one triangle facing away from each other: closed but flat, a sign the
+  // interval test cannot decide and the exact one finds zero.
+  const SolidProgram flat = one_leaf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}});
+  // A tetrahedron with its faces clockwise seen from outside.
+  const SolidProgram inward =
+      one_leaf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
+  const SolidProgram outward =
+      one_leaf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  for (bool fast : {true, false}) {
+    BooleanOptions o;
+    o.fast_leaves = fast;
+    CHECK_THROWS_WITH(evaluate_booleans(flat, o), Catch::Contains("no volume"));
+    CHECK_THROWS_WITH(evaluate_booleans(inward, o), Catch::Contains("point inwards"));
+    CHECK(volume(evaluate_booleans(outward, o)) == Approx(1.0 / 6));
+  }
+}
