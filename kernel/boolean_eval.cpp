@@ -12,7 +12,6 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <optional>
 #include <string>
 #include <utility>
 
@@ -59,8 +58,6 @@ struct CorefinementVisitor : PMP::Corefinement::Default_visitor<Mesh> {
   }
 };
 
-using Tri = std::array<int, 3>;  // indices into a leaf's points
-
 /// p0p2 - p1p3 of CGAL's quad rule below, in the number type NT, from double coordinates.
 template <class NT>
 NT quad_criterion(const std::array<Vec3, 4>& q) {
@@ -82,14 +79,12 @@ NT quad_criterion(const std::array<Vec3, 4>& q) {
   return p0p2 - p1p3;
 }
 
-/// CGAL's rule for a quad (PMP::triangulate_faces, CGAL 5.5): the diagonal whose two
-/// triangles' area normals have the larger dot product, p0-p2 only when strictly larger;
-/// p[0] is the target of the face's halfedge, which Surface_mesh::add_face makes the
-/// polygon's first point. Decided exactly: interval arithmetic, and exact multiprecision
-/// floats (Mpzf: +, -, * of doubles are exact) for ties, as every rectangle is.
-std::array<Tri, 2> split_quad(const std::vector<Vec3>& points, const std::vector<int>& q) {
-  std::array<Vec3, 4> p;
-  for (std::size_t i = 0; i < 4; ++i) p[i] = points.at(static_cast<std::size_t>(q[i]));
+/// CGAL's rule for a quad (PMP::triangulate_faces, CGAL 5.5): split along p0-p2 when the two
+/// triangles' area normals have a strictly larger dot product that way, else along p1-p3;
+/// p0 is the target of the face's halfedge. Decided exactly, from double coordinates:
+/// interval arithmetic, then exact multiprecision floats (Mpzf: +, -, * of doubles are
+/// exact) for ties, as every rectangle is.
+bool quad_splits_at_p0p2(const std::array<Vec3, 4>& p) {
   int sign = 0;
   {
     CGAL::Protect_FPU_rounding<true> protect;
@@ -97,59 +92,7 @@ std::array<Tri, 2> split_quad(const std::vector<Vec3>& points, const std::vector
     sign = d.inf() > 0 ? 1 : (d.sup() < 0 ? -1 : 0);
   }
   if (sign == 0) sign = static_cast<int>(CGAL::sign(quad_criterion<CGAL::Mpzf>(p)));
-  if (sign > 0) return {Tri{q[0], q[1], q[2]}, Tri{q[2], q[3], q[0]}};
-  return {Tri{q[1], q[2], q[3]}, Tri{q[3], q[0], q[1]}};
-}
-
-/// A polygon of more than four points cut into triangles by CGAL's own face triangulation
-/// (a constrained Delaunay triangulation in the polygon's plane) run on doubles: the input
-/// points are doubles, the predicates exact, only the plane's normal is rounded. Much
-/// cheaper than on the exact kernel's lazy numbers. nullopt when CGAL cannot do it.
-std::optional<std::vector<Tri>> split_polygon(const std::vector<Vec3>& points, const std::vector<int>& poly) {
-  using EMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
-  EMesh em;
-  std::vector<EMesh::Vertex_index> vs;
-  for (int i : poly) {
-    const Vec3& v = points.at(static_cast<std::size_t>(i));
-    vs.push_back(em.add_vertex({v.x, v.y, v.z}));
-  }
-  if (em.add_face(vs) == EMesh::null_face() || !PMP::triangulate_faces(em)) return std::nullopt;
-  std::vector<Tri> tris;
-  for (EMesh::Face_index f : em.faces()) {
-    Tri t{};
-    int k = 0;
-    for (EMesh::Vertex_index v : CGAL::vertices_around_face(em.halfedge(f), em))
-      if (k < 3) t[static_cast<std::size_t>(k++)] = poly.at(v.idx());
-    if (k != 3) return std::nullopt;
-    tris.push_back(t);
-  }
-  return tris;
-}
-
-/// The leaf's polygons as triangles, with each triangle's polygon; nullopt when a polygon
-/// cannot be split here (the caller then lets CGAL triangulate on the exact kernel).
-std::optional<std::pair<std::vector<Tri>, std::vector<std::size_t>>> leaf_triangles(const PolyMesh& mesh) {
-  std::vector<Tri> tris;
-  std::vector<std::size_t> polygon_of;
-  for (std::size_t i = 0; i < mesh.polygons.size(); ++i) {
-    const std::vector<int>& poly = mesh.polygons[i];
-    std::vector<Tri> pieces;
-    if (poly.size() == 3) {
-      pieces = {Tri{poly[0], poly[1], poly[2]}};
-    } else if (poly.size() == 4) {
-      const auto two = split_quad(mesh.points, poly);
-      pieces.assign(two.begin(), two.end());
-    } else {
-      auto split = split_polygon(mesh.points, poly);
-      if (!split) return std::nullopt;
-      pieces = std::move(*split);
-    }
-    for (const Tri& t : pieces) {
-      tris.push_back(t);
-      polygon_of.push_back(i);
-    }
-  }
-  return std::make_pair(std::move(tris), std::move(polygon_of));
+  return sign > 0;
 }
 
 /// Sign of the volume of a closed triangle mesh whose points are doubles: interval
@@ -223,36 +166,23 @@ class Evaluator {
   /// The leaf as a closed, outward, triangulated CGAL mesh with a source per triangle.
   Mesh build_leaf(std::uint32_t leaf_index) {
     const SolidLeaf& leaf = program_.leaves[leaf_index];
-    std::optional<Mesh> fast;
+    Mesh m = polygon_mesh(leaf_index);
+    ProvenanceState st{{{&m, source_map(m)}}, kNoSource};
+    TriangulationVisitor tv;
+    tv.st = &st;
+    tv.mesh = &m;
     if (options_.fast_leaves)
-      if (auto tris = leaf_triangles(leaf.mesh)) fast = mesh_of_triangles(leaf_index, tris->first, tris->second);
-    Mesh m = fast ? std::move(*fast) : triangulated_by_cgal(leaf_index);
+      triangulate_on_doubles(leaf.mesh, m, tv);
+    else
+      PMP::triangulate_faces(m, CGAL::parameters::visitor(tv));
     if (!has_positive_volume(m))
       throw InputError("line " + std::to_string(leaf.line) + ": " + leaf.name +
                        ": the solid has no volume or its faces point inwards");
     return m;
   }
 
-  /// nullopt when the triangles do not form a closed 2-manifold (the polygons may still).
-  std::optional<Mesh> mesh_of_triangles(std::uint32_t leaf_index, const std::vector<Tri>& tris,
-                                        const std::vector<std::size_t>& polygon_of) {
-    const PolyMesh& mesh = program_.leaves[leaf_index].mesh;
-    Mesh m;
-    SourceMap src = source_map(m);
-    m.reserve(mesh.points.size(), 3 * tris.size() / 2, tris.size());
-    for (const Vec3& p : mesh.points) m.add_vertex(K::Point_3(p.x, p.y, p.z));
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-      const auto v = [&](int k) { return Mesh::Vertex_index(static_cast<Mesh::size_type>(tris[i][static_cast<std::size_t>(k)])); };
-      const FaceIndex f = m.add_face(v(0), v(1), v(2));
-      if (f == Mesh::null_face()) return std::nullopt;
-      src[f] = first_source_[leaf_index] + static_cast<std::uint32_t>(mesh.polygon_face.at(polygon_of[i]));
-    }
-    if (!CGAL::is_closed(m)) return std::nullopt;
-    return m;
-  }
-
-  /// The polygons as faces of the exact kernel's mesh, triangulated there by CGAL.
-  Mesh triangulated_by_cgal(std::uint32_t leaf_index) {
+  /// The leaf's polygons as faces of the exact kernel's mesh, vertex i = point i.
+  Mesh polygon_mesh(std::uint32_t leaf_index) {
     const SolidLeaf& leaf = program_.leaves[leaf_index];
     Mesh m;
     SourceMap src = source_map(m);
@@ -270,12 +200,41 @@ class Evaluator {
     }
     if (!CGAL::is_closed(m))
       throw InputError("line " + std::to_string(leaf.line) + ": " + leaf.name + ": the surface is not closed");
-    ProvenanceState st{{{&m, src}}, kNoSource};
-    TriangulationVisitor tv;
-    tv.st = &st;
-    tv.mesh = &m;
-    PMP::triangulate_faces(m, CGAL::parameters::visitor(tv));
     return m;
+  }
+
+  /// What PMP::triangulate_faces does on the exact kernel, the same Euler operations in the
+  /// same order, with the geometric decisions taken on the leaf's doubles instead of lazy
+  /// exact numbers (far cheaper): quads by CGAL's rule decided exactly (quad_splits_at_p0p2),
+  /// larger polygons by CGAL's own constrained Delaunay triangulation on the inexact-
+  /// constructions kernel, whose predicates are exact on the double points; only the
+  /// polygon's normal (the projection direction) is rounded there, exactly right for a
+  /// polygon in an axis-aligned plane.
+  static void triangulate_on_doubles(const PolyMesh& leaf, Mesh& m, TriangulationVisitor& tv) {
+    using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+    auto dbl = m.add_property_map<Mesh::Vertex_index, EK::Point_3>("v:double").first;
+    for (Mesh::Vertex_index v : m.vertices()) {
+      const Vec3& p = leaf.points.at(v.idx());
+      dbl[v] = EK::Point_3(p.x, p.y, p.z);
+    }
+    std::vector<FaceIndex> faces;  // as CGAL: every face not yet a triangle, then each in turn
+    for (FaceIndex f : m.faces())
+      if (m.next(m.next(m.halfedge(f))) != m.prev(m.halfedge(f))) faces.push_back(f);
+    for (FaceIndex f : faces) {
+      if (CGAL::halfedges_around_face(m.halfedge(f), m).size() != 4) {
+        PMP::triangulate_face(f, m, CGAL::parameters::vertex_point_map(dbl).geom_traits(EK()).visitor(tv));
+        continue;
+      }
+      const Mesh::Halfedge_index h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1), h3 = m.next(h2);
+      const auto at = [&](Mesh::Halfedge_index h) { return leaf.points.at(m.target(h).idx()); };
+      tv.before_subface_creations(f);
+      const Mesh::Halfedge_index res = quad_splits_at_p0p2({at(h0), at(h1), at(h2), at(h3)})
+                                           ? CGAL::Euler::split_face(h0, h2, m)
+                                           : CGAL::Euler::split_face(h1, h3, m);
+      tv.after_subface_created(m.face(res));
+      tv.after_subface_created(m.face(m.opposite(res)));
+    }
+    m.remove_property_map(dbl);
   }
 
   Solid eval(const SolidNode& n) {

@@ -35,9 +35,10 @@ struct BooleanOptions {
   /// Gather operands whose boxes are apart into one corefinement (boolean_plan.h). false:
   /// the plain left fold, one corefinement per operand (kept for tests and comparisons).
   bool group_disjoint = true;
-  /// Triangulate the leaves' polygons before they enter CGAL's exact kernel, with CGAL's own
-  /// rules decided on doubles by exact predicates (the same triangles, far cheaper). false:
-  /// CGAL triangulates each leaf on the exact kernel (kept for tests and comparisons).
+  /// Triangulate the leaves' polygons as CGAL does (the same operations in the same order) but
+  /// with the decisions taken on the leaves' double coordinates by exact predicates, not on
+  /// lazy exact numbers: the same mesh, far cheaper. false: CGAL's triangulate_faces on the
+  /// exact kernel (kept for tests and comparisons).
   bool fast_leaves = true;
 };
 
