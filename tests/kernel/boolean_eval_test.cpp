@@ -210,6 +210,11 @@ TEST_CASE("kernel/boolean_eval: nested booleans and an intersection keep their r
                           holes + "}\n" + at(-1, -1, -1, cube(37, 22, 12)) + "}";
   const Evaluated e = require_same_solid(csg);
   CHECK(e.stats.corefinements == 3);  // union: 1, difference: 1, intersection: 1
+  const TriangleSoup again = canonical_order(evaluate_booleans(e.program));  // deterministic
+  const TriangleSoup first = canonical_order(e.soup);
+  CHECK(again.points == first.points);
+  CHECK(again.triangles == first.triangles);
+  CHECK(again.source == first.source);
 }
 
 TEST_CASE("kernel/boolean_eval: leaves triangulated on doubles give CGAL's exact-kernel triangles", "[kernel]") {
