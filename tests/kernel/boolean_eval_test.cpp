@@ -210,11 +210,15 @@ TEST_CASE("kernel/boolean_eval: nested booleans and an intersection keep their r
                           holes + "}\n" + at(-1, -1, -1, cube(37, 22, 12)) + "}";
   const Evaluated e = require_same_solid(csg);
   CHECK(e.stats.corefinements == 3);  // union: 1, difference: 1, intersection: 1
-  const TriangleSoup again = canonical_order(evaluate_booleans(e.program));  // deterministic
-  const TriangleSoup first = canonical_order(e.soup);
-  CHECK(again.points == first.points);
-  CHECK(again.triangles == first.triangles);
-  CHECK(again.source == first.source);
+  // Evaluated again in the same process: the same solid. (Not the same triangles inside each
+  // face: CGAL's corefinement orders its box intersections by address, so a second run in one
+  // process may triangulate a face's inside otherwise; whole runs are byte for byte the same,
+  // tests/app/reproducible_test.cpp.)
+  const TriangleSoup again = evaluate_booleans(e.program);
+  CHECK(volume(again) == Approx(volume(e.soup)).epsilon(1e-12));
+  const auto a = area_per_source(again), b = area_per_source(e.soup);
+  REQUIRE(a.size() == b.size());
+  for (const auto& [source, area] : b) CHECK(a.at(source) == Approx(area).epsilon(1e-12));
 }
 
 TEST_CASE("kernel/boolean_eval: leaves triangulated on doubles give CGAL's exact-kernel triangles", "[kernel]") {
