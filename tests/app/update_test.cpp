@@ -324,3 +324,35 @@ TEST_CASE("app/update: a corrupt CDS or a bad -D is refused naming it, and RUN i
   CHECK(corrupt.output.find("cds.sqlite") != std::string::npos);
   CHECK(snapshot(run) == before);
 }
+
+TEST_CASE("app/update: a hole fewer on the rib: the cells its removal spoils are merged and decomposed again, the rest kept (Figures 11-12)",
+          "[app][update]") {
+  // The rib's holes are spread along it, so the variant's holes are not the stored ones: the
+  // cells round the old holes lose the faces their plans were made on (§4.4: invalid). They
+  // are merged into a superset with their invalid neighbours and the reasoner sequence (the
+  // stored thin-sheet pairs first) decomposes it again; the cells away from the holes keep
+  // their plans and their mesh.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("rib") + " -o " + quoted(run))).exit_code == 0);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("rib") + " -D hole_count=1"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json a = read_json(run / "report.json");
+  const auto& u = a["update"];
+  INFO(u.dump(2));
+  CHECK_THAT(u["decomposition"].get<std::string>(), Catch::StartsWith("carried forward (") && Catch::Contains("decomposed again"));
+  CHECK(u["correspondence"] == "by geometry");
+  require_local_update(run, a["cells"].size() - 1);
+  CHECK(u["elements_kept"].get<std::size_t>() > 0);
+  // Within 10 % of a fresh mesh of the variant, element count and quality.
+  const fs::path fresh = dir.path() / "fresh";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("rib") + " -D hole_count=1 -o " + quoted(fresh))).exit_code == 0);
+  const auto b = read_json(fresh / "report.json");
+  const double na = a["elements"]["CHEXA"].get<double>(), nb = b["elements"]["CHEXA"].get<double>();
+  CHECK(std::abs(na - nb) <= 0.1 * nb);
+  CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
+  const auto& cl = u["classification"];
+  CHECK(cl["faces"]["deprecated"].get<int>() >= 1);  // the removed holes' sides
+  CHECK(cl["cells"]["original"].get<int>() >= 1);
+}
