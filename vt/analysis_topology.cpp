@@ -52,11 +52,15 @@ AVertexId AnalysisTopology::add_vertex(AVertex v) {
 }
 AEdgeId AnalysisTopology::add_edge(AEdge e) {
   edges_.push_back(std::move(e));
+  users_.emplace_back();
   return AEdgeId(static_cast<std::uint32_t>(edges_.size() - 1));
 }
 AFaceId AnalysisTopology::add_face(AFace f) {
+  const AFaceId id(static_cast<std::uint32_t>(faces_.size()));
+  for (const ALoop& l : f.loops)
+    for (const AOrientedEdge& oe : l.edges) users_.at(oe.edge.value()).push_back(id);
   faces_.push_back(std::move(f));
-  return AFaceId(static_cast<std::uint32_t>(faces_.size() - 1));
+  return id;
 }
 ABodyId AnalysisTopology::add_body(ABody b) {
   bodies_.push_back(std::move(b));
@@ -106,6 +110,7 @@ AnalysisTopology AnalysisTopology::from_parts(Parts p) {
   t.bodies_ = std::move(p.bodies);
   t.history_ = std::move(p.history);
   for (const VtRecord& r : t.history_) t.operations_ = std::max(t.operations_, r.operation);
+  t.users_.assign(t.edges_.size(), {});
   for (const AEdge& e : t.edges_)
     VTM_REQUIRE(e.start.value() < t.vertices_.size() && e.end.value() < t.vertices_.size(), "from_parts: bad vertex id");
   for (const AFace& f : t.faces_) {
@@ -115,6 +120,9 @@ AnalysisTopology AnalysisTopology::from_parts(Parts p) {
   }
   for (const ABody& b : t.bodies_)
     for (const AOrientedFace& of : b.faces) VTM_REQUIRE(of.face.value() < t.faces_.size(), "from_parts: bad face id");
+  for (std::uint32_t f = 0; f < t.faces_.size(); ++f)
+    for (const ALoop& l : t.faces_[f].loops)
+      for (const AOrientedEdge& oe : l.edges) t.users_[oe.edge.value()].push_back(AFaceId(f));
   return t;
 }
 
@@ -146,12 +154,20 @@ std::vector<AEdgeId> AnalysisTopology::edges() const { return alive_ids<AEdgeId>
 std::vector<AFaceId> AnalysisTopology::faces() const { return alive_ids<AFaceId>(faces_); }
 std::vector<ABodyId> AnalysisTopology::bodies() const { return alive_ids<ABodyId>(bodies_); }
 
+bool AnalysisTopology::uses(AFaceId f, AEdgeId e) const {
+  for (const ALoop& l : faces_[f.value()].loops)
+    for (const AOrientedEdge& oe : l.edges)
+      if (oe.edge == e) return true;
+  return false;
+}
+
 std::vector<AFaceId> AnalysisTopology::faces_of(AEdgeId e) const {
+  VTM_REQUIRE(e.valid() && e.value() < users_.size(), "faces_of: invalid edge id");
   std::vector<AFaceId> out;
-  for (AFaceId f : faces())
-    for (const ALoop& l : faces_[f.value()].loops)
-      for (const AOrientedEdge& oe : l.edges)
-        if (oe.edge == e && (out.empty() || out.back() != f)) out.push_back(f);
+  for (AFaceId f : users_[e.value()])
+    if (faces_[f.value()].alive && uses(f, e)) out.push_back(f);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
@@ -187,8 +203,9 @@ Host AnalysisTopology::design_host(int dim, std::uint32_t id) const {
 // --- split operators -------------------------------------------------------------------------
 
 void AnalysisTopology::replace_edge_in_loops(AEdgeId old, const std::vector<AEdgeId>& by) {
-  for (AFace& f : faces_) {
-    if (!f.alive) continue;
+  for (AFaceId id : faces_of(old)) {
+    AFace& f = faces_[id.value()];
+    for (AEdgeId e : by) users_[e.value()].push_back(id);
     for (ALoop& l : f.loops) {
       std::vector<AOrientedEdge> out;
       for (const AOrientedEdge& oe : l.edges) {

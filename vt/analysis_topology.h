@@ -274,6 +274,10 @@ class AnalysisTopology {
   std::vector<AFace> faces_;
   std::vector<ABody> bodies_;
   std::vector<VtRecord> history_;
+  /// Per edge, the faces whose loops have used it (a superset: faces_of filters the dead and
+  /// those that no longer use it). Kept by add_face and the operators that rewrite loops.
+  std::vector<std::vector<AFaceId>> users_;
+  bool uses(AFaceId f, AEdgeId e) const;
   std::uint32_t operations_ = 0;
   bool checking_ = false;
 };

@@ -44,8 +44,13 @@ AEdgeId AnalysisTopology::merge_edges(AVertexId v) {
   }
   const AEdgeId m = add_edge(std::move(merged));
   // In every loop, e1 and e2 are neighbours: the superset, running like e1, replaces both.
-  for (AFace& f : faces_) {
-    if (!f.alive) continue;
+  std::vector<AFaceId> around = faces_of(es[0]);
+  for (AFaceId f : faces_of(es[1])) around.push_back(f);
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  for (AFaceId id : around) {
+    AFace& f = faces_[id.value()];
+    users_[m.value()].push_back(id);
     for (ALoop& l : f.loops) {
       std::vector<AOrientedEdge> out;
       for (const AOrientedEdge& oe : l.edges) {
