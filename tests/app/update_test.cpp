@@ -130,6 +130,22 @@ void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_
 
 }  // namespace
 
+namespace {
+
+/// The updated run's element count and mean quality within 10 % of a fresh `vtmesh mesh` of
+/// the variant (written beside it), and its quality positive.
+void require_near_fresh(const test::TempDir& dir, const fs::path& run, const std::string& name, const std::string& defines) {
+  const fs::path fresh = dir.path() / "fresh";
+  REQUIRE(test::run_command(vtmesh("mesh " + model(name) + " " + defines + " -o " + quoted(fresh))).exit_code == 0);
+  const auto a = read_json(run / "report.json"), b = read_json(fresh / "report.json");
+  const double na = a["elements"]["CHEXA"].get<double>(), nb = b["elements"]["CHEXA"].get<double>();
+  CHECK(std::abs(na - nb) <= 0.1 * nb);
+  CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
+  CHECK(a["quality"]["scaled_jacobian_min"].get<double>() > 0);
+}
+
+}  // namespace
+
 TEST_CASE("app/update: every feature toggled and every range's end, on every model, updates to a valid mesh",
           "[app][update][property]") {
   for (const test::CorpusModel& cm : test::corpus()) {
@@ -164,14 +180,8 @@ TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the h
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   require_local_update(run, 8);
-  // Within 10 % of a fresh mesh of the variant, element count and quality.
-  const fs::path fresh = dir.path() / "fresh";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -D hole_d=8 -o " + quoted(fresh))).exit_code == 0);
-  const auto a = read_json(run / "report.json"), b = read_json(fresh / "report.json");
-  const double na = a["elements"]["CHEXA"].get<double>(), nb = b["elements"]["CHEXA"].get<double>();
-  CHECK(std::abs(na - nb) <= 0.1 * nb);
-  CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
-  CHECK(a["quality"]["scaled_jacobian_min"].get<double>() > 0);
+  require_near_fresh(dir, run, "l_bracket", "-D hole_d=8");
+  const auto a = read_json(run / "report.json");
   // §4.2-§4.4: the stored decomposition carried onto the variant, not decomposed afresh.
   CHECK(a["update"]["decomposition"] == "carried forward");
 
@@ -345,13 +355,7 @@ TEST_CASE("app/update: a hole fewer on the rib: the cells its removal spoils are
   CHECK(u["correspondence"] == "by geometry");
   require_local_update(run, a["cells"].size() - 1);
   CHECK(u["elements_kept"].get<std::size_t>() > 0);
-  // Within 10 % of a fresh mesh of the variant, element count and quality.
-  const fs::path fresh = dir.path() / "fresh";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("rib") + " -D hole_count=1 -o " + quoted(fresh))).exit_code == 0);
-  const auto b = read_json(fresh / "report.json");
-  const double na = a["elements"]["CHEXA"].get<double>(), nb = b["elements"]["CHEXA"].get<double>();
-  CHECK(std::abs(na - nb) <= 0.1 * nb);
-  CHECK(a["quality"]["scaled_jacobian_mean"].get<double>() >= 0.9 * b["quality"]["scaled_jacobian_mean"].get<double>());
+  require_near_fresh(dir, run, "rib", "-D hole_count=1");
   const auto& cl = u["classification"];
   CHECK(cl["faces"]["deprecated"].get<int>() >= 1);  // the removed holes' sides
   CHECK(cl["cells"]["original"].get<int>() >= 1);

@@ -229,6 +229,30 @@ TEST_CASE("reasoners/decompose: the decomposition holds over the parameter range
   }
 }
 
+namespace {
+
+/// t carried onto the variant by index (vt/carry_forward.h); its replay must succeed.
+vt::CarriedTopology carried_onto(const vt::AnalysisTopology& t, const kernel::Model& variant) {
+  Expected<vt::CarriedTopology> carried = vt::carry_forward(t, variant, {}, model_tolerance(variant));
+  INFO(carried.error().message);
+  REQUIRE(carried);
+  return std::move(carried).value();
+}
+
+/// continue_decomposition with the stored sequence alone; it must succeed.
+Decomposition continued(const kernel::Model& variant, const vt::AnalysisTopology& before, vt::CarriedTopology& k,
+                        const std::vector<SweepPlan>& stored, const std::vector<std::string>& sequence) {
+  DecomposeOptions options;
+  options.fallbacks.clear();
+  options.sequence = sequence;
+  Expected<Decomposition> again = continue_decomposition(variant, before, k, stored, options);
+  INFO(again.error().message);
+  REQUIRE(again);
+  return std::move(again).value();
+}
+
+}  // namespace
+
 TEST_CASE("reasoners/decompose: the L-bracket's decomposition carried onto a thicker upright keeps its plans, re-measured",
           "[reasoners][update]") {
   const kernel::Model m = kernel::build_model(test::kLBracketCsg, "l.csg").model;
@@ -237,17 +261,8 @@ TEST_CASE("reasoners/decompose: the L-bracket's decomposition carried onto a thi
   REQUIRE(d.sweeps.size() == 3);
   const kernel::Model thicker =
       kernel::build_model("union() { cube(size = [100, 40, 5]); cube(size = [6, 40, 80]); }", "l6.csg").model;
-  Expected<vt::CarriedTopology> carried = vt::carry_forward(t, thicker, {}, model_tolerance(thicker));
-  INFO(carried.error().message);
-  REQUIRE(carried);
-  vt::CarriedTopology k = std::move(carried).value();
-  DecomposeOptions options;
-  options.fallbacks.clear();
-  options.sequence = d.sequence;
-  const Expected<Decomposition> again = continue_decomposition(thicker, t, k, d.sweeps, options);
-  INFO(again.error().message);
-  REQUIRE(again);
-  const Decomposition& c = again.value();
+  vt::CarriedTopology k = carried_onto(t, thicker);
+  const Decomposition c = continued(thicker, t, k, d.sweeps, d.sequence);
   REQUIRE(c.sweeps.size() == 3);
   CHECK(c.residual.empty());
   check_plans(thicker, k.topology, c);
@@ -272,18 +287,10 @@ TEST_CASE("reasoners/decompose: a stored cell the carry did not make whole is de
   vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
   const Decomposition d = decompose(m, t);
   REQUIRE(d.sweeps.size() == 3);
-  Expected<vt::CarriedTopology> carried = vt::carry_forward(t, m, {}, model_tolerance(m));
-  REQUIRE(carried);
-  vt::CarriedTopology k = std::move(carried).value();
+  vt::CarriedTopology k = carried_onto(t, m);
   const vt::ABodyId lost = d.sweeps[0].cell;
   k.ids[3].erase(lost.value());
-  DecomposeOptions options;
-  options.fallbacks.clear();
-  options.sequence = d.sequence;
-  const Expected<Decomposition> again = continue_decomposition(m, t, k, d.sweeps, options);
-  INFO(again.error().message);
-  REQUIRE(again);
-  const Decomposition& c = again.value();
+  const Decomposition c = continued(m, t, k, d.sweeps, d.sequence);
   CHECK(c.residual.empty());
   REQUIRE(c.sweeps.size() == 3);
   check_plans(m, k.topology, c);
