@@ -13,18 +13,18 @@
 /// stored design entity is (DesignMap), and each operation is replayed on the entities its
 /// inputs map to: the ids differ, and CarriedTopology says which is which.
 ///
-/// The virtual geometry is the stored one, on the variant's hosts (§4.3.1): a parasite vertex
-/// is put back at its point, projected onto its host edge; a parasite edge follows its path
-/// between its (possibly moved) ends; a cutting piece keeps its surface. Each is checked on the
-/// variant: a parasite vertex must still lie on its host edge, a path, ring or cutting piece on
-/// a plane must still lie on it, and one on a curved surface must find that surface and its
-/// points where they were. Where a check fails, or an input of the operation is not on the
-/// variant (a deprecated design entity, or what a skipped operation would have made), the
-/// operation is skipped, with the reason: the variant's own geometry has moved away from the
-/// stored virtual geometry there (a cut that followed a face which moved otherwise, a feature
-/// removed). The strategies of the cells are re-checked, and the cells the skipped operations
-/// leave whole decomposed again, by the reasoners (reasoners/decompose.h
-/// continue_decomposition).
+/// The virtual geometry is re-projected onto the variant's hosts (§4.3.1; the rules are in
+/// carry_forward.cpp, class Replay): a cutting piece that lay on a design face's surface takes
+/// that face's surface on the variant; a parasite vertex goes where the planes of the pieces
+/// through it cross its edge (two-way), else keeps its point or its place along the edge
+/// (one-way); paths and imprinted rings follow the vertices they pass and those across their
+/// face from them. Each result is checked on its surface. Where a check fails, or an input of
+/// the operation is not on the variant (a deprecated design entity, or what a skipped
+/// operation would have made), the operation is skipped, with the reason: the variant's own
+/// geometry has moved away from the stored virtual geometry there (a cut that followed a
+/// face which moved otherwise, a feature removed). The strategies of the cells are
+/// re-checked, and the cells the skipped operations leave whole decomposed again, by the
+/// reasoners (reasoners/decompose.h continue_decomposition).
 #pragma once
 
 #include <algorithm>
