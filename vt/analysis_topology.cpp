@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "kernel/error.h"
 #include "kernel/planar_geometry.h"
@@ -553,14 +554,16 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
     std::size_t node;
     Sense sense;  // as the shell runs along the edge
   };
-  std::map<AEdgeId, std::vector<Use>> faces_at, pieces_at;
+  // Keyed by edge id; hashed (the result does not depend on the order the edges are visited).
+  std::unordered_map<std::uint32_t, std::vector<Use>> faces_at, pieces_at;
+  faces_at.reserve(4 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (const ALoop& l : face(old.faces[i].face).loops)
       for (const AOrientedEdge& oe : l.edges)
-        faces_at[oe.edge].push_back({i, old.faces[i].sense == Sense::Forward ? oe.sense : flip(oe.sense)});
+        faces_at[oe.edge.value()].push_back({i, old.faces[i].sense == Sense::Forward ? oe.sense : flip(oe.sense)});
   for (std::size_t k = 0; k < pieces.size(); ++k)
     for (const ALoop& loop : pieces[k].loops)
-      for (const AOrientedEdge& oe : loop.edges) pieces_at[oe.edge].push_back({n + k, oe.sense});
+      for (const AOrientedEdge& oe : loop.edges) pieces_at[oe.edge.value()].push_back({n + k, oe.sense});
   kernel::ParityUnionFind sides(n + pieces.size());
   bool consistent = true;
   auto link = [&](const Use& x, const Use& y, int parity) {
@@ -592,16 +595,17 @@ std::vector<int> AnalysisTopology::sides_of_cut(ABodyId b, const std::vector<Cut
   // Each side with the pieces must be a closed shell, every edge used once each way: a sheet
   // whose pieces meet at an edge of the body's faces would leave one side pinched there (the
   // edge in four of its faces).
-  std::map<std::pair<AEdgeId, int>, std::pair<int, int>> uses;  // (edge, side) -> forward, reversed
+  std::unordered_map<std::uint64_t, std::pair<int, int>> uses;  // 2 x edge + side -> forward, reversed
+  uses.reserve(2 * faces_at.size());
   for (const auto& [e, fs] : faces_at)
     for (const Use& u : fs) {
-      auto& c = uses[{e, side[u.node]}];
+      auto& c = uses[2 * std::uint64_t{e} + static_cast<std::uint64_t>(side[u.node])];
       ++(u.sense == Sense::Forward ? c.first : c.second);
     }
   for (const auto& [e, ps] : pieces_at)
     for (const Use& u : ps)
       for (int s : {0, 1}) {  // a piece bounds both sides, outwards from side[piece]
-        auto& c = uses[{e, s}];
+        auto& c = uses[2 * std::uint64_t{e} + static_cast<std::uint64_t>(s)];
         ++((u.sense == Sense::Forward) == (s == side[u.node]) ? c.first : c.second);
       }
   for (const auto& [key, c] : uses)
