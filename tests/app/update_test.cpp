@@ -360,3 +360,29 @@ TEST_CASE("app/update: a hole fewer on the rib: the cells its removal spoils are
   CHECK(cl["faces"]["deprecated"].get<int>() >= 1);  // the removed holes' sides
   CHECK(cl["cells"]["original"].get<int>() >= 1);
 }
+
+TEST_CASE("app/update: an analysis-only change (Figure 5(e)): the gusset's size moves a cut off its face, and only that part is decomposed again",
+          "[app][update]") {
+  // No design entity is added or removed (every one is original or modified), yet the stored
+  // cut along the gusset no longer lies on its plane on the variant: the replay skips it and
+  // what depends on it, the cells it spoils are decomposed again, the others are kept.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model("angle_gusset") + " -o " + quoted(run))).exit_code == 0);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("angle_gusset") + " -D gusset_size=31"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json a = read_json(run / "report.json");
+  const auto& u = a["update"];
+  INFO(u.dump(2));
+  for (const char* k : {"vertices", "edges", "faces", "bodies"}) {
+    CHECK(u["classification"][k]["new"] == 0);
+    CHECK(u["classification"][k]["deprecated"] == 0);
+  }
+  CHECK_THAT(u["decomposition"].get<std::string>(),
+             Catch::StartsWith("carried forward (") && Catch::Contains("operations not replayed") && Catch::Contains("off its plane"));
+  require_local_update(run, a["cells"].size() - 1);
+  CHECK(u["elements_kept"].get<std::size_t>() > 0);
+  CHECK(u["classification"]["cells"]["original"].get<int>() >= 1);
+  require_near_fresh(dir, run, "angle_gusset", "-D gusset_size=31");
+}
