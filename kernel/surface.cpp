@@ -55,6 +55,16 @@ bool same_surface(const Surface& a, const Surface& b, double ta, double td) {
   return false;
 }
 
+std::optional<Vec3> nearest_on_surface(const Surface& s, Vec3 p) {
+  if (const auto* pl = std::get_if<Plane>(&s)) return p - dot(p - pl->origin, pl->normal) * pl->normal;
+  if (const auto* c = std::get_if<Cylinder>(&s)) {
+    const Vec3 axis_point = c->origin + dot(p - c->origin, c->axis) * c->axis;
+    return axis_point + c->radius * normalized(p - axis_point);
+  }
+  if (const auto* sp = std::get_if<Sphere>(&s)) return sp->center + sp->radius * normalized(p - sp->center);
+  return std::nullopt;
+}
+
 Vec3 surface_normal(const Surface& s, Vec3 p) {
   if (const auto* q = std::get_if<Plane>(&s)) return q->normal;
   if (const auto* c = std::get_if<Cylinder>(&s)) {

@@ -4,6 +4,7 @@
 /// describe the face and, later, to project mesh nodes.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -61,5 +62,9 @@ bool same_surface(const Surface& a, const Surface& b, double angle_tol, double d
 /// The surface's own unit normal at (or near) p: the plane normal; radially outwards for a
 /// cylinder, cone, sphere and torus. For FreeForm, the zero vector.
 Vec3 surface_normal(const Surface& s, Vec3 p);
+
+/// The point of s nearest p: on a plane, a cylinder (radially from its axis) and a sphere;
+/// nullopt for the other surfaces.
+std::optional<Vec3> nearest_on_surface(const Surface& s, Vec3 p);
 
 }  // namespace vtm::kernel

@@ -18,27 +18,20 @@ namespace {
 
 using kernel::Vec3;
 
-/// How far p lies off a plane or a cylinder; nullopt for the other surfaces (their points
-/// are checked against the stored ones instead).
+/// The surfaces the replay measures its points against: planes and cylinders (on the others
+/// a point is checked against its stored place instead).
+bool measurable(const kernel::Surface& s) {
+  return std::holds_alternative<kernel::Plane>(s) || std::holds_alternative<kernel::Cylinder>(s);
+}
+
+/// How far p lies off a plane or a cylinder; nullopt for the other surfaces.
 std::optional<double> off_surface(const kernel::Surface& s, Vec3 p) {
-  if (const auto* pl = std::get_if<kernel::Plane>(&s)) return std::abs(kernel::dot(pl->normal, p - pl->origin));
-  if (const auto* cy = std::get_if<kernel::Cylinder>(&s)) {
-    const Vec3 d = p - cy->origin;
-    return std::abs(kernel::norm(d - kernel::dot(d, cy->axis) * cy->axis) - cy->radius);
-  }
-  return std::nullopt;
+  if (!measurable(s)) return std::nullopt;
+  return kernel::distance(p, *kernel::nearest_on_surface(s, p));
 }
 
 /// The point of a plane or a cylinder nearest p (p itself on the other surfaces).
-Vec3 onto_surface(const kernel::Surface& s, Vec3 p) {
-  if (const auto* pl = std::get_if<kernel::Plane>(&s)) return p - kernel::dot(pl->normal, p - pl->origin) * pl->normal;
-  if (const auto* cy = std::get_if<kernel::Cylinder>(&s)) {
-    const Vec3 d = p - cy->origin, along = kernel::dot(d, cy->axis) * cy->axis, radial = d - along;
-    const double r = kernel::norm(radial);
-    if (r > 0) return cy->origin + along + (cy->radius / r) * radial;
-  }
-  return p;
-}
+Vec3 onto_surface(const kernel::Surface& s, Vec3 p) { return measurable(s) ? *kernel::nearest_on_surface(s, p) : p; }
 
 /// Where the polyline crosses the plane (a segment lying in it crosses nowhere).
 std::vector<Vec3> crossings(const std::vector<Vec3>& poly, const kernel::Plane& pl) {
@@ -400,11 +393,11 @@ class Replay {
                      const std::vector<Vec3>& stored_points, std::uint32_t entity) const {
     double slack = 0;  // twice the stored points' deviation: a faceted surface's fit is no closer
     for (const Vec3& q : stored_points) slack = std::max(slack, 2 * off_surface(stored_surface, q).value_or(0));
-    const bool measurable = off_surface(surface, Vec3{}).has_value();
-    if (!measurable && (!kernel::same_surface(surface, stored_surface, 1e-9, tol_) || points.size() != stored_points.size()))
+    const bool on_measured = measurable(surface);
+    if (!on_measured && (!kernel::same_surface(surface, stored_surface, 1e-9, tol_) || points.size() != stored_points.size()))
       return fmt::format("virtual entity {} lies on a {} that moved", entity, kernel::surface_kind(surface));
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const double d = measurable ? *off_surface(surface, points[i]) : kernel::distance(points[i], stored_points[i]);
+      const double d = on_measured ? *off_surface(surface, points[i]) : kernel::distance(points[i], stored_points[i]);
       if (d > slack + tol_)
         return fmt::format("virtual entity {} is {:.3g} off its {} on the variant (at {})", entity, d, kernel::surface_kind(surface),
                            str(points[i]));

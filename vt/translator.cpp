@@ -93,17 +93,6 @@ bool Translator::face_contains(AFaceId f, Vec3 p) const {
   return !rings.empty() && kernel::contains(poly, {kernel::dot(p, u), kernel::dot(p, v)});
 }
 
-Vec3 Translator::project(AFaceId f, Vec3 p) const {
-  const kernel::Surface& s = t_.face(f).surface;
-  if (const auto* pl = std::get_if<kernel::Plane>(&s)) return p - kernel::dot(p - pl->origin, pl->normal) * pl->normal;
-  if (const auto* c = std::get_if<kernel::Cylinder>(&s)) {
-    const Vec3 axis_point = c->origin + kernel::dot(p - c->origin, c->axis) * c->axis;
-    return axis_point + c->radius * kernel::normalized(p - axis_point);
-  }
-  if (const auto* sp = std::get_if<kernel::Sphere>(&s)) return sp->center + sp->radius * kernel::normalized(p - sp->center);
-  return p;
-}
-
 bool Translator::closed_same_sense(AEdgeId a, AEdgeId b, kernel::Vec3 shift) const {
   const Vec3 q = edge_point(a, 0.25) + shift;
   return kernel::distance(q, edge_point(b, 0.25)) <= kernel::distance(q, edge_point(b, 0.75));

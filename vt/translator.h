@@ -37,8 +37,6 @@ class Translator {
   kernel::Vec3 face_centroid(AFaceId f) const;
   /// Whether p (on the face's surface) lies inside the face: planar faces only.
   bool face_contains(AFaceId f, kernel::Vec3 p) const;
-  /// The closest point of the face's surface to p (plane, cylinder, sphere; else p).
-  kernel::Vec3 project(AFaceId f, kernel::Vec3 p) const;
 
   /// An edge of face `from` and its image on face `to` under a translation (the edge of a
   /// sweep's target that its source edge is moved onto): the ends and the arc-length
