@@ -58,9 +58,10 @@ int run_update(const CommandLine& cl) {
   // Either way the thin-sheet reasoner takes the stored run's pairs first (§4.4: a cell's own
   // reasoner re-run on its face pair, Figure 12(d)).
   progress.stage("carrying the decomposition forward");
-  p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, dc);
+  const vt::DesignMap design = vt::design_map(stored.cds, dc);  // stored design entity -> the variant's
+  p.options.thin_sheet.preferred = stored_pairs(stored.cds, before, design);
   CarriedDecomposition carried =
-      cl.update.full ? CarriedDecomposition{false, false, "--full"} : carry_decomposition(stored.cds, before, dc, p);
+      cl.update.full ? CarriedDecomposition{false, false, "--full"} : carry_decomposition(stored.cds, before, design, p);
   bool decomposed = carried.carried;
   if (carried.partial) {
     // A feature added or removed: the carried cells may keep cuts the change made pointless

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "kernel/polyline.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
 #include "reasoners/sheet_geometry.h"
@@ -52,12 +53,7 @@ std::string design_names_gap(const vt::Cds& cds, const kernel::Model& design) {
 
 bool close(kernel::Vec3 a, kernel::Vec3 b, double tol) { return kernel::distance(a, b) <= tol; }
 
-bool same_polyline(const std::vector<kernel::Vec3>& a, const std::vector<kernel::Vec3>& b, double tol) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!close(a[i], b[i], tol)) return false;
-  return true;
-}
+using kernel::same_polyline;
 
 /// Why cell s of the variant has another mesh than the stored one ("" if it has the same).
 std::string moved(const AnalysisTopology& stored, const AnalysisTopology& fresh, const reasoners::SweepPlan& s,
@@ -193,13 +189,13 @@ std::string continuation_gap(const vt::Cds& cds, const AnalysisTopology& stored,
   return {};
 }
 
-CarriedDecomposition carry_decomposition(const vt::Cds& cds, const AnalysisTopology& stored, const vt::DesignClassification& dc,
+CarriedDecomposition carry_decomposition(const vt::Cds& cds, const AnalysisTopology& stored, const vt::DesignMap& design,
                                          Pipeline& p) {
   const auto t0 = std::chrono::steady_clock::now();
   // By index when the design entities are the stored ones, index for index and name for
   // name; else through the classification.
   const bool by_index = design_names_gap(cds, p.model).empty();
-  const vt::DesignMap map = by_index ? vt::DesignMap{} : vt::design_map(cds, dc);
+  const vt::DesignMap map = by_index ? vt::DesignMap{} : design;
   const double tol = reasoners::model_tolerance(p.model);
   Expected<vt::CarriedTopology> carried = vt::carry_forward(stored, p.model, map, tol);
   if (!carried) return {false, false, carried.error().message};
@@ -220,17 +216,12 @@ CarriedDecomposition carry_decomposition(const vt::Cds& cds, const AnalysisTopol
 }
 
 std::vector<std::pair<kernel::FaceId, kernel::FaceId>> stored_pairs(const vt::Cds& cds, const AnalysisTopology& stored,
-                                                                    const vt::DesignClassification& dc) {
-  std::map<std::uint32_t, vt::EntityId> face_entity;  // stored kernel face id -> its entity
-  for (const vt::Entity& e : cds.entities)
-    if (e.origin == vt::Origin::Design && e.type == vt::EntityType::Face) face_entity[e.design_index] = e.id;
+                                                                    const vt::DesignMap& design) {
+  const auto& faces = design.to[2];  // stored kernel face -> the variant's
   auto fresh_face = [&](vt::AFaceId f) -> std::optional<kernel::FaceId> {
     const vt::Host h = stored.design_host(2, f.value());
-    const auto it = face_entity.find(h.id);
-    if (!h.design || it == face_entity.end()) return std::nullopt;
-    const vt::StoredEntityClass& c = vt::stored_class(dc, it->second);
-    if (c.change == vt::DesignChange::Deprecated) return std::nullopt;
-    return kernel::FaceId(vt::fresh_class(dc, c.fresh).design_index);
+    if (!h.design || h.id >= faces.size() || !faces[h.id]) return std::nullopt;
+    return kernel::FaceId(*faces[h.id]);
   };
   std::vector<std::pair<kernel::FaceId, kernel::FaceId>> out;
   for (const reasoners::SweepPlan& s : reasoners::load_sweeps(cds)) {
@@ -270,8 +261,7 @@ void mark_recipe_drift(const CommandLine& variant, const Pipeline& p, const Corr
   ropt.size = variant.size;
   const auto fresh = reasoners::make_recipe(p.model, p.analysis, p.decomposition, ropt);
   if (!fresh) return;
-  const auto box = p.model.bounding_box();
-  const double tol = 1e-6 * kernel::distance(box[0], box[1]);
+  const double tol = reasoners::model_tolerance(p.model);
   std::map<vt::ABodyId, std::vector<vt::Band>> fresh_bands;
   for (const vt::Band& b : fresh.value().bands) fresh_bands[b.cell].push_back(b);
   std::map<vt::ABodyId, vt::AFaceId> source;

@@ -30,6 +30,7 @@
 #include "reasoners/strategy.h"
 #include "vt/analysis_topology.h"
 #include "vt/cds.h"
+#include "vt/carry_forward.h"
 #include "vt/design_classification.h"
 
 namespace vtm::app {
@@ -49,7 +50,8 @@ std::string continuation_gap(const vt::Cds& cds, const vt::AnalysisTopology& sto
 /// §4.2–§4.4: the stored decomposition carried onto the variant instead of decomposing it
 /// afresh. The stored VT history is replayed on the variant (vt/carry_forward.h): by index
 /// when the variant's design entities are the stored ones, index for index and name for
-/// name, else on the entities the design classification `dc` matched. Then the stored plans
+/// name, else on the entities `design` (vt::design_map of the design classification) maps
+/// them to. Then the stored plans
 /// are re-checked on it and what the replay left whole decomposed again
 /// (reasoners::continue_decomposition). On success p.analysis, p.decomposition and
 /// p.decompose_s are set, and `text` is "carried forward", with how many operations were
@@ -61,8 +63,8 @@ struct CarriedDecomposition {
   bool partial = false;  // some operations not replayed, or stored cells decomposed again
   std::string text;
 };
-CarriedDecomposition carry_decomposition(const vt::Cds& cds, const vt::AnalysisTopology& stored,
-                                         const vt::DesignClassification& dc, Pipeline& p);
+CarriedDecomposition carry_decomposition(const vt::Cds& cds, const vt::AnalysisTopology& stored, const vt::DesignMap& design,
+                                         Pipeline& p);
 
 /// The variant's analysis entities that are stored entities (§4.1): a cell, face or edge of
 /// the variant -> the stored entity it is.
@@ -91,7 +93,7 @@ Correspondence same_geometry(const vt::AnalysisTopology& stored, const vt::Analy
 /// reasoners::ThinSheetOptions::preferred: the variant is decomposed as the stored run was
 /// where it can be (paper §4.4: the cell's reasoner re-run on its face pair first).
 std::vector<std::pair<kernel::FaceId, kernel::FaceId>> stored_pairs(const vt::Cds& cds, const vt::AnalysisTopology& stored,
-                                                                    const vt::DesignClassification& dc);
+                                                                    const vt::DesignMap& design);
 
 /// One cell of the variant and why it is re-meshed ("" when kept).
 struct CellFate {

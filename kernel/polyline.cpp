@@ -71,6 +71,13 @@ double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly) {
   return best;
 }
 
+bool same_polyline(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double tol) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (distance(a[i], b[i]) > tol) return false;
+  return true;
+}
+
 double arc_length_at(const std::vector<Vec3>& poly, Vec3 p) {
   double walked = 0, best = 1e300, at = 0;
   for (std::size_t i = 1; i < poly.size(); ++i) {

@@ -35,6 +35,10 @@ std::vector<std::size_t> polygon_corners(const std::vector<Vec3>& closed);
 /// if it has none. O(n).
 double dist_to_polyline(Vec3 p, const std::vector<Vec3>& poly);
 
+/// Whether a and b are the same polyline point for point: as many points, each within tol
+/// of its twin (the same direction).
+bool same_polyline(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double tol);
+
 /// Arc length along the polyline to its point closest to p (the first such, walking from its
 /// start). O(n).
 double arc_length_at(const std::vector<Vec3>& poly, Vec3 p);

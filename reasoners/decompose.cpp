@@ -8,6 +8,7 @@
 #include <set>
 
 #include "kernel/error.h"
+#include "kernel/polyline.h"
 #include "reasoners/cell_sides.h"
 #include "reasoners/layers.h"
 #include "reasoners/plan_check.h"
@@ -224,11 +225,7 @@ bool cell_moved(const vt::AnalysisTopology& before, const vt::AnalysisTopology& 
       for (const vt::AOrientedEdge& oe : l.edges) {
         const auto e = stored_of[1].find(oe.edge.value());
         if (e == stored_of[1].end()) return true;
-        const auto& now = t.edge(oe.edge).polyline;
-        const auto& was = before.edge(vt::AEdgeId(e->second)).polyline;
-        if (now.size() != was.size()) return true;
-        for (std::size_t i = 0; i < now.size(); ++i)
-          if (kernel::distance(now[i], was[i]) > tol) return true;
+        if (!kernel::same_polyline(t.edge(oe.edge).polyline, before.edge(vt::AEdgeId(e->second)).polyline, tol)) return true;
       }
   }
   return false;

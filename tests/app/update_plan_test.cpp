@@ -8,6 +8,7 @@
 #include "reasoners/decompose.h"
 #include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
+#include "vt/carry_forward.h"
 #include "vt/design_classification.h"
 
 using namespace vtm;
@@ -97,7 +98,7 @@ TEST_CASE("app/update_plan: the stored thin-sheet pairs carry the decomposition 
   const vt::AnalysisTopology before = vt::load_analysis(a.cds);
   const kernel::Model b = kernel::build_model("union() { cube(size = [80, 40, 5]); cube(size = [5, 40, 100]); }", "l.csg").model;
   const auto dc = vt::classify_design(a.cds, vt::make_cds(b, "h2"));
-  const auto pairs = app::stored_pairs(a.cds, before, dc);
+  const auto pairs = app::stored_pairs(a.cds, before, vt::design_map(a.cds, dc));
   REQUIRE(pairs.size() == 2);
   CHECK(b.face(pairs[0].first).name == "cube0:zmax");  // the base leg's pair first, as stored
   CHECK(b.face(pairs[0].second).name == "cube0:zmin");
