@@ -266,12 +266,11 @@ void cut_columns(AnalysisTopology& t, const kernel::Model& design, ABodyId slab,
         throw Refusal("cell " + std::to_string(cell.value()) + " has " + std::to_string(lv.bottoms.size()) + " bottom and " +
                       std::to_string(lv.tops.size()) + " top faces");
       const vt::Translator tr(design, t);
-      // Smallest first, areas compared at 1e-9 of the largest (then by id: faces that mirror
-      // each other do not go by the last bits of their areas).
+      // Smallest first, then by id (area_key: mirror faces go by id).
       std::vector<std::pair<long long, AFaceId>> by_area;
       double largest = 0;
       for (AFaceId f : lv.bottoms) largest = std::max(largest, tr.face_area(f));
-      for (AFaceId f : lv.bottoms) by_area.emplace_back(largest > 0 ? std::llround(tr.face_area(f) / (1e-9 * largest)) : 0, f);
+      for (AFaceId f : lv.bottoms) by_area.emplace_back(area_key(tr.face_area(f), largest), f);
       std::sort(by_area.begin(), by_area.end());
       const AFaceId f = by_area.front().second;
       const AFaceId g = twin_of(tr, f, lv.tops, d, tol);

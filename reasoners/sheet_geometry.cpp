@@ -37,6 +37,8 @@ double model_tolerance(const kernel::Model& m) {
   return 1e-6 * kernel::norm(hi - lo);
 }
 
+long long area_key(double area, double largest) { return largest > 0 ? std::llround(area / (1e-9 * largest)) : 0; }
+
 Frame frame_of(Vec3 origin, Vec3 normal) {
   const Vec3 n = kernel::normalized(normal);
   const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);

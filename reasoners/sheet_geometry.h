@@ -82,6 +82,11 @@ vt::AEdgeId boundary_edge_holding(const vt::AnalysisTopology& t, vt::AFaceId f, 
 /// The reasoners' geometric tolerance: 1e-6 of the model's bounding-box diagonal.
 double model_tolerance(const kernel::Model& m);
 
+/// An area as a sort key, at 1e-9 of `largest` (the largest area sorted): faces whose areas
+/// differ by less (faces that mirror each other, whose areas the booleans give in different
+/// last bits) sort alike, and then by id.
+long long area_key(double area, double largest);
+
 using kernel::dist_to_polyline;  // kernel/polyline.h
 
 /// The alive vertex at p, or one made by splitting the alive edge through p (split_edge).

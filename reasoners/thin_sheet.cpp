@@ -747,18 +747,17 @@ void extract_pairs(const kernel::Model& design, AnalysisTopology& t, Decompositi
     };
     std::vector<std::size_t> ranks;
     for (const Pair& c : candidates) ranks.push_back(opt.preferred.empty() ? 0 : rank(c));
-    // Largest overlap first, areas compared at 1e-9 of the largest: faces that mirror each
-    // other go by id, not by the last bits the booleans happened to give their areas.
+    // Largest overlap first, then by id (area_key: mirror faces go by id).
     double largest = 0;
     for (const Pair& c : candidates) largest = std::max(largest, c.area);
-    std::vector<long long> area_key;
-    for (const Pair& c : candidates) area_key.push_back(largest > 0 ? std::llround(c.area / (1e-9 * largest)) : 0);
+    std::vector<long long> keys;
+    for (const Pair& c : candidates) keys.push_back(area_key(c.area, largest));
     std::vector<std::size_t> order(candidates.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
       const Pair &a = candidates[i], &b = candidates[j];
       if (ranks[i] != ranks[j]) return ranks[i] < ranks[j];
-      return area_key[i] > area_key[j] || (area_key[i] == area_key[j] && std::pair(a.f, a.g) < std::pair(b.f, b.g));
+      return keys[i] > keys[j] || (keys[i] == keys[j] && std::pair(a.f, a.g) < std::pair(b.f, b.g));
     });
     std::vector<Pair> sorted_candidates;
     for (std::size_t i : order) sorted_candidates.push_back(std::move(candidates[i]));
