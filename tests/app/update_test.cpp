@@ -132,6 +132,17 @@ void require_local_update(const fs::path& run, std::size_t expected_remeshed_at_
 
 namespace {
 
+/// `vtmesh mesh` of the model's defaults into dir/run, then `vtmesh update` of that run to
+/// the variant `defines` gives; both must succeed. Returns the run folder.
+fs::path mesh_then_update(const test::TempDir& dir, const std::string& name, const std::string& defines) {
+  const fs::path run = dir.path() / "run";
+  REQUIRE(test::run_command(vtmesh("mesh " + model(name) + " -o " + quoted(run))).exit_code == 0);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model(name) + " " + defines));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return run;
+}
+
 /// The updated run's element count and mean quality within 10 % of a fresh `vtmesh mesh` of
 /// the variant (written beside it), and its quality positive.
 void require_near_fresh(const test::TempDir& dir, const fs::path& run, const std::string& name, const std::string& defines) {
@@ -174,11 +185,7 @@ TEST_CASE("app/update: every feature toggled and every range's end, on every mod
 
 TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the hole only", "[app][update]") {
   test::TempDir dir;
-  const fs::path run = dir.path() / "run";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole_d=8"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const fs::path run = mesh_then_update(dir, "l_bracket", "-D hole_d=8");
   require_local_update(run, 8);
   require_near_fresh(dir, run, "l_bracket", "-D hole_d=8");
   const auto a = read_json(run / "report.json");
@@ -215,11 +222,7 @@ TEST_CASE("app/update: a hole's diameter changed re-meshes the cells round the h
 
 TEST_CASE("app/update: a hole removed and added again keeps the cells away from it", "[app][update]") {
   test::TempDir dir;
-  const fs::path run = dir.path() / "run";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("l_bracket") + " -o " + quoted(run))).exit_code == 0);
-  const auto off = test::run_command(vtmesh("update " + quoted(run) + " " + model("l_bracket") + " -D hole=false"));
-  INFO(off.output);
-  REQUIRE(off.exit_code == 0);
+  const fs::path run = mesh_then_update(dir, "l_bracket", "-D hole=false");
   require_local_update(run, 1);
   const nlohmann::json a = read_json(run / "report.json");
   CHECK(a["update"]["correspondence"] == "by geometry");
@@ -343,11 +346,7 @@ TEST_CASE("app/update: a hole fewer on the rib: the cells its removal spoils are
   // stored thin-sheet pairs first) decomposes it again; the cells away from the holes keep
   // their plans and their mesh.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("rib") + " -o " + quoted(run))).exit_code == 0);
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("rib") + " -D hole_count=1"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const fs::path run = mesh_then_update(dir, "rib", "-D hole_count=1");
   const nlohmann::json a = read_json(run / "report.json");
   const auto& u = a["update"];
   INFO(u.dump(2));
@@ -367,11 +366,7 @@ TEST_CASE("app/update: an analysis-only change (Figure 5(e)): the gusset's size 
   // cut along the gusset no longer lies on its plane on the variant: the replay skips it and
   // what depends on it, the cells it spoils are decomposed again, the others are kept.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run";
-  REQUIRE(test::run_command(vtmesh("mesh " + model("angle_gusset") + " -o " + quoted(run))).exit_code == 0);
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + model("angle_gusset") + " -D gusset_size=31"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const fs::path run = mesh_then_update(dir, "angle_gusset", "-D gusset_size=31");
   const nlohmann::json a = read_json(run / "report.json");
   const auto& u = a["update"];
   INFO(u.dump(2));

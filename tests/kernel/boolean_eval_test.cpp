@@ -94,6 +94,13 @@ Evaluated require_same_solid(const std::string& csg) {
   return grouped;
 }
 
+/// The box [x0, x1] x [0, 1] x [0, 1].
+Box3 box(double x0, double x1) {
+  Box3 b;
+  b.add(Vec3{x0, 0, 0}, Vec3{x1, 1, 1});
+  return b;
+}
+
 }  // namespace
 
 TEST_CASE("kernel/boolean_plan: boxes that touch or share a face are not apart", "[kernel]") {
@@ -111,11 +118,6 @@ TEST_CASE("kernel/boolean_plan: boxes that touch or share a face are not apart",
 }
 
 TEST_CASE("kernel/boolean_plan: greedy runs of operands pairwise apart", "[kernel]") {
-  auto box = [](double x0, double x1) {
-    Box3 b;
-    b.add(Vec3{x0, 0, 0}, Vec3{x1, 1, 1});
-    return b;
-  };
   using K = PlanStep::Kind;
   // base [0, 10]; 1: [20, 21] misses it; 2, 3 cut it and are apart; 4 overlaps 3; 5 misses
   // all, so it is added (union) or skipped (difference) ahead of the run {4} it ends in.
@@ -135,11 +137,6 @@ TEST_CASE("kernel/boolean_plan: greedy runs of operands pairwise apart", "[kerne
 }
 
 TEST_CASE("kernel/boolean_plan: an operand that meets an added one is corefined", "[kernel]") {
-  auto box = [](double x0, double x1) {
-    Box3 b;
-    b.add(Vec3{x0, 0, 0}, Vec3{x1, 1, 1});
-    return b;
-  };
   using K = PlanStep::Kind;
   // 1 cuts the base; 2 misses base and 1 (added); 3 overlaps 2 only: it must meet the
   // accumulator holding 2 in the run's corefinement, never be added by concatenation.

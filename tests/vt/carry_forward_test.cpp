@@ -35,6 +35,18 @@ AnalysisTopology decomposed(const kernel::Model& m) {
 
 constexpr double kTol = 1e-6;
 
+// t carried onto the variant by index with every operation replayed: the stored structure,
+// valid.
+AnalysisTopology carried_whole(const AnalysisTopology& t, const kernel::Model& variant) {
+  const Expected<CarriedTopology> carried = carry_forward(t, variant, {}, kTol);
+  REQUIRE(carried);
+  CHECK(carried.value().skipped.empty());
+  const AnalysisTopology& c = carried.value().topology;
+  CHECK(structure_gap(t, c).empty());
+  CHECK(c.check_valid().empty());
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("vt/carry_forward: on the same design the replay gives the stored topology back", "[vt][update]") {
@@ -59,13 +71,7 @@ TEST_CASE("vt/carry_forward: on the same design the replay gives the stored topo
 
 TEST_CASE("vt/carry_forward: a longer base leg keeps every parasite where it was", "[vt][update]") {
   const AnalysisTopology t = decomposed(model_of(test::kLBracketCsg));
-  const kernel::Model longer = model_of(l_bracket(120, 5));
-  const Expected<CarriedTopology> carried = carry_forward(t, longer, {}, kTol);
-  REQUIRE(carried);
-  CHECK(carried.value().skipped.empty());
-  const AnalysisTopology& c = carried.value().topology;
-  CHECK(structure_gap(t, c).empty());
-  CHECK(c.check_valid().empty());
+  const AnalysisTopology c = carried_whole(t, model_of(l_bracket(120, 5)));
   for (AVertexId v : t.vertices())
     if (t.vertex(v).kind == Kind::Parasite) CHECK(c.vertex(v).point == t.vertex(v).point);
   // The base's far end moved with the variant: some original vertex is at x = 120.
@@ -76,12 +82,7 @@ TEST_CASE("vt/carry_forward: a longer base leg keeps every parasite where it was
 
 TEST_CASE("vt/carry_forward: a thicker upright moves the cut with the upright's face (two-way projection)", "[vt][update]") {
   const AnalysisTopology t = decomposed(model_of(test::kLBracketCsg));
-  const Expected<CarriedTopology> carried = carry_forward(t, model_of(l_bracket(100, 6)), {}, kTol);
-  REQUIRE(carried);
-  CHECK(carried.value().skipped.empty());
-  const AnalysisTopology& c = carried.value().topology;
-  CHECK(structure_gap(t, c).empty());
-  CHECK(c.check_valid().empty());
+  const AnalysisTopology c = carried_whole(t, model_of(l_bracket(100, 6)));
   // The parasite vertices on the bottom edges and the cutting piece follow the face at x = 6.
   for (AVertexId v : t.vertices())
     if (t.vertex(v).kind == Kind::Parasite && t.vertex(v).host.dim == 1 && t.vertex(v).point.y != 20)
