@@ -127,6 +127,33 @@ double signed_volume(ElementType type, std::span<const Vec3> p) {
   return six_v / 6;
 }
 
+double tet_radius_ratio(const std::array<Vec3, 4>& p) {
+  const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[3] - p[0];
+  const double six_v = std::abs(det(a, b, c));
+  if (six_v == 0) return 0;
+  // r_in = 3 V / (total face area); r_circ = |a^2 (b x c) + b^2 (c x a) + c^2 (a x b)| / (12 V).
+  const double area = 0.5 * (norm(cross(a, b)) + norm(cross(b, c)) + norm(cross(c, a)) +
+                             norm(cross(p[2] - p[1], p[3] - p[1])));
+  const double r_in = 0.5 * six_v / area;
+  const Vec3 w = dot(a, a) * cross(b, c) + dot(b, b) * cross(c, a) + dot(c, c) * cross(a, b);
+  const double r_circ = norm(w) / (2 * six_v);
+  return r_circ > 0 ? 3 * r_in / r_circ : 0;
+}
+
+double tet_min_dihedral(const std::array<Vec3, 4>& p) {
+  // Edge (i, j) with the other two nodes (k, l): the angle between the components of p_k - p_i
+  // and p_l - p_i normal to the edge (crossing both with the edge turns them alike).
+  constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  double m = 180;
+  for (const auto& e : kEdges) {
+    const Vec3 d = p[e[1]] - p[e[0]];
+    const Vec3 u = cross(d, p[e[2]] - p[e[0]]), v = cross(d, p[e[3]] - p[e[0]]);
+    if (norm(u) == 0 || norm(v) == 0) return 0;
+    m = std::min(m, std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / 3.14159265358979323846);
+  }
+  return m;
+}
+
 QualitySummary summarize(std::vector<double> values, int n_bins) { return summarize(std::move(values), n_bins, -1, 1); }
 
 QualitySummary summarize(std::vector<double> values, int n_bins, double bin_lo, double bin_hi) {

@@ -77,6 +77,20 @@ inline bool is_valid_pyramid(const std::array<kernel::Vec3, 5>& p) {
 }
 inline bool is_valid_tet(const std::array<kernel::Vec3, 4>& p) { return scaled_jacobian(ElementType::Tet4, p) > 0; }
 
+/// Tet radius ratio 3 r_in / r_circ: 1 for the regular tet, -> 0 for a sliver or a needle,
+/// 0 for a degenerate tet; orientation-blind (a mirrored tet gives the same value).
+/// Source: Parthasarathy, Graichen & Hathaway 1994, "A comparison of tetrahedron quality
+/// measures" (the ratio; Verdict's "tet radius ratio" is its inverse, r_circ / 3 r_in).
+double tet_radius_ratio(const std::array<kernel::Vec3, 4>& p);
+
+/// The smallest of the tet's six interior dihedral angles, in degrees (70.53 for the regular
+/// tet, 0 for a degenerate one); orientation-blind.
+double tet_min_dihedral(const std::array<kernel::Vec3, 4>& p);
+
+/// A pyramid's validity measure is scaled_jacobian(Pyramid5, ...): its four corner tets are
+/// the four tets of the base's two diagonal splits, (0,1,2,4) (0,2,3,4) (0,1,3,4) (1,2,3,4),
+/// each normalised by its three edges at the corner; > 0 iff all four are positive.
+
 /// Signed volume by the divergence theorem over the element faces (a warped quad face as the
 /// mean of its two triangulations): exact for trilinear hexes, wedges and pyramids, positive
 /// for a positively oriented element. Pre: as scaled_jacobian.

@@ -93,3 +93,22 @@ TEST_CASE("hexmesh/quality: summary figures and histogram", "[hexmesh][unit]") {
   CHECK(summarize({0.7}).p05 == 0.7);
   CHECK_THROWS_AS(summarize({1}, 0), vtm::ContractError);
 }
+
+TEST_CASE("hexmesh/quality: tet radius ratio and minimum dihedral angle", "[hexmesh][unit]") {
+  const std::array<Vec3, 4> regular{Vec3{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  CHECK(tet_radius_ratio(regular) == Approx(1).epsilon(1e-12));
+  CHECK(tet_min_dihedral(regular) == Approx(std::acos(1.0 / 3) * 180 / 3.14159265358979323846).epsilon(1e-12));
+  const std::array<Vec3, 4> mirrored{regular[0], regular[2], regular[1], regular[3]};
+  CHECK(tet_radius_ratio(mirrored) == Approx(1).epsilon(1e-12));
+  // The corner tet of the unit cube: r_in = 1 / (3 + sqrt 3), r_circ = sqrt 3 / 2; right angles at node 0.
+  const std::array<Vec3, 4> corner{Vec3{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  CHECK(tet_radius_ratio(corner) == Approx(3 / (3 + std::sqrt(3.0)) / (std::sqrt(3.0) / 2)).epsilon(1e-12));
+  CHECK(tet_min_dihedral(corner) == Approx(std::acos(1 / std::sqrt(3.0)) * 180 / 3.14159265358979323846).epsilon(1e-12));
+  // A sliver (four nearly coplanar points) and a flat tet.
+  const std::array<Vec3, 4> sliver{Vec3{0, 0, 0}, {1, 0, 0}, {1, 1, 1e-3}, {0, 1, 0}};
+  CHECK(tet_radius_ratio(sliver) < 0.01);
+  CHECK(tet_min_dihedral(sliver) < 0.2);
+  const std::array<Vec3, 4> flat{Vec3{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  CHECK(tet_radius_ratio(flat) == 0);
+  CHECK(tet_min_dihedral(flat) == 0);
+}
