@@ -199,6 +199,53 @@ void check_ids(const ResidualBoundary& b, const ResidualMesh& m, const ResidualN
     for (const Element& el : *list) CHECK(el.id == e++);
 }
 
+/// The boundary of a union of grid voxels (voxel (i, j, k) spans xs[i..i+1] x ys[j..j+1] x
+/// zs[k..k+1]; `inside` says which are in): every voxel face not shared with another voxel, its
+/// normal into its voxel; a face becomes a hex quad where is_hex(its centre, its normal) says
+/// so. Node ids 1 + 2 * (linear grid index).
+template <class Inside, class IsHex>
+ResidualBoundary voxel_boundary(const std::vector<double>& xs, const std::vector<double>& ys,
+                                const std::vector<double>& zs, Inside inside, IsHex is_hex) {
+  const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1, nz = static_cast<int>(zs.size()) - 1;
+  auto in = [&](int i, int j, int k) { return i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz && inside(i, j, k); };
+  auto id = [&](int i, int j, int k) { return static_cast<std::uint32_t>(1 + 2 * ((i * (ny + 1) + j) * (nz + 1) + k)); };
+  auto point = [&](int i, int j, int k) { return Vec3{xs[i], ys[j], zs[k]}; };
+  ResidualBoundary b;
+  std::map<std::uint32_t, Vec3> pt;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        if (!in(i, j, k)) continue;
+        for (int a = 0; a < 3; ++a)
+          for (int side = 0; side < 2; ++side) {
+            std::array<int, 3> c{i, j, k}, nb{i, j, k};
+            nb[a] += side ? 1 : -1;
+            if (in(nb[0], nb[1], nb[2])) continue;
+            const int u = (a + 1) % 3, w = (a + 2) % 3;
+            std::array<std::array<int, 3>, 4> corner;
+            for (int m = 0; m < 4; ++m) {
+              corner[m] = c;
+              corner[m][a] += side;
+              corner[m][u] += (m == 1 || m == 2);
+              corner[m][w] += (m >= 2);
+            }
+            Quad q;
+            for (int m = 0; m < 4; ++m) {
+              q[m] = id(corner[m][0], corner[m][1], corner[m][2]);
+              pt[q[m]] = point(corner[m][0], corner[m][1], corner[m][2]);
+            }
+            Vec3 inward{};
+            inward = a == 0 ? Vec3{1, 0, 0} : (a == 1 ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+            if (side) inward = -inward;
+            q = oriented(q, pt, inward);
+            const Vec3 centre = 0.25 * (pt[q[0]] + pt[q[1]] + pt[q[2]] + pt[q[3]]);
+            (is_hex(centre, inward) ? b.hex_quads : b.own_quads).push_back(q);
+          }
+      }
+  for (const auto& [v, p] : pt) b.nodes.push_back({v, p});
+  return b;
+}
+
 ResidualBoundary unit_cube(int n = 4) {
   ResidualBoundary b;
   add_box(b, {0, 0, 0}, {1, 1, 1}, {n, n, n}, {4}, false, 7);
@@ -294,6 +341,41 @@ TEST_CASE("hexmesh/residual_fill: a 30-degree wedge lowers the apexes that would
   CHECK(bad.empty());
 }
 
+TEST_CASE("hexmesh/residual_fill: an L-shaped residual lowers the apexes under its re-entrant ceiling",
+          "[hexmesh][residual_fill]") {
+  //   z = 1  +------+               The residual: a slab 0.1 thick over [0,1]^2 and a column
+  //          |      |               over x < 0.5; the block above the slab at x > 0.5 is not in
+  //          |      |               it. The bottom's quads (0.25 wide) get apexes at 0.125:
+  //  z = 0.1 |      +-------+       above the ceiling under the notch (lowered once, to 0.0625),
+  //   z = 0  +==============+       free under the column.
+  const std::vector<double> xs{0, 0.25, 0.5, 0.75, 1}, ys{0, 0.25, 0.5, 0.75, 1}, zs{0, 0.1, 0.4, 0.7, 1};
+  const ResidualBoundary b = voxel_boundary(
+      xs, ys, zs, [](int i, int, int k) { return k == 0 || i < 2; },
+      [](Vec3 c, Vec3 n) { return c.z == 0 && n.z > 0; });
+  REQUIRE(b.hex_quads.size() == 16);
+  ResidualOptions opt;
+  opt.size = 0.1;
+  const ResidualNumbering num{1000, 1};
+  const auto r = fill_residual(b, opt, num);
+  INFO(r.error().message);
+  REQUIRE(r.has_value());
+  const ResidualMesh& m = r.value();
+  for (std::size_t i = 0; i < 16; ++i) {
+    const Vec3 apex = m.new_nodes[i].point;
+    INFO("quad " << i << " apex " << apex.x << " " << apex.y << " " << apex.z);
+    CHECK(m.lowerings[i] == (apex.x > 0.5 ? 1 : 0));
+    CHECK(apex.z == Approx(apex.x > 0.5 ? 0.0625 : 0.125));
+  }
+  double sj = 0, tv = 0;
+  CHECK(total_volume(b, m, &sj, &tv) == Approx(0.1 + 0.5 * 0.9).margin(1e-9));
+  CHECK(sj > 0);
+  CHECK(tv > 0);
+  check_ids(b, m, num);
+  const auto bad = conformity(b, m);
+  for (const auto& s : bad) INFO(s);
+  CHECK(bad.empty());
+}
+
 TEST_CASE("hexmesh/residual_fill: hex quads on two faces meeting at a convex edge of the residual",
           "[hexmesh][residual_fill]") {
   // Bottom (-z) and left (-x) faces are hex quads: the apexes of the quads along their shared
@@ -316,6 +398,30 @@ TEST_CASE("hexmesh/residual_fill: hex quads on two faces meeting at a convex edg
     lowered += m.lowerings[i] > 0;
   }
   CHECK(lowered == 8);
+  double sj = 0, tv = 0;
+  CHECK(total_volume(b, m, &sj, &tv) == Approx(1).margin(1e-9));
+  CHECK(sj > 0);
+  CHECK(tv > 0);
+  const auto bad = conformity(b, m);
+  for (const auto& s : bad) INFO(s);
+  CHECK(bad.empty());
+}
+
+TEST_CASE("hexmesh/residual_fill: a residual enclosed by hexes on all six sides", "[hexmesh][residual_fill]") {
+  // 96 pyramids; along every edge of the cube two rows of them lean towards each other.
+  ResidualBoundary b;
+  add_box(b, {0, 0, 0}, {1, 1, 1}, {4, 4, 4}, {0, 1, 2, 3, 4, 5}, false, 1);
+  REQUIRE(b.own_quads.empty());
+  ResidualOptions opt;
+  opt.size = 0.2;
+  const auto r = fill_residual(b, opt, {500, 1});
+  INFO(r.error().message);
+  REQUIRE(r.has_value());
+  const ResidualMesh& m = r.value();
+  CHECK(m.pyramids.size() == 96);
+  int lowered = 0;
+  for (int l : m.lowerings) lowered += l > 0;
+  CHECK(lowered == 96 - 6 * 4);  // all but the 2 x 2 in the middle of each face
   double sj = 0, tv = 0;
   CHECK(total_volume(b, m, &sj, &tv) == Approx(1).margin(1e-9));
   CHECK(sj > 0);
