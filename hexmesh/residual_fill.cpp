@@ -297,6 +297,73 @@ Tri sorted(Tri t) {
   return t;
 }
 
+/// Where the ray from o along d first meets triangle abc beyond o (t > 0), or infinity.
+double ray_hit(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 e1 = b - a, e2 = c - a, pv = cross(d, e2);
+  const double dt = dot(e1, pv);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (dt == 0) return inf;
+  const Vec3 tv = o - a;
+  const double u = dot(tv, pv) / dt;
+  if (u < 0 || u > 1) return inf;
+  const Vec3 qv = cross(tv, e1);
+  const double v = dot(d, qv) / dt;
+  if (v < 0 || u + v > 1) return inf;
+  const double t = dot(e2, qv) / dt;
+  return t > 0 ? t : inf;
+}
+
+/// A point inside each void of a closed surface whose normals point into the region: the
+/// shells (edge-connected triangles) enclosing a negative volume. The point is half way along
+/// the ray from the centroid of the shell's largest triangle (the first on a tie) into the
+/// void to the next triangle it meets. O(triangles) per void.
+std::vector<Vec3> void_points(const std::vector<Vec3>& p, const std::vector<Tri>& tris) {
+  // Shells: union-find over triangles sharing an edge (each edge in two triangles).
+  std::vector<Idx> parent(tris.size());
+  std::iota(parent.begin(), parent.end(), Idx{0});
+  auto find = [&](Idx x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::pair<std::pair<Idx, Idx>, Idx>> edges;
+  edges.reserve(3 * tris.size());
+  for (Idx t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Idx a = tris[t][k], b = tris[t][(k + 1) % 3];
+      edges.push_back({{std::min(a, b), std::max(a, b)}, t});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t k = 1; k < edges.size(); ++k)
+    if (edges[k].first == edges[k - 1].first) {
+      const Idx a = find(edges[k].second), b = find(edges[k - 1].second);
+      parent[std::max(a, b)] = std::min(a, b);  // the root is the shell's first triangle
+    }
+  std::vector<double> six_v(tris.size(), 0), largest(tris.size(), -1);
+  std::vector<Idx> pick(tris.size(), 0);
+  for (Idx t = 0; t < tris.size(); ++t) {
+    const Idx r = find(t);
+    const Vec3 o = p[tris[r][0]], a = p[tris[t][0]], b = p[tris[t][1]], c = p[tris[t][2]];
+    six_v[r] -= det(a - o, b - o, c - o);
+    const double area = norm(cross(b - a, c - a));
+    if (area > largest[r]) {
+      largest[r] = area;
+      pick[r] = t;
+    }
+  }
+  std::vector<Vec3> holes;
+  for (Idx r = 0; r < tris.size(); ++r) {
+    if (find(r) != r || !(six_v[r] < 0)) continue;
+    const Tri& f = tris[pick[r]];
+    const Vec3 c = (p[f[0]] + p[f[1]] + p[f[2]]) / 3.0;
+    const Vec3 into_void = -normalized(cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]));
+    double t = std::numeric_limits<double>::infinity();
+    for (Idx u = 0; u < tris.size(); ++u)
+      if (u != pick[r]) t = std::min(t, ray_hit(c, into_void, p[tris[u][0]], p[tris[u][1]], p[tris[u][2]]));
+    if (std::isfinite(t)) holes.push_back(c + 0.5 * t * into_void);
+  }
+  return holes;
+}
+
 }  // namespace
 
 Expected<ResidualMesh> fill_residual(const ResidualBoundary& bd, const ResidualOptions& opt,
@@ -536,6 +603,7 @@ Expected<ResidualMesh> fill_residual(const ResidualBoundary& bd, const ResidualO
   tg.max_volume = in.max_volume;
   for (Idx k : from_tg) tg.points.push_back(in.points[k]);
   for (const Tri& t : in.triangles) tg.triangles.push_back({to_tg[t[0]], to_tg[t[1]], to_tg[t[2]]});
+  tg.holes = void_points(tg.points, tg.triangles);
   auto out = tetgen_tetrahedralize(tg);
   if (!out) return out.error();
   const TetgenOutput& mesh = out.value();

@@ -16,9 +16,12 @@
 ///      (the diagonal from node 0 on a tie), the own triangles.
 ///   3. TetGen (hexmesh/tetgen_backend.h) tetrahedralizes it without a Steiner point on it, with
 ///      the radius-edge bound and the volume bound of a regular tet of edge `size`. Voids
-///      (further shells, e.g. a hole through no hex cell) are found by orientation: the tets
-///      on the back side of a boundary triangle, and every tet reached from them without
-///      crossing the boundary, are removed. The caller gives no point inside a void.
+///      (further shells: a cavity inside the residual) are found by orientation, the caller
+///      gives no point inside them: a shell (edge-connected triangles) enclosing a negative
+///      volume is a void, and TetGen carves it from a point half way along the ray from the
+///      centroid of the shell's largest triangle into it. As a check, tets on the back side of
+///      a boundary triangle, and every tet reached from them without crossing the boundary,
+///      are removed afterwards (none when every hole point fell inside its void).
 ///
 /// Orientation: every boundary face (hex quad, own quad, own triangle) is given with its
 /// right-hand normal pointing INTO the residual (for a hex quad: out of its hex; for the faces
@@ -53,8 +56,7 @@
 ///                  after TetGen (should not happen with Y); entities: the triangle's node ids
 /// Complexity: the self-intersection and pyramid checks query an AABB tree of the boundary triangles and one of the
 ///      pyramids: O(n log n) for n boundary faces of similar sizes; TetGen's refinement is
-///      about linear in the tets it makes. A void is meshed by TetGen and then dropped, so its
-///      cost is that of meshing it.
+///      about linear in the tets it makes; a hole point costs a pass over the surface per void.
 /// Limitations: the apex moves along the quad normal only (no smoothing, no sideways move);
 ///      pyramids are not merged into neighbouring tets; the region's volume bound is uniform.
 #pragma once

@@ -103,6 +103,18 @@ Expected<TetgenOutput> tetgen_tetrahedralize(const TetgenInput& input) {
     for (int k = 0; k < 3; ++k) fc.polygonlist[0].vertexlist[k] = static_cast<int>(input.triangles[f][k]);
   }
 
+  for (const auto& h : input.holes)
+    VTM_REQUIRE(std::isfinite(h.x) && std::isfinite(h.y) && std::isfinite(h.z), "tetgen_tetrahedralize: bad hole point");
+  if (!input.holes.empty()) {
+    in.numberofholes = static_cast<int>(input.holes.size());
+    in.holelist = new REAL[3 * input.holes.size()];
+    for (std::size_t i = 0; i < input.holes.size(); ++i) {
+      in.holelist[3 * i] = input.holes[i].x;
+      in.holelist[3 * i + 1] = input.holes[i].y;
+      in.holelist[3 * i + 2] = input.holes[i].z;
+    }
+  }
+
   // The switches select the modes; the bounds are set afterwards at full precision.
   std::string switches = "pYJQz";
   if (input.radius_edge > 0) switches += "q2";

@@ -7,8 +7,8 @@
 /// Switches: p (PLC), Y (no Steiner point on the boundary: the input triangles are tet faces
 /// as given), J (no input point dropped, so output point i is input point i for every i <
 /// points.size(); new interior points follow), q (radius-edge bound), a (volume bound), Q
-/// (quiet), z (zero-based). No hole list: every closed region the surface bounds is meshed,
-/// the caller removes what lies outside its region (a void).
+/// (quiet), z (zero-based). TetGen carves the region around each hole point (bounded by the
+/// surface) before refining; every other closed region the surface bounds is meshed.
 ///
 /// Isolation: TetGen runs in a forked child process. Debian's libtet 1.5 (built with
 /// TETLIBRARY) throws an int on failure, but its terminatetetgen() frees the mesh's memory
@@ -37,6 +37,7 @@ struct TetgenInput {
   std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into points
   double radius_edge = 1.5;                              // TetGen's q; 0: no quality refinement
   double max_volume = 0;                                 // TetGen's a; 0: no volume bound
+  std::vector<kernel::Vec3> holes;                       // a point inside each region to leave empty
 };
 
 struct TetgenOutput {
@@ -45,7 +46,7 @@ struct TetgenOutput {
 };
 
 /// Pre (ContractError): every triangle index < points.size(); radius_edge and max_volume >= 0
-///      and finite.
+///      and finite; holes finite.
 /// Post: output.points[i] == input.points[i] for i < input.points.size() (checked: else the
 ///      error "tetgen_moved").
 /// Errors: "tetgen": TetGen failed; the message says how (the code it threw and what it means,

@@ -551,6 +551,35 @@ TEST_CASE("hexmesh/residual_fill: TetGen's failure is a Diagnostic, and TetGen p
   CHECK(one.value().tets.size() == 1);
 }
 
+TEST_CASE("hexmesh/residual_fill: TetGen carves the region around a hole point", "[hexmesh][residual_fill]") {
+  // Two cube surfaces, [0,2]^3 and [0.5,1.5]^3, as 12 triangles each.
+  TetgenInput in;
+  for (double s : {0.0, 0.5})
+    for (int c = 0; c < 8; ++c)
+      in.points.push_back({(c & 1 ? 2 - s : s), (c & 2 ? 2 - s : s), (c & 4 ? 2 - s : s)});
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (std::uint32_t base : {0u, 8u})
+    for (const auto& q : quads) {
+      in.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+      in.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+    }
+  auto volume = [](const TetgenOutput& out) {
+    double v = 0;
+    for (const auto& t : out.tets)
+      v += std::abs(signed_volume(ElementType::Tet4, std::array<Vec3, 4>{out.points[t[0]], out.points[t[1]],
+                                                                         out.points[t[2]], out.points[t[3]]}));
+    return v;
+  };
+  const auto full = tetgen_tetrahedralize(in);
+  REQUIRE(full.has_value());
+  CHECK(volume(full.value()) == Approx(8).margin(1e-12));
+  in.holes = {{1, 1, 1}};
+  const auto carved = tetgen_tetrahedralize(in);
+  REQUIRE(carved.has_value());
+  CHECK(volume(carved.value()) == Approx(7).margin(1e-12));
+  CHECK(carved.value().points.size() >= 16);
+}
+
 TEST_CASE("hexmesh/residual_fill: contract violations", "[hexmesh][residual_fill]") {
   ResidualBoundary b = unit_cube();
   ResidualOptions opt;
@@ -594,4 +623,16 @@ TEST_CASE("hexmesh/residual_fill: throughput on the cube", "[.][residual_fill_be
               << " tets, " << m.new_nodes.size() << " new nodes in " << s << " s (" << m.tets.size() / s
               << " tets/s); radius ratio " << describe(summarize(ratio, 10, 0, 1)) << "\n";
   }
+  // A thin-walled box: the void is 73 % of the outer volume.
+  ResidualBoundary b;
+  add_box(b, {0, 0, 0}, {2, 2, 2}, {16, 16, 16}, {4}, false, 1);
+  add_box(b, {0.1, 0.1, 0.1}, {1.9, 1.9, 1.9}, {16, 16, 16}, {}, true, 100001);
+  ResidualOptions opt;
+  opt.size = 0.1;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = fill_residual(b, opt, {1000000, 1});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  REQUIRE(r.has_value());
+  std::cout << "hollow box 2^3, walls 0.1, size 0.1: " << r.value().tets.size() << " tets in " << s << " s\n";
+  CHECK(total_volume(b, r.value()) == Approx(8 - 1.8 * 1.8 * 1.8).margin(1e-9));
 }
