@@ -203,14 +203,13 @@ bool point_in_pyramid(const std::array<Vec3, 5>& p, Vec3 x, double eps) {
     const double v = orient(a, b, c, d);
     if (v == 0) continue;
     const double s = v > 0 ? 1 : -1;
-    auto face_ok = [&](Vec3 f0, Vec3 f1, Vec3 f2, Vec3 opp) {
+    auto face_ok = [&](Vec3 f0, Vec3 f1, Vec3 f2) {  // x on the tet's side of face f0 f1 f2
       const Vec3 n = cross(f1 - f0, f2 - f0);
       const double nn = norm(n);
-      (void)opp;
       return nn > 0 && s * dot(n, x - f0) / nn >= -eps;
     };
     // Faces with normals towards the fourth node (for v > 0): (a,b,c)->d, (a,c,d)->b, (a,d,b)->c, (b,d,c)->a.
-    if (face_ok(a, b, c, d) && face_ok(a, c, d, b) && face_ok(a, d, b, c) && face_ok(b, d, c, a)) return true;
+    if (face_ok(a, b, c) && face_ok(a, c, d) && face_ok(a, d, b) && face_ok(b, d, c)) return true;
   }
   return false;
 }

@@ -19,8 +19,11 @@
 /// never prints to the terminal, and what it says goes into the Diagnostic), the parent's
 /// crash handlers are reset to the default, and the result comes back through a second
 /// temporary file. The child ends with _exit (no atexit handler, no stdio flush of the
-/// parent's buffers: stdout and stderr are flushed before the fork). Cost: one fork and a copy
-/// of the result, small next to the tetrahedralization.
+/// parent's buffers: stdout and stderr are flushed before the fork). Other threads of the
+/// caller (the CLI writes files on std::async threads) do not run in the child; TetGen there
+/// uses only malloc and stdio, whose locks glibc resets in a forked child (POSIX alone
+/// promises only async-signal-safe calls after fork in a threaded process). Cost: one fork
+/// and a copy of the result, small next to the tetrahedralization.
 #pragma once
 
 #include <array>
