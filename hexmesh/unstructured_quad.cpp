@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "hexmesh/plane_frame.h"
 #include "hexmesh/quad_recombination.h"
 #include "hexmesh/quad_smoothing.h"
 #include "kernel/error.h"
@@ -22,6 +23,8 @@ using kernel::Point2;
 using kernel::Loop2;
 using kernel::Vec3;
 using Quad = std::array<std::uint32_t, 4>;
+using detail::Frame;
+using detail::make_frame;
 
 // A quad whose shortest edge (input boundary edges apart) is below this fraction of its longest
 // is refused ("collapsed_edge"): its scaled Jacobian may look fine, but the edge is a
@@ -40,22 +43,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSliverResolution = 1e-4;
 // A region angle above this (150 degrees) at a coarse vertex is too flat for one quad corner.
 constexpr double kFlatCorner = 2.618;
-
-/// Orthonormal frame of the plane with u x v = normal.
-struct Frame {
-  Vec3 origin, u, v, n;
-  Point2 to_2d(Vec3 p) const { return {dot(p - origin, u), dot(p - origin, v)}; }
-  Vec3 to_3d(Point2 q) const { return origin + q[0] * u + q[1] * v; }
-};
-
-Frame make_frame(const kernel::Plane& plane) {
-  const Vec3 n = normalized(plane.normal);
-  const Vec3 axis = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z) ? Vec3{1, 0, 0}
-                    : std::abs(n.y) <= std::abs(n.z)                                 ? Vec3{0, 1, 0}
-                                                                                     : Vec3{0, 0, 1};
-  const Vec3 u = normalized(cross(n, axis));
-  return {plane.origin, u, cross(n, u), n};
-}
 
 Diagnostic quad_error(std::string code, std::string message) {
   return Diagnostic{std::move(code), "unstructured_quad: " + std::move(message), {}};
