@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -72,6 +73,48 @@ void write_json(const std::filesystem::path& file, const nlohmann::ordered_json&
   io::write_text_atomically(file, j.dump(2) + "\n", "vtmesh mesh");
 }
 
+namespace {
+
+/// The strategy of the i-th meshed cell of a whole mesh (the sweeps first, then the residual
+/// cells): its sweep's reasoner, or "residual".
+std::string cell_strategy(const vt::MeshAttributes& attrs, std::size_t i) {
+  return i < attrs.sweeps.size() ? attrs.sweeps[i].reasoner : "residual";
+}
+
+/// A residual cell's figures for report.json (§3.5): its pyramids and tets and their quality
+/// (pyramids: scaled Jacobian; tets: radius ratio 3 r_in / r_circ and smallest dihedral angle).
+nlohmann::ordered_json residual_quality(const hexmesh::CellMeshes& cm, std::uint32_t property) {
+  std::size_t pyramids = 0, tets = 0;
+  double pyramid_min = 1, ratio_min = 1, ratio_sum = 0, dihedral_min = 180;
+  for (std::size_t k = 0; k < cm.volume.elements.size(); ++k) {
+    const hexmesh::Element& e = cm.volume.elements[k];
+    if (e.property != property) continue;
+    if (e.type == hexmesh::ElementType::Pyramid5) ++pyramids, pyramid_min = std::min(pyramid_min, cm.scaled_jacobian[k]);
+    if (e.type != hexmesh::ElementType::Tet4) continue;
+    std::array<kernel::Vec3, 4> c;
+    for (int i = 0; i < 4; ++i) {
+      const auto it = std::lower_bound(cm.volume.nodes.begin(), cm.volume.nodes.end(), e.nodes[i],
+                                       [](const hexmesh::Node& n, std::uint32_t id) { return n.id < id; });
+      c[i] = it->point;
+    }
+    const double r = hexmesh::tet_radius_ratio(c);
+    ++tets, ratio_sum += r, ratio_min = std::min(ratio_min, r), dihedral_min = std::min(dihedral_min, hexmesh::tet_min_dihedral(c));
+  }
+  return {{"pyramids", pyramids}, {"tets", tets}, {"pyramid_scaled_jacobian_min", pyramids ? pyramid_min : 0.0},
+          {"tet_radius_ratio_min", tets ? ratio_min : 0.0}, {"tet_radius_ratio_mean", tets ? ratio_sum / tets : 0.0},
+          {"tet_min_dihedral_deg", tets ? dihedral_min : 0.0}};
+}
+
+}  // namespace
+
+hexmesh::QualitySummary hex_quality(const hexmesh::CellMeshes& cm) {
+  std::vector<double> sj;
+  sj.reserve(cm.scaled_jacobian.size());
+  for (std::size_t k = 0; k < cm.volume.elements.size(); ++k)
+    if (cm.volume.elements[k].type == hexmesh::ElementType::Hex8) sj.push_back(cm.scaled_jacobian[k]);
+  return hexmesh::summarize(std::move(sj));
+}
+
 nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
                                    const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
                                    const MeshVerdict* check) {
@@ -80,15 +123,38 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
   report["size"] = {{"used", p.recipe.size}, {"from", cl.size > 0 ? "--size" : p.coarse_default > 0 ? "finer than the default" : "default"}};
   if (p.coarse_default > 0) report["size"].update({{"default", p.coarse_default}, {"too_coarse_for", p.coarse_face}});
   report["reasoners"] = p.decomposition.sequence;
-  report["elements"] = {{"CHEXA", cm.volume.elements.size()}, {"CPENTA", 0}, {"CPYRAM", 0}, {"CTETRA", 0}};
+  std::map<hexmesh::ElementType, std::size_t> count;
+  double volume = 0, hex_volume = 0;
+  {
+    std::vector<kernel::Vec3> point(cm.volume.nodes.empty() ? 1 : cm.volume.nodes.back().id + 1);
+    for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
+    for (const hexmesh::Element& e : cm.volume.elements) {
+      ++count[e.type];
+      std::vector<kernel::Vec3> c;
+      for (int i = 0; i < hexmesh::node_count(e.type); ++i) c.push_back(point[e.nodes[i]]);
+      const double v = hexmesh::signed_volume(e.type, c);
+      volume += v;
+      if (e.type == hexmesh::ElementType::Hex8) hex_volume += v;
+    }
+  }
+  using hexmesh::ElementType;
+  report["elements"] = {{"CHEXA", count[ElementType::Hex8]}, {"CPENTA", count[ElementType::Wedge6]},
+                        {"CPYRAM", count[ElementType::Pyramid5]}, {"CTETRA", count[ElementType::Tet4]}};
+  // The hex share (§3.5: hex-dominant), by element count and by volume.
+  report["hex_share"] = {{"by_count", cm.volume.elements.empty() ? 0.0 : double(count[ElementType::Hex8]) / cm.volume.elements.size()},
+                         {"by_volume", volume > 0 ? hex_volume / volume : 0.0}};
   report["nodes"] = cm.volume.nodes.size();
   report["cells"] = nlohmann::ordered_json::array();
   std::vector<std::size_t> per(cm.cells.size(), 0);
   for (const auto& e : cm.volume.elements) ++per[e.property - 1];
-  for (std::size_t i = 0; i < cm.cells.size(); ++i)
-    report["cells"].push_back({{"id", cm.cells[i].value()}, {"name", fmt::format("cell {}", cm.cells[i].value())},
-                               {"strategy", "sweep"}, {"reasoner", attrs.sweeps[i].reasoner},
-                               {"property_id", i + 1}, {"elements", per[i]}});
+  for (std::size_t i = 0; i < cm.cells.size(); ++i) {
+    const bool swept = i < attrs.sweeps.size();
+    nlohmann::ordered_json c = {{"id", cm.cells[i].value()}, {"name", fmt::format("cell {}", cm.cells[i].value())},
+                                {"strategy", swept ? "sweep" : "residual"}, {"reasoner", swept ? attrs.sweeps[i].reasoner : ""},
+                                {"property_id", i + 1}, {"elements", per[i]}};
+    if (!swept) c["quality"] = residual_quality(cm, static_cast<std::uint32_t>(i + 1));
+    report["cells"].push_back(std::move(c));
+  }
   // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
   report["quality"] = {{"scaled_jacobian_min", q.min}, {"scaled_jacobian_mean", q.mean}, {"scaled_jacobian_p05", q.p05},
                        {"scaled_jacobian_histogram", {{"from", -1}, {"to", 1}, {"counts", q.histogram}}}};
@@ -109,7 +175,7 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   std::vector<io::BdfProperty> props;
   for (std::size_t i = 0; i < cm.cells.size(); ++i)
     props.push_back({static_cast<std::uint32_t>(i + 1), "PSOLID",
-                     fmt::format("cell {} ({})", cm.cells[i].value(), attrs.sweeps[i].reasoner)});
+                     fmt::format("cell {} ({})", cm.cells[i].value(), cell_strategy(attrs, i))});
   // mesh.vtu (VTK's writer, io/vtu.h) is written on a second thread while the decks are
   // written here: on two cores its time leaves the total. Separate files: same bytes.
   std::vector<std::int64_t> cell_id;
@@ -136,14 +202,15 @@ void write_run(io::RunFolder& run, const CommandLine& cl, const Pipeline& p, con
   write_json(run.file("report.json"), report);
 }
 
-/// The refusal of a model with residual cells: the region no strategy covers, cell by cell.
-[[noreturn]] void refuse_residual(const CommandLine& cl, const Pipeline& p) {
+/// The refusal of a model whose residual cells (no hex-meshing strategy) cannot be filled with
+/// pyramids and tets: what the filler said, the region no strategy covers, cell by cell.
+[[noreturn]] void refuse_residual(const CommandLine& cl, const Pipeline& p, const Diagnostic& d) {
   std::string cells;
   for (vt::ABodyId b : p.decomposition.residual) cells += "\n  " + cell_region(p.model, p.analysis, b);
   std::string why;
   for (const std::string& n : p.decomposition.notes) why += "\n  note: " + n;
-  throw InputError(cl.model + ": no hex-meshing strategy for residual cell(s); refusing to write a mesh with holes in it " +
-                   "(meshing residual cells is not supported yet). The region no strategy covers:" + cells + why);
+  throw InputError(cl.model + ": " + d.message + "; refusing to write a mesh with holes in it. The region no strategy covers:" +
+                   cells + why);
 }
 
 /// The nodes as mesh.bdf will hold them (io::as_written), converted on two threads: a fixed
@@ -180,7 +247,7 @@ MeshVerdict verify(const Pipeline& p, const hexmesh::CellMeshes& cm) {
   std::string kept = "; run with --keep-invalid DIR to keep the invalid mesh for inspection";
   if (keep) {
     keep->start();
-    write_run(*keep, cl, p, cm, attrs, hexmesh::summarize(cm.scaled_jacobian), &progress, &v);
+    write_run(*keep, cl, p, cm, attrs, hex_quality(cm), &progress, &v);
     write_json(keep->file("timings.json"), {{"check_s", v.seconds}});
     keep->commit();
     kept = fmt::format("; the invalid mesh was written to {} (report.json has the check)", cl.keep_invalid);
@@ -266,14 +333,14 @@ int run_mesh(const CommandLine& cl) {
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress = Progress::on_terminal(8);
   Pipeline p = run_pipeline(cl, &progress);
-  if (!p.decomposition.residual.empty()) {
-    progress.finish();
-    refuse_residual(cl, p);
-  }
-  progress.stage(fmt::format("meshing {} cells", p.decomposition.sweeps.size()));
+  progress.stage(fmt::format("meshing {} cells", p.decomposition.sweeps.size() + p.decomposition.residual.size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
   auto meshed = hexmesh::mesh_cells(p.analysis, tr, p.recipe.attributes(p.decomposition));
+  if (!meshed && meshed.error().code == "residual") {
+    progress.finish();
+    refuse_residual(cl, p, meshed.error());
+  }
   if (!meshed) meshed = mesh_finer(cl, p, meshed.error(), progress);
   const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
   return write_verified_run(cl, run, keep, {p, attrs, meshed.value(), seconds_since(t_mesh0), t0}, progress);
@@ -285,7 +352,7 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   const hexmesh::CellMeshes& cm = m.meshes;
   const vt::MeshAttributes& attrs = m.attributes;
   progress.stage(fmt::format("checking and writing {} hexes", cm.volume.elements.size()));
-  const hexmesh::QualitySummary q = hexmesh::summarize(cm.scaled_jacobian);
+  const hexmesh::QualitySummary q = hex_quality(cm);
   const CheckedWrite w = check_while_writing(run, cl, m, q);
   if (!w.verdict.valid()) {
     run.abandon();  // RUN is left as it was
@@ -300,9 +367,13 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   progress.finish();
   if (replaced && !m.update) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";
   if (m.update && cl.json) return 0;  // vtmesh update --json prints its own report
-  std::cout << fmt::format("{}: {} cells, {} hexes, {} nodes, scaled Jacobian min {:.3f} mean {:.3f}; written to {}\n",
-                           cl.model, cm.cells.size(), cm.volume.elements.size(), cm.volume.nodes.size(), q.min, q.mean,
-                           cl.run);
+  std::size_t hexes = 0;
+  for (const hexmesh::Element& e : cm.volume.elements) hexes += e.type == hexmesh::ElementType::Hex8;
+  const std::size_t others = cm.volume.elements.size() - hexes;
+  std::cout << fmt::format("{}: {} cells, {} hexes{}, {} nodes{}; written to {}\n", cl.model, cm.cells.size(), hexes,
+                           others ? fmt::format(" and {} pyramids and tets (residual cells)", others) : std::string(),
+                           cm.volume.nodes.size(),
+                           hexes ? fmt::format(", scaled Jacobian min {:.3f} mean {:.3f}", q.min, q.mean) : std::string(), cl.run);
   return 0;
 }
 

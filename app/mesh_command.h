@@ -57,10 +57,15 @@ struct UpdateRecord {
 /// "size": the element size used, and where it came from ("--size", "default", or "finer
 /// than the default" with the default and the face it was too coarse for). "reasoners": the
 /// sequence that made the decomposition (the default, its fallback, or --reasoners).
-/// Pre: cm's properties are 1..cm.cells.size(), cm.cells[i] the cell of attrs.sweeps[i].
+/// Pre: cm's properties are 1..cm.cells.size(), cm.cells[i] the cell of attrs.sweeps[i], then
+/// the residual cells in the order of attrs.residual.
 nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, const hexmesh::CellMeshes& cm,
                                    const vt::MeshAttributes& attrs, const hexmesh::QualitySummary& q,
                                    const MeshVerdict* check);
+/// The scaled Jacobians of the hexes alone (report.json's "quality"; the pyramids and tets of
+/// residual cells have their own figures, per cell).
+hexmesh::QualitySummary hex_quality(const hexmesh::CellMeshes& cm);
+
 /// Writes `j` (indented by 2, a final newline) atomically.
 void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j);
 

@@ -11,6 +11,7 @@
 #include "app/update_cds.h"
 #include "app/update_local.h"
 #include "app/update_plan.h"
+#include "reasoners/strategy_cds.h"
 #include "io/run_folder.h"
 #include "kernel/error.h"
 #include "vt/analysis_cds.h"
@@ -75,12 +76,19 @@ int run_update(const CommandLine& cl) {
     }
   }
   if (!decomposed) decompose_built(p, &progress);
-  if (!p.decomposition.residual.empty()) {
-    progress.finish();
-    throw InputError(cl.model + ": the variant has residual cells (no hex-meshing strategy) under the run's reasoner sequence " +
-                     variant.reasoners + "; meshing residual cells is not supported yet");
-  }
   if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
+  // Residual cells (pyramids and tets, §3.5) are not re-meshed locally yet: a variant or a
+  // stored run with any is meshed afresh, with the stored run's sequence and size.
+  // The run's source and options again: the mesh would be the stored one, byte for byte.
+  if (!p.decomposition.residual.empty() && p.source.source_hash == stored.cds.source_hash)
+    return report_no_change(variant, stored, progress);
+  if (!p.decomposition.residual.empty())
+    return mesh_afresh(variant, run, stored, p, dc, fmt::format("the variant has {} residual cell(s), which are not updated locally yet",
+                                                                p.decomposition.residual.size()), progress, t0);
+  if (const std::size_t swept = reasoners::load_sweeps(stored.cds).size(), cells = stored_mesh(stored.cds).cell_pid.size();
+      swept < cells)
+    return mesh_afresh(variant, run, stored, p, dc, fmt::format("the stored run has {} residual cell(s), which are not updated locally yet",
+                                                                cells - swept), progress, t0);
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
   const double tol = unchanged_tolerance(p.model);

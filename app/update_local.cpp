@@ -430,7 +430,7 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
     store_mesh(cds, new_volume.mesh, whole.cell_owners, io::read_bdf(run.file("interfaces.bdf")).mesh, whole.face_owners, attrs);
     cds.files = {{"interfaces.bdf", io::file_hash(run.file("interfaces.bdf"))}, {"mesh.bdf", io::file_hash(run.file("mesh.bdf"))}};
     io::write_cds(run.file("cds.sqlite"), cds);
-    const hexmesh::QualitySummary q = hexmesh::summarize(whole.dense.scaled_jacobian);
+    const hexmesh::QualitySummary q = hex_quality(whole.dense);
     report = mesh_report(variant, p, whole.dense, attrs, q, nullptr);
     for (std::size_t i = 0; i < report["cells"].size(); ++i) report["cells"][i]["property_id"] = whole.pid[i];
     nlohmann::ordered_json cells = nlohmann::ordered_json::array();
@@ -496,6 +496,19 @@ std::set<vt::ABodyId> ring(const Pipeline& p, const std::set<vt::ABodyId>& regio
 
 }  // namespace
 
+int report_no_change(const CommandLine& variant, const StoredRun& stored, Progress& progress) {
+  progress.finish();
+  if (variant.json)
+    std::cout << nlohmann::ordered_json({{"from", stored.cds.source_hash}, {"changed", false}, {"cells_meshed", 0},
+                                         {"remeshed_cells", nlohmann::ordered_json::array()},
+                                         {"elements_kept", stored_elements(stored.cds)}, {"elements_removed", 0},
+                                         {"elements_added", 0}, {"fallback", nullptr}})
+                     .dump(2)
+              << "\n";
+  else std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
+  return 0;
+}
+
 int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, const vt::AnalysisTopology& before,
                    const Correspondence& c, const vt::DesignClassification& dc, Pipeline& p, Progress& progress,
                    std::chrono::steady_clock::time_point t0) {
@@ -508,18 +521,8 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
   for (const CellFate& f : fates)
     if (!f.kept()) plan.remesh.insert(f.cell);
   const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size();
-  if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash) {
-    progress.finish();
-    if (variant.json)
-      std::cout << nlohmann::ordered_json({{"from", stored.cds.source_hash}, {"changed", false}, {"cells_meshed", 0},
-                                           {"remeshed_cells", nlohmann::ordered_json::array()},
-                                           {"elements_kept", stored_elements(stored.cds)}, {"elements_removed", 0},
-                                           {"elements_added", 0}, {"fallback", nullptr}})
-                       .dump(2)
-                << "\n";
-    else std::cout << fmt::format("{}: no change; {} left as it was\n", variant.model, variant.run);
-    return 0;
-  }
+  if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash)
+    return report_no_change(variant, stored, progress);
   const StoredDecks decks = read_decks(stored);  // once: every try of the region reads them
   std::string grown;
   for (;;) {

@@ -40,6 +40,10 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
                    const Correspondence& c, const vt::DesignClassification& dc, Pipeline& p, Progress& progress,
                    std::chrono::steady_clock::time_point t0);
 
+/// An update with nothing to do: says so (or prints the --json report of no change), touches
+/// nothing, returns 0.
+int report_no_change(const CommandLine& variant, const StoredRun& stored, Progress& progress);
+
 /// The variant meshed afresh with RUN's files kept in previous/ and `why` in report.json
 /// (the fallback of an update, and --full). Pre: p decomposed, its recipe not solved.
 /// Its CDS keeps the ids of the design entities `dc` matched (vt::update_design).

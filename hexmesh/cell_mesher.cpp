@@ -8,14 +8,17 @@
 #include <set>
 #include <string>
 
+#include "hexmesh/facet_triangles.h"
 #include "hexmesh/fan_quad.h"
 #include "hexmesh/frozen_face.h"
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
 #include "hexmesh/quality.h"
+#include "hexmesh/residual_fill.h"
 #include "hexmesh/ring_quad.h"
 #include "hexmesh/sweep.h"
+#include "hexmesh/triangle_face.h"
 #include "hexmesh/unstructured_quad.h"
 #include "kernel/error.h"
 #include "kernel/polyline.h"
@@ -269,6 +272,8 @@ class Mesher {
       out.volume.elements.reserve(hexes);
       out.scaled_jacobian.reserve(hexes);
       for (std::size_t c = 0; c < chosen_.size(); ++c) sweep_cell(*chosen_[c], static_cast<std::uint32_t>(c + 1), out);
+      if (selection_.cells.empty())  // residual cells are meshed with the whole model only
+        for (vt::ABodyId c : a_.residual) fill_cell(c, static_cast<std::uint32_t>(out.cells.size() + 1), out);
       for (const auto& [f, fm] : faces_)
         if (!frozen_faces_.count(f)) out.faces.push_back({f, fm.quads});
       renumber(out);
@@ -494,7 +499,14 @@ class Mesher {
   /// and its mesh is copied on in turn (a chain of sweeps: a strip swept onto a face that
   /// another cell sweeps from gets that cell's mesh, not a second paving).
   void mesh_sources() {
+    // A target shared with another sweep's end, or with a residual cell (which takes its
+    // quads for pyramids), is meshed before the sweep: a copy of the source where it fits.
+    std::set<vt::AFaceId> residual_faces;
+    if (selection_.cells.empty())
+      for (vt::ABodyId c : a_.residual)
+        for (const vt::AOrientedFace& of : t_.body(c).faces) residual_faces.insert(of.face);
     auto shared = [&](const vt::SweepAttributes& s, vt::AFaceId f) {
+      if (residual_faces.count(f)) return true;
       for (const auto& o : a_.sweeps)
         if (o.cell != s.cell && (o.source == f || o.target == f)) return true;
       return false;
@@ -710,6 +722,120 @@ class Mesher {
     out.cells.push_back(s.cell);
   }
 
+  /// A residual cell (§3.5): its faces that hex cells share are their quad meshes, given to
+  /// hexmesh::fill_residual for a pyramid each; its other faces are triangulated (once, for
+  /// both cells of a face two residual cells share); pyramids and tets fill it. Every face is
+  /// oriented into the cell: its loops' normal, against the cell's sense of it.
+  void fill_cell(vt::ABodyId cell, std::uint32_t pid, CellMeshes& out) {
+    const std::string where = "residual cell " + std::to_string(cell.value());
+    ResidualBoundary b;
+    std::set<std::uint32_t> used;
+    auto inward = [&](const vt::AOrientedFace& of, Vec3 at) {
+      const Vec3 n = tr_.face_normal(of.face, at);
+      return of.sense == kernel::Sense::Forward ? -n : n;
+    };
+    for (const vt::AOrientedFace& of : t_.body(cell).faces) {
+      if (const auto it = faces_.find(of.face); it != faces_.end()) {
+        for (std::array<std::uint32_t, 4> q : it->second.quads) {
+          const auto& pt = nodes_.points();
+          const Vec3 a = pt[q[0] - 1], c1 = pt[q[1] - 1], c2 = pt[q[2] - 1], c3 = pt[q[3] - 1];
+          const Vec3 normal = kernel::cross(c2 - a, c3 - c1);
+          if (kernel::dot(normal, inward(of, 0.25 * (a + c1 + c2 + c3))) < 0) std::swap(q[1], q[3]);
+          b.hex_quads.push_back(q);
+          used.insert(q.begin(), q.end());
+        }
+        continue;
+      }
+      auto tri = triangles_.find(of.face);
+      if (tri == triangles_.end()) tri = triangles_.emplace(of.face, triangulate(of.face, where)).first;
+      for (std::array<std::uint32_t, 3> t : tri->second) {
+        const auto& pt = nodes_.points();
+        const Vec3 a = pt[t[0] - 1], c1 = pt[t[1] - 1], c2 = pt[t[2] - 1];
+        if (kernel::dot(kernel::cross(c1 - a, c2 - a), inward(of, (a + c1 + c2) / 3.0)) < 0) std::swap(t[1], t[2]);
+        b.own_triangles.push_back(t);
+        used.insert(t.begin(), t.end());
+      }
+    }
+    for (std::uint32_t id : used) b.nodes.push_back({id, nodes_.points()[id - 1]});
+    ResidualOptions o;
+    o.size = a_.size;
+    o.property = pid;
+    const ResidualNumbering numbering{static_cast<std::uint32_t>(nodes_.points().size() + 1),
+                                      static_cast<std::uint32_t>(out.volume.elements.size() + 1)};
+    auto filled = fill_residual(b, o, numbering);
+    if (!filled)
+      throw Unpaved{{"residual", where + " (" + filled.error().code + "): " + filled.error().message,
+                     {std::to_string(cell.value())}}};
+    for (const Node& n : filled.value().new_nodes)
+      VTM_REQUIRE(nodes_.at(n.point) == n.id, "mesh_cells: " + where + ": a new node of its tetrahedra lies on another node");
+    for (const auto* elements : {&filled.value().pyramids, &filled.value().tets})
+      for (const Element& e : *elements) {
+        std::vector<Vec3> corners;
+        for (int c = 0; c < node_count(e.type); ++c) corners.push_back(nodes_.points()[e.nodes[c] - 1]);
+        out.volume.elements.push_back(e);
+        out.scaled_jacobian.push_back(scaled_jacobian(e.type, corners));
+      }
+    out.cells.push_back(cell);
+  }
+
+  /// The triangles (registry ids) of a face only residual cells have, in the orientation of
+  /// its loops' normal.
+  std::vector<std::array<std::uint32_t, 3>> triangulate(vt::AFaceId f, const std::string& where) {
+    const auto* plane = std::get_if<kernel::Plane>(&t_.face(f).surface);
+    if (!plane) return triangulate_facets(f, where);
+    std::vector<std::vector<Vec3>> loops;
+    for (const vt::ALoop& l : t_.face(f).loops) {
+      auto c = chain(l.edges);
+      c.pop_back();
+      loops.push_back(std::move(c));
+    }
+    kernel::Plane oriented = *plane;
+    oriented.normal = tr_.face_normal(f, plane->origin);
+    auto m = triangle_face(loops, oriented, a_.size);
+    if (!m)
+      throw Unpaved{{"residual", where + ": face " + std::to_string(f.value()) + ": " + m.error().message,
+                     {where.substr(14)}}};
+    std::vector<std::uint32_t> id;
+    for (const Vec3& p : m.value().points) id.push_back(nodes_.at(p));
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (const auto& t : m.value().triangles) tris.push_back({id[t[0]], id[t[1]], id[t[2]]});
+    return tris;
+  }
+
+  /// A curved face of residual cells, on the design face's facets (hexmesh/facet_triangles.h):
+  /// every node on the model's surface. Limitation: a face split by the decomposition (a piece
+  /// of a design face) is refused.
+  std::vector<std::array<std::uint32_t, 3>> triangulate_facets(vt::AFaceId f, const std::string& where) {
+    const std::string face = "face " + std::to_string(f.value());
+    auto refuse = [&](const std::string& why) {
+      return Unpaved{{"residual", where + ": " + face + " is curved and " + why, {where.substr(14)}}};
+    };
+    if (!tr_.is_design_face(f)) throw refuse("a piece of a design face; not meshed yet");
+    const kernel::Model& model = tr_.design();
+    FacetedFace faceted;
+    std::map<std::uint32_t, std::uint32_t> local;  // model point -> faceted.points
+    for (std::uint32_t i : model.face(kernel::FaceId(t_.face(f).host.id)).triangles) {
+      std::array<std::uint32_t, 3> t{};
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = model.triangles()[i].v[k];
+        const auto [it, added] = local.emplace(v, static_cast<std::uint32_t>(faceted.points.size()));
+        if (added) faceted.points.push_back(model.points()[v]);
+        t[k] = it->second;
+      }
+      faceted.facets.push_back(t);
+    }
+    std::vector<BoundaryRun> boundary;
+    for (const vt::ALoop& l : t_.face(f).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) boundary.push_back({t_.edge(oe.edge).polyline, edge_points(oe.edge)});
+    auto m = facet_triangles(faceted, boundary, a_.size, 100 * tol_);
+    if (!m) throw refuse(m.error().message);
+    std::vector<std::uint32_t> id;
+    for (const Vec3& p : m.value().points) id.push_back(nodes_.at(p));
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (const auto& t : m.value().triangles) tris.push_back({id[t[0]], id[t[1]], id[t[2]]});
+    return tris;
+  }
+
   /// Registry ids to the numbering's: frozen nodes keep theirs, new ones count from
   /// first_node; elements from first_element. The nodes are those the elements use.
   void renumber(CellMeshes& out) const {
@@ -741,6 +867,7 @@ class Mesher {
   std::set<vt::AFaceId> frozen_faces_;
   std::map<vt::AEdgeId, std::vector<Vec3>> frozen_edges_;  // the frozen nodes on a frozen face's edge
   std::map<vt::AFaceId, FaceMesh> faces_;
+  std::map<vt::AFaceId, std::vector<std::array<std::uint32_t, 3>>> triangles_;  // faces of residual cells only
   std::map<vt::AEdgeId, std::vector<double>> climbing_;
   std::set<vt::ABodyId> translated_;  // cells whose target is their source moved (a copy)
 };

@@ -16,7 +16,11 @@
 /// registry that merges points closer than 1e-9 of the model's size (the same node reached
 /// from two faces).
 ///
-/// Limitation: residual cells (no sweep) are not meshed; the caller refuses them.
+/// Residual cells (no sweep, §3.5), last: the quads they share with hex cells get pyramids,
+/// their other faces are triangulated (hexmesh/triangle_face.h), and TetGen fills the rest
+/// (hexmesh/residual_fill.h); their elements are Pyramid5 and Tet4, their collectors after the
+/// sweeps'. Limitations: residual cells are meshed only with the whole model (a selection
+/// leaves them out); a residual cell with a curved face of its own is refused.
 #pragma once
 
 #include <vector>

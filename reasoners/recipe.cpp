@@ -40,6 +40,7 @@ class Builder {
     for (const SweepPlan& s : d_.sweeps) add_cell(s);
     tie_shared_bands();
     for (const SweepPlan& s : d_.sweeps) add_paving(s);
+    add_residual_edges();
     fix_facets();
     if (unmappable_) return Diagnostic{"unmappable", *unmappable_, {}};
     Recipe r;
@@ -69,6 +70,16 @@ class Builder {
     if (const int segments = polygon_corners(e); segments > 1) facets_[static_cast<int>(p_.vars.size())] = segments;
     p_.vars.push_back(v);
     return edge_var_[e] = static_cast<int>(p_.vars.size() - 1);
+  }
+
+  /// The edges of residual cells (§3.5): each divided near its length over the size. The
+  /// faces they share with swept cells are constrained as those cells' faces; the others are
+  /// triangulated, which takes any division.
+  void add_residual_edges() {
+    for (vt::ABodyId c : d_.residual)
+      for (const vt::AOrientedFace& of : t_.body(c).faces)
+        for (const vt::ALoop& l : t_.face(of.face).loops)
+          for (const vt::AOrientedEdge& oe : l.edges) edge_var(oe.edge);
   }
 
   /// Segments between the polyline's corners (points where it turns), 1 for a straight edge.
@@ -548,7 +559,7 @@ vt::MeshAttributes Recipe::attributes(const Decomposition& d) const {
   std::vector<SweepPlan> sweeps = d.sweeps;
   for (SweepPlan& s : sweeps)
     std::erase_if(s.walls, [&](vt::AFaceId w) { return std::binary_search(slit_walls.begin(), slit_walls.end(), w); });
-  return {sweeps, edge_divisions, bands, paved, size};
+  return {sweeps, edge_divisions, bands, paved, size, d.residual};
 }
 
 Expected<Recipe> make_recipe(const kernel::Model& design, const vt::AnalysisTopology& t, const Decomposition& d,

@@ -38,6 +38,9 @@ struct MeshAttributes {
   std::vector<Band> bands;          // by cell, then height
   std::vector<AFaceId> paved;       // faces meshed with unstructured quads, ascending
   double size = 0;                  // target element size
+  std::vector<ABodyId> residual;    // cells no reasoner claims, ascending: meshed hex-dominant
+                                    // (§3.5: pyramids on the quads they share with hex cells,
+                                    // tetrahedra inside)
   friend bool operator==(const MeshAttributes&, const MeshAttributes&) = default;
 };
 

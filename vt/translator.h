@@ -53,8 +53,11 @@ class Translator {
   };
   std::vector<EdgeTwin> translated_edges(AFaceId from, AFaceId to, kernel::Vec3 shift, double tol) const;
 
- private:
+  /// Whether f is a design face as the design has it (original, hosted by a design face):
+  /// its facets are the design face's triangles.
   bool is_design_face(AFaceId f) const;
+
+ private:
   /// Whether closed edge a moved by shift runs the way of closed edge b.
   bool closed_same_sense(AEdgeId a, AEdgeId b, kernel::Vec3 shift) const;
   const kernel::Model& design_;

@@ -204,7 +204,8 @@ TEST_CASE("app/mesh: the decks read back in Gmsh with the same counts", "[app][u
   }
 }
 
-TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folder is left alone", "[app][unit]") {
+TEST_CASE("app/mesh: a model it refuses leaves the run folder alone, and a dome no reasoner claims is filled with tets",
+          "[app][unit]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
   // An earlier run in RUN (a user's folder would be refused before meshing: run_folder_test).
@@ -212,18 +213,28 @@ TEST_CASE("app/mesh: a model it cannot mesh all-hex is refused and the run folde
   std::ofstream(models.path() / "plate.scad") << "cube([20, 12, 2]);\n";
   REQUIRE(mesh(models.path() / "plate.scad", run).exit_code == 0);
   const std::string previous = test::read_bytes(run / "mesh.bdf");
-  // A plate with a dome on it: the plate is a thin sheet, the dome no reasoner claims.
+  // A plate with a dome on it, at a size that would make far too many elements: refused.
   const fs::path dome = models.path() / "dome.scad";
   std::ofstream(dome) << "union() { cube([40, 40, 4]); translate([20, 20, 4]) sphere(r = 8, $fn = 16); }\n";
-  const Run r = mesh(dome, run);
-  CHECK(r.exit_code == 1);
-  CHECK_THAT(r.output, Catch::Contains("dome.scad") && Catch::Contains("residual"));
-  // The region no strategy covers: the cell's box (the dome's bulge included) and its faces.
-  CHECK_THAT(r.output, Catch::Contains("box (0, 0, -3.846) .. (40, 40, 11.85)") &&
-                           Catch::Contains("cube0:zmax [") && Catch::Contains("sphere0:surface"));
+  const Run refused = mesh(dome, run, "--size 0.001");
+  CHECK(refused.exit_code == 1);
+  CHECK_THAT(refused.output, Catch::Contains("dome.scad"));
   CHECK(test::read_bytes(run / "mesh.bdf") == previous);
   CHECK(std::distance(fs::directory_iterator(run), fs::directory_iterator()) == 8);
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no leftovers
+  // At its own size the dome, which no reasoner claims, is a residual cell: tets on the
+  // sphere's facets, checked valid against the model's surface (§3.5).
+  const Run r = mesh(dome, run);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.report.at("elements").at("CTETRA").get<int>() > 0);
+  bool residual = false;
+  for (const auto& c : r.report.at("cells")) residual = residual || c.at("strategy") == "residual";
+  CHECK(residual);
+  const auto check = check_run(run);
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  CHECK(every_grid_used(check.json));
 }
 
 TEST_CASE("app/mesh: a run that passes its self-check records check_s", "[app][unit]") {
@@ -236,3 +247,40 @@ TEST_CASE("app/mesh: a run that passes its self-check records check_s", "[app][u
   CHECK(t.at("total_s").get<double>() >= t.at("mesh_s").get<double>() + t.at("check_s").get<double>());
 }
 
+
+TEST_CASE("app/mesh: a part with a residual cell meshes hex-dominant: pyramids on its hex quads, tets inside (§3.5)",
+          "[app][unit]") {
+  test::TempDir dir;
+  // A square pyramid on a plate: the plate is a thin sheet; the pyramid and the column of the
+  // plate under it are a residual cell no reasoner claims.
+  const fs::path scad = dir.path() / "plate_pyramid.scad";
+  std::ofstream(scad) << "union() { cube([60, 40, 5]); translate([20, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], "
+                         "[20, 20, 0], [0, 20, 0], [10, 10, 15]], faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], "
+                         "[0, 1, 2, 3]]); }\n";
+  const Run r = mesh(scad, dir.path() / "run", "--size 2.5");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("pyramids and tets (residual cells)"));
+  const nlohmann::json& e = r.report.at("elements");
+  CHECK(e.at("CHEXA").get<int>() > 0);
+  CHECK(e.at("CPYRAM").get<int>() > 0);
+  CHECK(e.at("CTETRA").get<int>() > 0);
+  // The plate's sheet less the column under the pyramid is hexes: 10000 of 14000 mm3.
+  CHECK(r.report.at("hex_share").at("by_volume").get<double>() == Approx(10000.0 / 14000).epsilon(1e-9));
+  const nlohmann::json& cells = r.report.at("cells");
+  REQUIRE(cells.size() == 2);
+  CHECK(cells[0].at("strategy") == "sweep");
+  CHECK(cells[1].at("strategy") == "residual");
+  const nlohmann::json& quality = cells[1].at("quality");
+  CHECK(quality.at("pyramids") == e.at("CPYRAM"));
+  CHECK(quality.at("tets") == e.at("CTETRA"));
+  CHECK(quality.at("pyramid_scaled_jacobian_min").get<double>() > 0);
+  CHECK(quality.at("tet_radius_ratio_min").get<double>() > 0);
+  const auto check = check_run(dir.path() / "run");
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  CHECK(every_grid_used(check.json));
+  // The same input again: the same deck, byte for byte.
+  REQUIRE(mesh(scad, dir.path() / "again", "--size 2.5").exit_code == 0);
+  CHECK(test::read_bytes(dir.path() / "again" / "mesh.bdf") == test::read_bytes(dir.path() / "run" / "mesh.bdf"));
+}

@@ -381,3 +381,29 @@ TEST_CASE("app/update: an analysis-only change (Figure 5(e)): the gusset's size 
   CHECK(u["classification"]["cells"]["original"].get<int>() >= 1);
   require_near_fresh(dir, run, "angle_gusset", "-D gusset_size=31");
 }
+
+TEST_CASE("app/update: a part with a residual cell: no change changes nothing, and a change meshes it afresh and says why",
+          "[app][update]") {
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run", scad = dir.path() / "plate_pyramid.scad";
+  std::ofstream(scad) << "apex = 15;\nunion() { cube([60, 40, 5]); translate([20, 10, 5]) polyhedron(points = [[0, 0, 0], "
+                         "[20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, apex]], faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], "
+                         "[3, 4, 0], [0, 1, 2, 3]]); }\n";
+  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
+  const auto before = snapshot(run);
+  const auto same = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad)));
+  INFO(same.output);
+  REQUIRE(same.exit_code == 0);
+  CHECK(same.output.find("no change") != std::string::npos);
+  CHECK(snapshot(run) == before);
+  // A taller pyramid: the residual cell is not updated locally yet, so the variant is meshed
+  // afresh (every id above the stored ones), and report.json says why.
+  const auto taller = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D apex=18"));
+  INFO(taller.output);
+  REQUIRE(taller.exit_code == 0);
+  const nlohmann::json u = read_json(run / "report.json").at("update");
+  CHECK(u.at("fallback") == "the variant has 1 residual cell(s), which are not updated locally yet");
+  CHECK(u.at("elements_kept") == 0);
+  CHECK(read_json(run / "report.json").at("elements").at("CTETRA").get<int>() > 0);
+  require_valid_update(run);
+}

@@ -15,12 +15,14 @@
 #include "hexmesh/cell_mesher.h"
 #include "hexmesh/mesh_check.h"
 #include "hexmesh/node_registry.h"
+#include "hexmesh/quality.h"
 #include "kernel/build_model.h"
 #include "kernel/error.h"
 #include "reasoners/decompose.h"
 #include "reasoners/recipe.h"
 #include "tests/support/corpus.h"
 #include "tests/support/vt_fixtures.h"
+#include "vt/translator.h"
 
 using namespace vtm;
 
@@ -392,4 +394,84 @@ TEST_CASE("hexmesh/cell_mesher: time of a whole mesh and of one cell", "[.][cell
               << ")\n";
   }
   SUCCEED();
+}
+
+namespace {
+
+// A square pyramid (base 20 x 20, height 15) on a 60 x 40 x 5 plate: the plate's sheet is
+// swept, the pyramid and the column under it are left residual.
+constexpr const char* kPlatePyramidCsg = R"(union() {
+  cube(size = [60, 40, 5], center = false);
+  multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, 5], [0, 0, 0, 1]]) {
+    polyhedron(points = [[0, 0, 0], [20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, 15]],
+               faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2, 3]], convexity = 1);
+  }
+})";
+
+}  // namespace
+
+TEST_CASE("hexmesh/cell_mesher: a residual cell gets pyramids on its hex quads and tets inside (§3.5)", "[hexmesh][unit]") {
+  const Meshed m = decomposed(kernel::build_model(kPlatePyramidCsg, "plate_pyramid.csg").model, 2.5);
+  REQUIRE(m.attributes.residual.size() == 1);
+  REQUIRE(m.attributes.sweeps.size() == 1);
+  const vt::Translator tr(m.model, m.t);
+  const auto meshed = hexmesh::mesh_cells(m.t, tr, m.attributes);
+  REQUIRE(meshed.has_value());
+  const hexmesh::CellMeshes& cm = meshed.value();
+  REQUIRE(cm.cells == std::vector<vt::ABodyId>{m.attributes.sweeps[0].cell, m.attributes.residual[0]});
+  // One pyramid on every quad of the faces the residual shares with the swept cell.
+  std::size_t shared_quads = 0;
+  const vt::ABody& residual = m.t.body(m.attributes.residual[0]);
+  for (const auto& [f, quads] : cm.faces)
+    for (const vt::AOrientedFace& of : residual.faces)
+      if (of.face == f) shared_quads += quads.size();
+  std::map<hexmesh::ElementType, std::size_t> count;
+  for (const hexmesh::Element& e : cm.volume.elements) {
+    ++count[e.type];
+    CHECK(e.property == (e.type == hexmesh::ElementType::Hex8 ? 1u : 2u));
+  }
+  CHECK(shared_quads > 0);
+  CHECK(count[hexmesh::ElementType::Pyramid5] == shared_quads);
+  CHECK(count[hexmesh::ElementType::Tet4] > 0);
+  for (double sj : cm.scaled_jacobian) CHECK(sj > 0);
+  // Hexes, pyramids and tets together: conformal, closed, and the part's volume.
+  const hexmesh::MeshCheck mc = hexmesh::check_mesh(cm.volume, {});
+  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
+  double volume = 0;
+  std::map<std::uint32_t, kernel::Vec3> point;
+  for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
+  for (const hexmesh::Element& e : cm.volume.elements) {
+    std::vector<kernel::Vec3> c;
+    for (int i = 0; i < hexmesh::node_count(e.type); ++i) c.push_back(point.at(e.nodes[i]));
+    volume += hexmesh::signed_volume(e.type, c);
+  }
+  CHECK(volume == Approx(60 * 40 * 5 + 20 * 20 * 15 / 3.0).epsilon(1e-9));
+  // Deterministic.
+  CHECK(hexmesh::mesh_cells(m.t, tr, m.attributes).value().volume == cm.volume);
+}
+
+TEST_CASE("hexmesh/cell_mesher: a ball, one residual cell bounded by one curved face, is tets on its facets", "[hexmesh][unit]") {
+  const Meshed m = decomposed(kernel::build_model(R"(sphere(r = 10, $fn = 16);)", "ball.csg").model, 2.5);
+  REQUIRE(m.attributes.residual.size() == 1);
+  REQUIRE(m.attributes.sweeps.empty());
+  const vt::Translator tr(m.model, m.t);
+  const auto meshed = hexmesh::mesh_cells(m.t, tr, m.attributes);
+  REQUIRE(meshed.has_value());
+  const hexmesh::CellMeshes& cm = meshed.value();
+  const hexmesh::MeshCheck mc = hexmesh::check_mesh(cm.volume, {});
+  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
+  double volume = 0;
+  std::map<std::uint32_t, kernel::Vec3> point;
+  for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
+  for (const hexmesh::Element& e : cm.volume.elements) {
+    CHECK(e.type == hexmesh::ElementType::Tet4);
+    std::vector<kernel::Vec3> c;
+    for (int i = 0; i < 4; ++i) c.push_back(point.at(e.nodes[i]));
+    volume += hexmesh::signed_volume(e.type, c);
+  }
+  // The facets' volume: the model's (its triangles about the origin).
+  double model_volume = 0;
+  for (const auto& t : m.model.triangles())
+    model_volume += kernel::dot(m.model.points()[t.v[0]], kernel::cross(m.model.points()[t.v[1]], m.model.points()[t.v[2]])) / 6;
+  CHECK(volume == Approx(model_volume).epsilon(1e-9));
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "tests/support/corpus.h"
 #include "tests/support/test_paths.h"
 #include "tests/support/vt_fixtures.h"
+#include "vt/translator.h"
 
 using namespace vtm;
 using namespace vtm::reasoners;
@@ -454,4 +456,31 @@ TEST_CASE("reasoners/recipe: bench of the local problem", "[.bench]") {
     CHECK(fixed.edge_divisions == full.edge_divisions);
     WARN(line("all fixed", fixed, fixed_s));
   }
+}
+
+TEST_CASE("reasoners/recipe: the edges of a residual cell get divisions (§3.5)", "[reasoners][unit]") {
+  // A square pyramid on a plate: the plate's sheet takes the plate, the pyramid and the
+  // column under it stay residual.
+  const kernel::Model m = kernel::build_model(R"(union() {
+  cube(size = [60, 40, 5], center = false);
+  multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, 5], [0, 0, 0, 1]]) {
+    polyhedron(points = [[0, 0, 0], [20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, 15]],
+               faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2, 3]], convexity = 1);
+  }
+})", "plate_pyramid.csg").model;
+  vt::AnalysisTopology t = vt::AnalysisTopology::from_design(m);
+  const Decomposition d = decompose(m, t);
+  REQUIRE(d.residual.size() == 1);
+  const auto r = make_recipe(m, t, d, {.size = 2, .min_layers = 2, .intervals = {}, .fixed_divisions = {}, .fixed_bands = {}});
+  REQUIRE(r.has_value());
+  const vt::Translator tr(m, t);
+  for (const vt::AOrientedFace& of : t.body(d.residual[0]).faces)
+    for (const vt::ALoop& l : t.face(of.face).loops)
+      for (const vt::AOrientedEdge& oe : l.edges) {
+        INFO("edge " << oe.edge.value() << ", length " << tr.edge_length(oe.edge));
+        const int n = r.value().edge_divisions[oe.edge.value()];
+        CHECK(n >= 1);
+        CHECK(std::abs(n - tr.edge_length(oe.edge) / 2) <= 1.0);  // near its length over the size
+      }
+  CHECK(r.value().attributes(d).residual == d.residual);
 }
