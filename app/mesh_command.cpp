@@ -361,8 +361,8 @@ int write_verified_run(const CommandLine& cl, io::RunFolder& run, std::optional<
   // timings.json: the one file of the run that differs between two runs of the same input.
   // check_s and write_s overlap (the two run side by side).
   write_json(run.file("timings.json"), {{"total_s", seconds_since(m.started)}, {"brep_s", p.brep_s}, {"decompose_s", p.decompose_s},
-                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"check_s", w.verdict.seconds},
-                                        {"write_s", w.write_s}});
+                                        {"recipe_s", p.recipe_s}, {"mesh_s", m.mesh_s}, {"residual_s", cm.residual_s},
+                                        {"check_s", w.verdict.seconds}, {"write_s", w.write_s}});
   const bool replaced = run.commit();
   progress.finish();
   if (replaced && !m.update) std::cerr << "vtmesh: replaced the earlier run in " << cl.run << "\n";

@@ -11,8 +11,10 @@
 /// error: the model is meshed at the largest size that works (app/mesh_size.h), stderr says
 /// "the default size X is too coarse for face F; meshed with Y", and report.json records it
 /// under "size" ({"used", "from": "--size" | "default" | "finer than the default", and then
-/// "default" and "too_coarse_for"}). Any other meshing failure is internal. A residual
-/// cell is an InputError naming its box and design faces (app/cell_labels.h).
+/// "default" and "too_coarse_for"}). Any other meshing failure is internal. Residual cells
+/// are filled with pyramids and tets (hexmesh/cell_mesher.h); one that cannot be is an
+/// InputError naming it, what failed, and every residual cell's box and design faces
+/// (app/cell_labels.h).
 /// Self-check: before RUN is started, the mesh is verified as `vtmesh check --ref` would
 /// (app/mesh_verification.h, the model's surface as the reference); a failure throws
 /// ContractError (exit 4) with the failed checks in terms of cells, and RUN is left as it was.

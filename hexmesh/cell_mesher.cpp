@@ -2,6 +2,7 @@
 #include "hexmesh/cell_mesher.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -762,12 +763,15 @@ class Mesher {
     o.property = pid;
     const ResidualNumbering numbering{static_cast<std::uint32_t>(nodes_.points().size() + 1),
                                       static_cast<std::uint32_t>(out.volume.elements.size() + 1)};
+    const auto t0 = std::chrono::steady_clock::now();
     auto filled = fill_residual(b, o, numbering);
+    out.residual_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!filled)
       throw Unpaved{{"residual", where + " (" + filled.error().code + "): " + filled.error().message,
                      {std::to_string(cell.value())}}};
     for (const Node& n : filled.value().new_nodes)
-      VTM_REQUIRE(nodes_.at(n.point) == n.id, "mesh_cells: " + where + ": a new node of its tetrahedra lies on another node");
+      if (nodes_.at(n.point) != n.id)
+        throw ContractError("mesh_cells: " + where + ": a new node of its tetrahedra lies on another node");
     for (const auto* elements : {&filled.value().pyramids, &filled.value().tets})
       for (const Element& e : *elements) {
         std::vector<Vec3> corners;
@@ -891,7 +895,13 @@ Expected<CellMeshes> mesh_cells(const vt::AnalysisTopology& t, const vt::Transla
                                 const MeshNumbering& numbering, const MeshSelection& selection) {
   std::vector<Vec3> pts;
   for (vt::AVertexId v : t.vertices()) pts.push_back(t.vertex(v).point);
-  return Mesher(t, tr, a, 1e-9 * std::max(kernel::diagonal(pts), 1e-300), numbering, selection).run();
+  // The vertices' extent; a part with none apart (a ball: one face, no edge) takes the model's.
+  double size = kernel::diagonal(pts);
+  if (!(size > 0)) {
+    const auto [lo, hi] = tr.design().bounding_box();
+    size = kernel::distance(lo, hi);
+  }
+  return Mesher(t, tr, a, 1e-9 * std::max(size, 1e-300), numbering, selection).run();
 }
 
 }  // namespace vtm::hexmesh

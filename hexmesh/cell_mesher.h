@@ -33,10 +33,11 @@
 namespace vtm::hexmesh {
 
 struct CellMeshes {
-  Mesh volume;                                  // CHEXA, property = index in cells + 1
+  Mesh volume;                                  // CHEXA, CPYRAM, CTETRA; property = index in cells + 1
   std::vector<vt::ABodyId> cells;               // the analysis cell of each property: the cells meshed
   std::vector<std::pair<vt::AFaceId, std::vector<std::array<std::uint32_t, 4>>>> faces;  // face quads (node ids)
   std::vector<double> scaled_jacobian;          // per volume element
+  double residual_s = 0;                        // wall time filling residual cells (pyramids, TetGen)
 };
 
 /// The face mesh of a cell that is not re-meshed (the paper §5.3: an interface's nodes read
