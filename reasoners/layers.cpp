@@ -51,6 +51,17 @@ bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
   return true;
 }
 
+/// A face's extent along d: its facets' for a design face (a cap's top is on no edge of it),
+/// else its edges'.
+std::pair<double, double> facet_extent(const AnalysisTopology& t, const vt::Translator& tr, AFaceId f, Vec3 d) {
+  if (!tr.is_design_face(f)) return extent_along(t, f, d);
+  const kernel::Model& m = tr.design();
+  double lo = 1e300, hi = -1e300;
+  for (std::uint32_t i : m.face(kernel::FaceId(t.face(f).host.id)).triangles)
+    for (std::uint32_t v : m.triangles()[i].v) lo = std::min(lo, kernel::dot(m.points()[v], d)), hi = std::max(hi, kernel::dot(m.points()[v], d));
+  return {lo, hi};
+}
+
 }  // namespace
 
 std::optional<double> level_area(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell, Vec3 d) {
@@ -278,7 +289,8 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
         for (AFaceId x : t.faces_of(oe.edge))
           if (bounds(t, x, cell)) fs.push_back(x);
         if (fs.size() != 2) throw Refusal("edge " + std::to_string(oe.edge.value()) + " bounds " + std::to_string(fs.size()) + " faces of the cell");
-        const bool w0 = is_wall(t, fs[0], d), w1 = is_wall(t, fs[1], d);
+        // A face that is not level is a wall, or a cap above or below the level (capped_level).
+        const bool w0 = !is_level(t, fs[0], d), w1 = !is_level(t, fs[1], d);
         if (w0 && w1) {  // a wall's section: the cell is on both sides of the level there
           out.push_back(oe.edge);
           continue;
@@ -288,7 +300,7 @@ std::vector<AEdgeId> section_edges(const AnalysisTopology& t, const vt::Translat
         // The level face's outside is empty; the cross-section continues beside it only
         // where the wall rises on that side (a pocket's floor and its wall).
         const double up = kernel::dot(outward_normal(t, tr, level, cell, poly.front()), d);
-        const auto [lo, hi] = extent_along(t, wall, d);
+        const auto [lo, hi] = facet_extent(t, tr, wall, d);
         if (up > 0 ? hi > z + tol : lo < z - tol) out.push_back(oe.edge);
       }
   return out;
@@ -386,6 +398,54 @@ std::vector<vt::CutPiece> section_pieces(const AnalysisTopology& t, const std::v
   return pieces_of(std::move(rings), fr, d);
 }
 
+}  // namespace
+
+std::optional<std::pair<Vec3, double>> capped_level(const AnalysisTopology& t, const vt::Translator& tr, ABodyId cell) {
+  const double tol = model_tolerance(tr.design());
+  std::optional<std::pair<Vec3, double>> best;
+  double best_area = 0;
+  for (AFaceId f : faces_of_cell(t, cell)) {
+    const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
+    if (!p) continue;
+    Vec3 d = p->normal;
+    const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
+                       : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
+                                                                                         : d.z;
+    if (big < 0) d = -d;
+    if (best && std::abs(std::abs(kernel::dot(best->first, d)) - 1) < 1e-9) continue;
+    // Levels, walls (each spanning what it spans, edges along d or at one height) and caps.
+    double lo = 1e300, hi = -1e300, cap_lo = 1e300, cap_hi = -1e300, area = 0;
+    std::vector<double> levels;
+    bool caps = false;
+    for (AFaceId x : faces_of_cell(t, cell)) {
+      const auto [a, b] = facet_extent(t, tr, x, d);
+      lo = std::min(lo, a), hi = std::max(hi, b);
+      if (is_level(t, x, d)) levels.push_back(a), area += tr.face_area(x);
+      else if (!is_wall(t, x, d) || !edges_follow(t, x, d, tol)) caps = true, cap_lo = std::min(cap_lo, a), cap_hi = std::max(cap_hi, b);
+    }
+    if (!caps) continue;
+    // The level nearest the caps that has them all on one side, strictly inside the cell.
+    std::optional<double> z;
+    for (double h : levels) {
+      if (h <= lo + tol || h >= hi - tol) continue;
+      if (h <= cap_lo + tol && (!z || h > *z)) z = h;  // caps above h
+    }
+    if (!z)
+      for (double h : levels) {
+        if (h <= lo + tol || h >= hi - tol) continue;
+        if (h >= cap_hi - tol && (!z || h < *z)) z = h;  // caps below h
+      }
+    // No level there (a countersink's cone starts inside the plate, a pyramid stands on a
+    // column of the plate): the height where the caps begin (or end).
+    if (!z && cap_lo > lo + tol && cap_lo < hi - tol) z = cap_lo;
+    if (!z && cap_hi > lo + tol && cap_hi < hi - tol) z = cap_hi;
+    if (z && area > best_area * (1 + 1e-9)) best = std::pair(d, *z), best_area = area;
+  }
+  return best;
+}
+
+namespace {
+
 /// Step 2: cuts `cell` at height z. Post: every piece split the cell holding it.
 void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell, Vec3 d, double z, double tol) {
   while (auto c = crossing_edge(t, cell, d, z, tol)) {
@@ -431,10 +491,15 @@ bool cut_levels(const kernel::Model& design, AnalysisTopology& t, Decomposition&
     const ABodyId cell = work[i];
     if (!t.body(cell).alive || claimed.count(cell) || refused.count(cell)) continue;
     const vt::Translator tr(design, t);
-    const auto d = layer_direction(t, tr, cell);
-    if (!d) continue;
-    const auto levels = interior_levels(t, cell, *d, tol);
-    if (levels.empty()) continue;
+    auto d = layer_direction(t, tr, cell);
+    std::vector<double> levels;
+    if (d) {
+      levels = interior_levels(t, cell, *d, tol);
+    } else if (const auto capped = capped_level(t, tr, cell)) {  // Step 2e: the caps cut off
+      d = capped->first;
+      levels = {capped->second};
+    }
+    if (!d || levels.empty()) continue;
     const AnalysisTopology backup = t;
     const std::size_t before = t.body_count();
     try {

@@ -49,6 +49,16 @@ std::optional<double> level_area(const vt::AnalysisTopology& t, const vt::Transl
 /// direction, given with its largest component positive).
 std::optional<kernel::Vec3> layer_direction(const vt::AnalysisTopology& t, const vt::Translator& tr, vt::ABodyId cell);
 
+/// Step 2e, for a cell that is not layered only because of its caps: faces that are neither
+/// level nor wall along d (a dome's sphere, a countersink's cone, a fillet), all above (or
+/// all below) one of its level heights z strictly inside its extent, else the height where
+/// the caps begin (or end) when that is strictly inside. The direction d (a planar face's
+/// normal, the largest level area first) and the z nearest the caps; cut there
+/// (Step 2), the cell below is layered and the caps keep a cell of their own, residual unless
+/// a reasoner claims it (§3.5: pyramids and tets). nullopt when there is no such level.
+std::optional<std::pair<kernel::Vec3, double>> capped_level(const vt::AnalysisTopology& t, const vt::Translator& tr,
+                                                            vt::ABodyId cell);
+
 struct LayersOptions {
   /// Steps 2d and 3a (projection_imprint.h, columns.h) before the prism pairs: the "columns"
   /// reasoner. Off: the slabs go to the prism pairs directly (the "layers" reasoner).

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <set>
 
 #include "kernel/build_model.h"
 #include "reasoners/decompose.h"
@@ -182,4 +183,33 @@ TEST_CASE("reasoners/layers: a boss centred on a rib's side face is cut round it
   for (const auto& n : r.d.notes) CHECK(n.find("the section has") == std::string::npos);
   CHECK(r.d.sweeps.size() == r.t.bodies().size());  // nothing residual
   swept_volume(r);  // every plan's walls and ends checked
+}
+
+TEST_CASE("reasoners/layers: a dome's cap is cut off at the plate's top, the plate swept and the cap left residual (Step 2e)",
+          "[reasoners][unit]") {
+  // A 60 x 40 x 4 plate with a spherical cap (radius 12, 6 high) standing on its top.
+  const char* csg =
+      "union() { cube(size = [60, 40, 4]); intersection() { multmatrix([[1, 0, 0, 30], [0, 1, 0, 20], [0, 0, 1, -2], "
+      "[0, 0, 0, 1]]) { sphere($fn = 24, r = 12); } multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 4], [0, 0, 0, 1]]) "
+      "{ cube(size = [60, 40, 7]); } } }";
+  const kernel::Model m = kernel::build_model(csg, "dome.csg").model;
+  const vt::AnalysisTopology t0 = vt::AnalysisTopology::from_design(m);
+  const vt::Translator tr0(m, t0);
+  CHECK_FALSE(layer_direction(t0, tr0, t0.bodies().front()));
+  const auto capped = capped_level(t0, tr0, t0.bodies().front());
+  REQUIRE(capped);
+  CHECK(capped->first.z == Approx(1));
+  CHECK(capped->second == Approx(4));  // the plate's top: the cap stands on it
+  const Layered r = layered(csg);
+  std::set<vt::ABodyId> swept;
+  for (const SweepPlan& s : r.d.sweeps) swept.insert(s.cell);
+  int caps = 0;
+  for (vt::ABodyId c : r.t.bodies())
+    if (r.t.body(c).alive && !swept.count(c)) ++caps;
+  CHECK(caps == 1);                                       // the cap alone
+  CHECK(swept_volume(r) == Approx(60 * 40 * 4).epsilon(1e-9));  // the whole plate swept
+  // A part with no cap is layered as before: capped_level has nothing to cut.
+  const kernel::Model plate = kernel::build_model(kPocketHoleCsg, "p.csg").model;
+  const vt::AnalysisTopology tp = vt::AnalysisTopology::from_design(plate);
+  CHECK_FALSE(capped_level(tp, vt::Translator(plate, tp), tp.bodies().front()));
 }
