@@ -806,19 +806,20 @@ class Mesher {
     return tris;
   }
 
-  /// A curved face of residual cells, on the design face's facets (hexmesh/facet_triangles.h):
-  /// every node on the model's surface. Limitation: a face split by the decomposition (a piece
-  /// of a design face) is refused.
+  /// A curved face of residual cells, on its design face's facets (hexmesh/facet_triangles.h;
+  /// a piece of a design face keeps the facets its loops enclose): every node on the model's
+  /// surface. Limitation: a piece whose boundary crosses facets (no facet corners) is refused.
   std::vector<std::array<std::uint32_t, 3>> triangulate_facets(vt::AFaceId f, const std::string& where) {
     const std::string face = "face " + std::to_string(f.value());
     auto refuse = [&](const std::string& why) {
       return Unpaved{{"residual", where + ": " + face + " is curved and " + why, {where.substr(14)}}};
     };
-    if (!tr_.is_design_face(f)) throw refuse("a piece of a design face; not meshed yet");
+    const vt::Host host = t_.design_host(2, f.value());
+    if (!host.design) throw refuse("hosted by no design face");
     const kernel::Model& model = tr_.design();
     FacetedFace faceted;
     std::map<std::uint32_t, std::uint32_t> local;  // model point -> faceted.points
-    for (std::uint32_t i : model.face(kernel::FaceId(t_.face(f).host.id)).triangles) {
+    for (std::uint32_t i : model.face(kernel::FaceId(host.id)).triangles) {
       std::array<std::uint32_t, 3> t{};
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t v = model.triangles()[i].v[k];
@@ -828,9 +829,23 @@ class Mesher {
       }
       faceted.facets.push_back(t);
     }
+    // The facets facing the way the face's loops do (the face's normal), the boundary as the
+    // loops run: a piece of the design face keeps the facets its loops enclose.
+    double facing = 0;
+    for (const auto& t : faceted.facets) {
+      const Vec3 a = faceted.points[t[0]], b = faceted.points[t[1]], c = faceted.points[t[2]];
+      facing += kernel::dot(kernel::cross(b - a, c - a), tr_.face_normal(f, (a + b + c) / 3.0));
+    }
+    if (facing < 0)
+      for (auto& t : faceted.facets) std::swap(t[1], t[2]);
     std::vector<BoundaryRun> boundary;
     for (const vt::ALoop& l : t_.face(f).loops)
-      for (const vt::AOrientedEdge& oe : l.edges) boundary.push_back({t_.edge(oe.edge).polyline, edge_points(oe.edge)});
+      for (const vt::AOrientedEdge& oe : l.edges) {
+        BoundaryRun run{t_.edge(oe.edge).polyline, edge_points(oe.edge)};
+        if (oe.sense == kernel::Sense::Reversed)
+          std::reverse(run.polyline.begin(), run.polyline.end()), std::reverse(run.nodes.begin(), run.nodes.end());
+        boundary.push_back(std::move(run));
+      }
     auto m = facet_triangles(faceted, boundary, a_.size, 100 * tol_);
     if (!m) throw refuse(m.error().message);
     std::vector<std::uint32_t> id;

@@ -34,7 +34,7 @@ struct SideNodes {
 
 class Builder {
  public:
-  Builder(const FacetedFace& f, double size, double tol) : f_(f), size_(size), tol_(tol) {
+  Builder(const FacetedFace& f, double size, double tol) : f_(f), facets_(f.facets), size_(size), tol_(tol) {
     for (std::uint32_t i = 0; i < f.points.size(); ++i) corner_.emplace(key(f.points[i]), i);
   }
 
@@ -70,15 +70,49 @@ class Builder {
       for (const auto& [t, p] : inside[s]) n.points.push_back(p), n.node.push_back(1);
       n.points.push_back(f_.points[ids[s + 1]]), n.node.push_back(corner_is_node[s + 1]);
       std::uint32_t a = ids[s], b = ids[s + 1];
+      directed_.insert({a, b});
       if (a > b) std::swap(a, b), std::reverse(n.points.begin(), n.points.end()), std::reverse(n.node.begin(), n.node.end());
       sides_[{a, b}] = std::move(n);
     }
     return std::nullopt;
   }
 
+  /// Step 0: the facets inside the boundary (a piece of a design face has only some of its
+  /// facets): those left of a boundary side as the runs go, and every facet reached from them
+  /// without crossing a boundary side. A face with no boundary (a ball) keeps every facet.
+  std::optional<Diagnostic> select_inside() {
+    if (directed_.empty()) return std::nullopt;
+    std::map<Side, std::vector<std::uint32_t>> facets_of;
+    std::vector<std::uint32_t> todo;
+    std::vector<char> in(facets_.size(), 0);
+    for (std::uint32_t i = 0; i < facets_.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = facets_[i][k], b = facets_[i][(k + 1) % 3];
+        facets_of[ordered(a, b)].push_back(i);
+        if (directed_.count({a, b}) && !in[i]) in[i] = 1, todo.push_back(i);
+      }
+    if (todo.empty()) return error("not_faceted", "no facet lies left of the boundary as it runs");
+    while (!todo.empty()) {
+      const std::uint32_t i = todo.back();
+      todo.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const Side s = ordered(facets_[i][k], facets_[i][(k + 1) % 3]);
+        if (sides_.count(s)) continue;  // a boundary side: not crossed
+        for (std::uint32_t j : facets_of.at(s))
+          if (!in[j]) in[j] = 1, todo.push_back(j);
+      }
+    }
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (std::uint32_t i = 0; i < facets_.size(); ++i)
+      if (in[i]) kept.push_back(facets_[i]);
+    facets_ = std::move(kept);
+    return std::nullopt;
+  }
+
   Expected<TriangleMesh> run() {
+    if (auto e = select_inside()) return *e;
     // Step 1: pieces, by union-find over sides whose two facets are coplanar.
-    const std::size_t n = f_.facets.size();
+    const std::size_t n = facets_.size();
     std::vector<std::uint32_t> parent(n);
     std::iota(parent.begin(), parent.end(), 0u);
     auto find = [&](std::uint32_t x) {
@@ -87,7 +121,7 @@ class Builder {
     };
     std::map<Side, std::vector<std::uint32_t>> facets_of;
     for (std::uint32_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) facets_of[ordered(f_.facets[i][k], f_.facets[i][(k + 1) % 3])].push_back(i);
+      for (int k = 0; k < 3; ++k) facets_of[ordered(facets_[i][k], facets_[i][(k + 1) % 3])].push_back(i);
     for (const auto& [s, fs] : facets_of)
       if (fs.size() == 2 && coplanar(fs[0], fs[1])) parent[find(fs[0])] = find(fs[1]);
     std::map<std::uint32_t, std::vector<std::uint32_t>> pieces;  // by root, facets ascending
@@ -98,7 +132,7 @@ class Builder {
     for (const auto& [root, fs] : pieces) {
       std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
       for (std::uint32_t i : fs)
-        for (int k = 0; k < 3; ++k) directed.insert({f_.facets[i][k], f_.facets[i][(k + 1) % 3]});
+        for (int k = 0; k < 3; ++k) directed.insert({facets_[i][k], facets_[i][(k + 1) % 3]});
       std::map<std::uint32_t, std::uint32_t> next;
       for (const auto& [a, b] : directed) {
         if (directed.count({b, a})) continue;  // inside the piece
@@ -148,7 +182,7 @@ class Builder {
       }
       ++piece_index;
       // The outer ring first: the largest area in the piece's plane.
-      const auto& t0 = f_.facets[fs[0]];
+      const auto& t0 = facets_[fs[0]];
       const Vec3 normal = kernel::normalized(kernel::cross(f_.points[t0[1]] - f_.points[t0[0]], f_.points[t0[2]] - f_.points[t0[0]]));
       auto area = [&](const std::vector<Vec3>& r) {
         Vec3 sum;
@@ -169,7 +203,7 @@ class Builder {
   static Side ordered(std::uint32_t a, std::uint32_t b) { return a < b ? Side{a, b} : Side{b, a}; }
 
   bool coplanar(std::uint32_t i, std::uint32_t j) const {
-    const auto &a = f_.facets[i], &b = f_.facets[j];
+    const auto &a = facets_[i], &b = facets_[j];
     const Vec3 n = kernel::normalized(kernel::cross(f_.points[a[1]] - f_.points[a[0]], f_.points[a[2]] - f_.points[a[0]]));
     const Vec3 m = kernel::normalized(kernel::cross(f_.points[b[1]] - f_.points[b[0]], f_.points[b[2]] - f_.points[b[0]]));
     if (kernel::dot(n, m) < 1 - 1e-9) return false;
@@ -188,6 +222,8 @@ class Builder {
   }
 
   const FacetedFace& f_;
+  std::vector<std::array<std::uint32_t, 3>> facets_;  // the face's facets (select_inside keeps those inside the boundary)
+  std::set<Side> directed_;                             // the boundary's sides, as its runs go
   double size_, tol_;
   std::map<std::tuple<double, double, double>, std::uint32_t> corner_;
   std::map<Side, SideNodes> sides_;

@@ -4,6 +4,10 @@
 /// surface exactly, and `vtmesh check --ref` measures the mesh against those facets.
 ///
 /// Method:
+///   0. the facets inside the boundary are kept (a piece of a design face, which the
+///      decomposition split, has only some of the design face's facets): those on the left of
+///      a boundary side as the boundary runs, and every facet reached from them without
+///      crossing the boundary;
 ///   1. the facets are grouped into planar pieces: neighbours across a side whose planes agree
 ///      (a cylinder's strip between two rulings is one piece, however the booleans cut it);
 ///   2. every side of a piece is given nodes once, for both pieces along it: a side on the
@@ -32,8 +36,9 @@ struct FacetedFace {
   std::vector<std::array<std::uint32_t, 3>> facets;
 };
 
-/// An edge of the face's boundary: its polyline (points that are facet corners, bit for bit)
-/// and its nodes from its start to its end, on the polyline.
+/// An edge of the face's boundary, as the face's loop runs (the face on its left seen from the
+/// side the facets face): its polyline (points that are facet corners, bit for bit) and its
+/// nodes from its start to its end, on the polyline.
 struct BoundaryRun {
   std::vector<kernel::Vec3> polyline;
   std::vector<kernel::Vec3> nodes;
@@ -47,7 +52,8 @@ struct BoundaryRun {
 /// Errors (Diagnostic codes): "not_faceted" (a polyline point that is no facet corner, a node
 ///      off its polyline), "hanging_corner" (a piece's corner on the boundary that is no
 ///      boundary node, where an inner side ends: it cannot be dropped), "pinched_piece" (a
-///      piece whose boundary passes a point twice), and hexmesh::triangle_face's.
+///      piece whose boundary passes a point twice; also no facet left of the boundary), and
+///      hexmesh::triangle_face's.
 Expected<TriangleMesh> facet_triangles(const FacetedFace& face, const std::vector<BoundaryRun>& boundary, double target_size,
                                        double tol);
 

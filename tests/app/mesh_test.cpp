@@ -21,9 +21,13 @@ namespace {
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-/// Models the decomposition claims completely today (README: box_stiffened's rib and
-/// angle_gusset's slanted gusset are still residual).
-const std::set<std::string> kMeshable = {"l_bracket", "t_section", "u_channel", "z_section", "rib", "plate_bosses", "box_stiffened", "angle_gusset"};
+/// Models the decomposition claims completely: all hexes.
+const std::set<std::string> kMeshable = {"l_bracket", "t_section",    "u_channel",     "z_section",    "rib",
+                                         "plate_bosses", "box_stiffened", "angle_gusset", "stepped_shaft"};
+/// The general parts with residual cells (paper §3.5), and the share of their volume in hexes
+/// at the defaults, at least (measured: 0.888 and 0.506): the cap and the countersinks' slab
+/// are pyramids and tets, the rest is swept.
+const std::map<std::string, double> kHexDominant = {{"dome_plate", 0.88}, {"plate_countersunk", 0.5}};
 
 struct Run {
   int exit_code = -1;
@@ -128,9 +132,40 @@ TEST_CASE("app/mesh: thin-walled parts written here, not in models/, mesh all-he
   }
 }
 
+TEST_CASE("app/mesh: the general models mesh hex-dominant, residual cells filled with pyramids and tets, and pass vtmesh check",
+          "[app][golden]") {
+  int seen = 0;
+  for (const test::CorpusModel& cm : test::corpus()) {
+    if (!kHexDominant.count(cm.name)) continue;
+    ++seen;
+    INFO("model " << cm.name);
+    test::TempDir dir;
+    const Run r = mesh(cm.scad, dir.path() / "run");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto check = check_run(dir.path() / "run");
+    INFO(check.output);
+    CHECK(check.exit_code == 0);
+    CHECK(every_grid_used(check.json));
+    const nlohmann::json& e = r.report.at("elements");
+    CHECK(e.at("CHEXA").get<int>() > 0);
+    CHECK(e.at("CPYRAM").get<int>() > 0);  // every hex quad the residual shares has its pyramid
+    CHECK(e.at("CTETRA").get<int>() > 0);
+    CHECK(r.report.at("hex_share").at("by_volume").get<double>() >= kHexDominant.at(cm.name));
+    int residual = 0;
+    for (const auto& c : r.report.at("cells")) {
+      if (c.at("strategy") != "residual") continue;
+      ++residual;
+      CHECK(c.at("quality").at("tet_radius_ratio_min").get<double>() > 0);
+    }
+    CHECK(residual >= 1);
+  }
+  CHECK(seen == 2);
+}
+
 TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][property]") {
   for (const test::CorpusModel& cm : test::corpus()) {
-    if (!kMeshable.count(cm.name)) continue;
+    if (!kMeshable.count(cm.name) && !kHexDominant.count(cm.name)) continue;
     for (const io::ModelParameter& p : io::read_parameters(cm.scad)) {
       if (p.group == "Hidden") continue;
       // Every number at the ends of its range and in the middle (the middle differs from the

@@ -32,7 +32,7 @@ std::set<std::string> files_of(const fs::path& run) {
 
 TEST_CASE("app/reproducible: every model meshes to the same bytes twice, with its golden counts", "[app][golden]") {
   const auto corpus = test::corpus();
-  REQUIRE(corpus.size() == 8);
+  REQUIRE(corpus.size() == 11);
   for (const test::CorpusModel& cm : corpus) {
     INFO("model " << cm.name);
     test::TempDir dir;
@@ -71,6 +71,9 @@ TEST_CASE("app/reproducible: every model meshes to the same bytes twice, with it
     const nlohmann::json golden =
         nlohmann::json::parse(std::ifstream(cm.scad.parent_path() / (cm.name + ".expected.json"))).at("mesh");
     CHECK(report.at("elements").at("CHEXA").get<long>() == golden.at("hexes").get<long>());
+    // The general parts' residual cells: their pyramids and tets (none elsewhere).
+    CHECK(report.at("elements").at("CPYRAM").get<long>() == golden.value("pyramids", 0L));
+    CHECK(report.at("elements").at("CTETRA").get<long>() == golden.value("tets", 0L));
     CHECK(report.at("nodes").get<long>() == golden.at("nodes").get<long>());
     CHECK(std::abs(report.at("quality").at("scaled_jacobian_min").get<double>() -
                    golden.at("scaled_jacobian_min").get<double>()) <= 1e-6);

@@ -146,3 +146,35 @@ TEST_CASE("hexmesh/facet_triangles: a boundary that is not on the facets is refu
   REQUIRE_FALSE(open.has_value());
   CHECK(open.error().code == "not_faceted");
 }
+
+TEST_CASE("hexmesh/facet_triangles: a piece of the face keeps the facets its boundary encloses", "[hexmesh][unit]") {
+  // The half cylinder split at its third ruling (points 2 and 7), as a cut along the facets
+  // splits a design face: the piece of the first two strips.
+  const hexmesh::FacetedFace f = half_cylinder();
+  std::vector<Vec3> bottom = {f.points[0], f.points[1], f.points[2]}, top = {f.points[7], f.points[6], f.points[5]};
+  const std::vector<hexmesh::BoundaryRun> boundary = {{bottom, nodes_along(bottom, 2)},
+                                                      {{f.points[2], f.points[7]}, divided(f.points[2], f.points[7], 5)},
+                                                      {top, nodes_along(top, 2)},
+                                                      {{f.points[5], f.points[0]}, divided(f.points[5], f.points[0], 5)}};
+  const auto m = hexmesh::facet_triangles(f, boundary, 1.0, 1e-9);
+  INFO((m.has_value() ? std::string() : m.error().message));
+  REQUIRE(m.has_value());
+  hexmesh::FacetedFace piece = f;
+  piece.facets.resize(4);  // the first two strips
+  CHECK(signed_area(m.value(), f) == Approx(facet_area(piece)).epsilon(1e-12));
+  for (const Vec3& p : m.value().points) CHECK(std::atan2(p.y, p.x) <= kPi / 2 + 1e-12);  // none beyond the cut
+  // The other way round, the boundary encloses the other piece (the facets right of it):
+  // the first two strips' complement.
+  std::vector<hexmesh::BoundaryRun> reversed;
+  for (auto it = boundary.rbegin(); it != boundary.rend(); ++it) {
+    hexmesh::BoundaryRun r = *it;
+    std::reverse(r.polyline.begin(), r.polyline.end());
+    std::reverse(r.nodes.begin(), r.nodes.end());
+    reversed.push_back(std::move(r));
+  }
+  const auto other = hexmesh::facet_triangles(f, reversed, 1.0, 1e-9);
+  // Reversed, the runs leave the piece on their right: the facets on their left are the
+  // other two strips, whose boundary (the rest of the face's rim) is not given.
+  REQUIRE_FALSE(other.has_value());
+  CHECK(other.error().code == "not_faceted");
+}

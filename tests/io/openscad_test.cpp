@@ -245,6 +245,7 @@ TEST_CASE("io/openscad: every model of the corpus evaluates without warnings", "
     INFO(scad.string());
     const auto m = load_model(scad, {});
     CHECK(m.warnings.empty());
-    CHECK(m.csg_text.find("cube(") != std::string::npos);
+    // A solid primitive in the CSG (the stepped shaft has no cube).
+    CHECK((m.csg_text.find("cube(") != std::string::npos || m.csg_text.find("cylinder(") != std::string::npos));
   }
 }
