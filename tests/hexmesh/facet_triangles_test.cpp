@@ -178,3 +178,30 @@ TEST_CASE("hexmesh/facet_triangles: a piece of the face keeps the facets its bou
   REQUIRE_FALSE(other.has_value());
   CHECK(other.error().code == "not_faceted");
 }
+
+TEST_CASE("hexmesh/facet_triangles: a piece cut across the facets at one height (a level cut) is meshed below the cut",
+          "[hexmesh][unit]") {
+  // The half cylinder cut at z = 4: the cut runs from ruling to ruling across each strip (and
+  // its diagonal), through no facet corner; the piece is the part below it.
+  const hexmesh::FacetedFace f = half_cylinder();
+  std::vector<Vec3> bottom(f.points.begin(), f.points.begin() + 5), cut;
+  for (int k = 4; k >= 0; --k) cut.push_back({f.points[k].x, f.points[k].y, 4});
+  const std::vector<hexmesh::BoundaryRun> boundary = {{bottom, nodes_along(bottom, 2)},
+                                                      {{f.points[4], cut.front()}, divided(f.points[4], cut.front(), 2)},
+                                                      {cut, nodes_along(cut, 2)},
+                                                      {{cut.back(), f.points[0]}, divided(cut.back(), f.points[0], 2)}};
+  const auto m = hexmesh::facet_triangles(f, boundary, 1.0, 1e-9);
+  INFO((m.has_value() ? std::string() : m.error().message));
+  REQUIRE(m.has_value());
+  CHECK(signed_area(m.value(), f) == Approx(0.4 * facet_area(f)).epsilon(1e-12));
+  for (const Vec3& p : m.value().points) CHECK(p.z <= 4 + 1e-12);
+  std::set<std::tuple<double, double, double>> points;
+  for (const Vec3& p : m.value().points) points.insert({p.x, p.y, p.z});
+  for (const auto& run : boundary)
+    for (const Vec3& p : run.nodes) CHECK(points.count({p.x, p.y, p.z}));  // the boundary's nodes, bit for bit
+  // The diagonals' crossings of the cut are no nodes of it: every point on the cut is a node.
+  std::set<std::tuple<double, double, double>> cut_nodes;
+  for (const Vec3& p : boundary[2].nodes) cut_nodes.insert({p.x, p.y, p.z});
+  for (const Vec3& p : m.value().points)
+    if (std::abs(p.z - 4) < 1e-12) CHECK(cut_nodes.count({p.x, p.y, p.z}));
+}
