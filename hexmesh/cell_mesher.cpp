@@ -338,6 +338,24 @@ class Mesher {
   }
   double height(const vt::SweepAttributes& s, Vec3 p) const { return sweep_height(t_, s, p); }
 
+  /// The node chains of a face's loops, each closed (its first node not repeated).
+  std::vector<std::vector<Vec3>> face_loops(vt::AFaceId f) const {
+    std::vector<std::vector<Vec3>> loops;
+    for (const vt::ALoop& l : t_.face(f).loops) {
+      auto c = chain(l.edges);
+      c.pop_back();
+      loops.push_back(std::move(c));
+    }
+    return loops;
+  }
+
+  /// A planar face's plane with the normal of its loops (the face's normal).
+  kernel::Plane loops_plane(vt::AFaceId f, const kernel::Plane& plane) const {
+    kernel::Plane out = plane;
+    out.normal = tr_.face_normal(f, plane.origin);
+    return out;
+  }
+
   FaceMesh register_mesh(const QuadMesh& q) {
     FaceMesh fm;
     for (const Vec3& p : q.points) fm.nodes.push_back(nodes_.at(p));
@@ -422,16 +440,10 @@ class Mesher {
   void mesh_paved(vt::AFaceId f) {
     const auto* plane = std::get_if<kernel::Plane>(&t_.face(f).surface);
     VTM_REQUIRE(plane, "mesh_cells: source face " + std::to_string(f.value()) + " is not planar");
-    std::vector<std::vector<Vec3>> loops;
-    for (const vt::ALoop& l : t_.face(f).loops) {
-      auto c = chain(l.edges);
-      c.pop_back();
-      loops.push_back(std::move(c));
-    }
+    const std::vector<std::vector<Vec3>> loops = face_loops(f);
     // A four-sided patch with equal opposite sides (the recipe maps them where it can) gets a
     // structured grid by TFI; anything else is paved.
-    kernel::Plane outward = *plane;
-    outward.normal = tr_.face_normal(f, plane->origin);
+    const kernel::Plane outward = loops_plane(f, *plane);
     if (auto mapped = mapped_if_four_sided(loops, outward.normal)) {
       faces_[f] = register_mesh(*mapped);
       return;
@@ -787,15 +799,7 @@ class Mesher {
   std::vector<std::array<std::uint32_t, 3>> triangulate(vt::AFaceId f, const std::string& where) {
     const auto* plane = std::get_if<kernel::Plane>(&t_.face(f).surface);
     if (!plane) return triangulate_facets(f, where);
-    std::vector<std::vector<Vec3>> loops;
-    for (const vt::ALoop& l : t_.face(f).loops) {
-      auto c = chain(l.edges);
-      c.pop_back();
-      loops.push_back(std::move(c));
-    }
-    kernel::Plane oriented = *plane;
-    oriented.normal = tr_.face_normal(f, plane->origin);
-    auto m = triangle_face(loops, oriented, a_.size);
+    auto m = triangle_face(face_loops(f), loops_plane(f, *plane), a_.size);
     if (!m)
       throw Unpaved{{"residual", where + ": face " + std::to_string(f.value()) + ": " + m.error().message,
                      {where.substr(14)}}};

@@ -51,6 +51,18 @@ bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
   return true;
 }
 
+/// The normal of planar face f as a direction of layers: d and -d give the same layers, so the
+/// one with its largest component positive. nullopt for a face that is not planar.
+std::optional<Vec3> plane_direction(const AnalysisTopology& t, AFaceId f) {
+  const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
+  if (!p) return std::nullopt;
+  Vec3 d = p->normal;
+  const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
+                     : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
+                                                                                       : d.z;
+  return big < 0 ? -d : d;
+}
+
 /// A face's extent along d: its facets' for a design face (a cap's top is on no edge of it),
 /// else its edges'.
 std::pair<double, double> facet_extent(const AnalysisTopology& t, const vt::Translator& tr, AFaceId f, Vec3 d) {
@@ -78,14 +90,9 @@ std::optional<Vec3> layer_direction(const AnalysisTopology& t, const vt::Transla
   std::optional<Vec3> best;
   double best_area = 0;
   for (AFaceId f : faces_of_cell(t, cell)) {
-    const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
-    if (!p) continue;
-    // d and -d give the same layers: the largest component positive.
-    Vec3 d = p->normal;
-    const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
-                       : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
-                                                                                         : d.z;
-    if (big < 0) d = -d;
+    const auto pd = plane_direction(t, f);
+    if (!pd) continue;
+    const Vec3 d = *pd;
     if (best && std::abs(std::abs(kernel::dot(*best, d)) - 1) < 1e-9) continue;
     const auto area = level_area(t, tr, cell, d);
     if (area && *area > best_area * (1 + 1e-9)) best = d, best_area = *area;
@@ -405,13 +412,9 @@ std::optional<std::pair<Vec3, double>> capped_level(const AnalysisTopology& t, c
   std::optional<std::pair<Vec3, double>> best;
   double best_area = 0;
   for (AFaceId f : faces_of_cell(t, cell)) {
-    const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
-    if (!p) continue;
-    Vec3 d = p->normal;
-    const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
-                       : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
-                                                                                         : d.z;
-    if (big < 0) d = -d;
+    const auto pd = plane_direction(t, f);
+    if (!pd) continue;
+    const Vec3 d = *pd;
     if (best && std::abs(std::abs(kernel::dot(best->first, d)) - 1) < 1e-9) continue;
     // Levels, walls (each spanning what it spans, edges along d or at one height) and caps.
     double lo = 1e300, hi = -1e300, cap_lo = 1e300, cap_hi = -1e300, area = 0;

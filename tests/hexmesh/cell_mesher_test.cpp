@@ -398,6 +398,25 @@ TEST_CASE("hexmesh/cell_mesher: time of a whole mesh and of one cell", "[.][cell
 
 namespace {
 
+/// Every check of hexmesh::check_mesh passes on m.
+void require_checked(const hexmesh::Mesh& m) {
+  const hexmesh::MeshCheck mc = hexmesh::check_mesh(m, {});
+  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
+}
+
+/// The sum of the elements' signed volumes.
+double mesh_volume(const hexmesh::Mesh& m) {
+  std::map<std::uint32_t, kernel::Vec3> point;
+  for (const hexmesh::Node& n : m.nodes) point[n.id] = n.point;
+  double volume = 0;
+  for (const hexmesh::Element& e : m.elements) {
+    std::vector<kernel::Vec3> c;
+    for (int i = 0; i < hexmesh::node_count(e.type); ++i) c.push_back(point.at(e.nodes[i]));
+    volume += hexmesh::signed_volume(e.type, c);
+  }
+  return volume;
+}
+
 // A square pyramid (base 20 x 20, height 15) on a 60 x 40 x 5 plate: the plate's sheet is
 // swept, the pyramid and the column under it are left residual.
 constexpr const char* kPlatePyramidCsg = R"(union() {
@@ -435,17 +454,8 @@ TEST_CASE("hexmesh/cell_mesher: a residual cell gets pyramids on its hex quads a
   CHECK(count[hexmesh::ElementType::Tet4] > 0);
   for (double sj : cm.scaled_jacobian) CHECK(sj > 0);
   // Hexes, pyramids and tets together: conformal, closed, and the part's volume.
-  const hexmesh::MeshCheck mc = hexmesh::check_mesh(cm.volume, {});
-  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
-  double volume = 0;
-  std::map<std::uint32_t, kernel::Vec3> point;
-  for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
-  for (const hexmesh::Element& e : cm.volume.elements) {
-    std::vector<kernel::Vec3> c;
-    for (int i = 0; i < hexmesh::node_count(e.type); ++i) c.push_back(point.at(e.nodes[i]));
-    volume += hexmesh::signed_volume(e.type, c);
-  }
-  CHECK(volume == Approx(60 * 40 * 5 + 20 * 20 * 15 / 3.0).epsilon(1e-9));
+  require_checked(cm.volume);
+  CHECK(mesh_volume(cm.volume) == Approx(60 * 40 * 5 + 20 * 20 * 15 / 3.0).epsilon(1e-9));
   // Deterministic.
   CHECK(hexmesh::mesh_cells(m.t, tr, m.attributes).value().volume == cm.volume);
 }
@@ -458,17 +468,9 @@ TEST_CASE("hexmesh/cell_mesher: a ball, one residual cell bounded by one curved 
   const auto meshed = hexmesh::mesh_cells(m.t, tr, m.attributes);
   REQUIRE(meshed.has_value());
   const hexmesh::CellMeshes& cm = meshed.value();
-  const hexmesh::MeshCheck mc = hexmesh::check_mesh(cm.volume, {});
-  for (const auto& check : mc.checks) CHECK((check.ok() ? "" : check.summary) == std::string());
-  double volume = 0;
-  std::map<std::uint32_t, kernel::Vec3> point;
-  for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
-  for (const hexmesh::Element& e : cm.volume.elements) {
-    CHECK(e.type == hexmesh::ElementType::Tet4);
-    std::vector<kernel::Vec3> c;
-    for (int i = 0; i < 4; ++i) c.push_back(point.at(e.nodes[i]));
-    volume += hexmesh::signed_volume(e.type, c);
-  }
+  require_checked(cm.volume);
+  for (const hexmesh::Element& e : cm.volume.elements) CHECK(e.type == hexmesh::ElementType::Tet4);
+  const double volume = mesh_volume(cm.volume);
   // The facets' volume: the model's (its triangles about the origin).
   double model_volume = 0;
   for (const auto& t : m.model.triangles())

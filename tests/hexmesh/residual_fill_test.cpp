@@ -182,6 +182,17 @@ std::vector<std::string> conformity(const ResidualBoundary& b, const ResidualMes
   return bad;
 }
 
+/// The fill's volume is `volume`, its pyramids and tets positive, and it is conformal.
+void require_filled(const ResidualBoundary& b, const ResidualMesh& m, double volume) {
+  double sj = 0, tv = 0;
+  CHECK(total_volume(b, m, &sj, &tv) == Approx(volume).margin(1e-9));
+  CHECK(sj > 0);
+  CHECK(tv > 0);
+  const auto bad = conformity(b, m);
+  for (const auto& s : bad) INFO(s);
+  CHECK(bad.empty());
+}
+
 /// Ids: boundary nodes keep theirs; new ones from `first` up, contiguous; elements from first_element.
 void check_ids(const ResidualBoundary& b, const ResidualMesh& m, const ResidualNumbering& num) {
   std::set<std::uint32_t> boundary_ids;
@@ -268,16 +279,10 @@ TEST_CASE("hexmesh/residual_fill: unit cube on a 4 x 4 grid of hex quads", "[hex
   CHECK(m.pyramids.size() == 16);
   CHECK(m.tets.size() > 16);
   for (int l : m.lowerings) CHECK(l == 0);  // nothing in the way of the first apexes
-  double sj = 0, tv = 0;
-  CHECK(total_volume(b, m, &sj, &tv) == Approx(1).margin(1e-9));
-  CHECK(sj > 0);
-  CHECK(tv > 0);
   // The apexes are on the quads' normals at half the edge (0.125 above the bottom).
   for (std::size_t i = 0; i < 16; ++i) CHECK(m.new_nodes[i].point.z == Approx(0.125));
   check_ids(b, m, num);
-  const auto bad = conformity(b, m);
-  for (const auto& s : bad) INFO(s);
-  CHECK(bad.empty());
+  require_filled(b, m, 1);
   for (const Element& e : m.tets) CHECK(e.property == 3);
   Points p(b, m);
   double worst_ratio = 1;
@@ -331,14 +336,8 @@ TEST_CASE("hexmesh/residual_fill: a 30-degree wedge lowers the apexes that would
     // Every apex under the slope.
     CHECK(m.new_nodes[i].point.z < t * m.new_nodes[i].point.x);
   }
-  double sj = 0, tv = 0;
-  CHECK(total_volume(b, m, &sj, &tv) == Approx(t / 2).margin(1e-9));
-  CHECK(sj > 0);
-  CHECK(tv > 0);
   check_ids(b, m, num);
-  const auto bad = conformity(b, m);
-  for (const auto& s : bad) INFO(s);
-  CHECK(bad.empty());
+  require_filled(b, m, t / 2);
 }
 
 TEST_CASE("hexmesh/residual_fill: an L-shaped residual lowers the apexes under its re-entrant ceiling",
@@ -366,14 +365,8 @@ TEST_CASE("hexmesh/residual_fill: an L-shaped residual lowers the apexes under i
     CHECK(m.lowerings[i] == (apex.x > 0.5 ? 1 : 0));
     CHECK(apex.z == Approx(apex.x > 0.5 ? 0.0625 : 0.125));
   }
-  double sj = 0, tv = 0;
-  CHECK(total_volume(b, m, &sj, &tv) == Approx(0.1 + 0.5 * 0.9).margin(1e-9));
-  CHECK(sj > 0);
-  CHECK(tv > 0);
   check_ids(b, m, num);
-  const auto bad = conformity(b, m);
-  for (const auto& s : bad) INFO(s);
-  CHECK(bad.empty());
+  require_filled(b, m, 0.1 + 0.5 * 0.9);
 }
 
 TEST_CASE("hexmesh/residual_fill: hex quads on two faces meeting at a convex edge of the residual",
@@ -398,13 +391,7 @@ TEST_CASE("hexmesh/residual_fill: hex quads on two faces meeting at a convex edg
     lowered += m.lowerings[i] > 0;
   }
   CHECK(lowered == 8);
-  double sj = 0, tv = 0;
-  CHECK(total_volume(b, m, &sj, &tv) == Approx(1).margin(1e-9));
-  CHECK(sj > 0);
-  CHECK(tv > 0);
-  const auto bad = conformity(b, m);
-  for (const auto& s : bad) INFO(s);
-  CHECK(bad.empty());
+  require_filled(b, m, 1);
 }
 
 TEST_CASE("hexmesh/residual_fill: a residual enclosed by hexes on all six sides", "[hexmesh][residual_fill]") {
@@ -422,13 +409,7 @@ TEST_CASE("hexmesh/residual_fill: a residual enclosed by hexes on all six sides"
   int lowered = 0;
   for (int l : m.lowerings) lowered += l > 0;
   CHECK(lowered == 96 - 6 * 4);  // all but the 2 x 2 in the middle of each face
-  double sj = 0, tv = 0;
-  CHECK(total_volume(b, m, &sj, &tv) == Approx(1).margin(1e-9));
-  CHECK(sj > 0);
-  CHECK(tv > 0);
-  const auto bad = conformity(b, m);
-  for (const auto& s : bad) INFO(s);
-  CHECK(bad.empty());
+  require_filled(b, m, 1);
 }
 
 TEST_CASE("hexmesh/residual_fill: a box with an internal void (two shells)", "[hexmesh][residual_fill]") {
