@@ -11,9 +11,9 @@
 #include "app/update_cds.h"
 #include "app/update_local.h"
 #include "app/update_plan.h"
-#include "reasoners/strategy_cds.h"
 #include "io/run_folder.h"
 #include "kernel/error.h"
+#include "reasoners/strategy_cds.h"
 #include "vt/analysis_cds.h"
 
 namespace vtm::app {
@@ -78,8 +78,8 @@ int run_update(const CommandLine& cl) {
   if (!decomposed) decompose_built(p, &progress);
   if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
   // Residual cells (pyramids and tets, §3.5) are not re-meshed locally yet: a variant or a
-  // stored run with any is meshed afresh, with the stored run's sequence and size.
-  // The run's source and options again: the mesh would be the stored one, byte for byte.
+  // stored run with any is meshed afresh, with the stored run's sequence and size; unless
+  // the source is the stored run's (with its options, the mesh would be the stored one).
   if (!p.decomposition.residual.empty() && p.source.source_hash == stored.cds.source_hash)
     return report_no_change(variant, stored, progress);
   if (!p.decomposition.residual.empty())
