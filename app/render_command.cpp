@@ -36,7 +36,9 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text) {
 
 io::RenderOptions render_options(const CommandLine::Render& r) {
   io::RenderOptions o;
-  o.color = r.color == "quality" ? io::RenderColor::Quality : io::RenderColor::Cell;
+  o.color = r.color == "quality"    ? io::RenderColor::Quality
+            : r.color == "strategy" ? io::RenderColor::Strategy
+                                    : io::RenderColor::Cell;
   if (r.view == "x") o.view = io::RenderView::X;
   else if (r.view == "y") o.view = io::RenderView::Y;
   else if (r.view == "z") o.view = io::RenderView::Z;
@@ -53,8 +55,9 @@ void add_render_command(CLI::App& app, CommandLine& cl) {
   auto* render = app.add_subcommand("render", "draw RUN/mesh.vtu offscreen into a PNG (needs an X display: xvfb-run -a)");
   render->add_option("RUN", cl.run, "a run folder written by vtmesh mesh")->required();
   render->add_option("-o", cl.render.picture, "the picture to write (default RUN/mesh.png)")->type_name("PICTURE.png");
-  render->add_option("--color", cl.render.color, "cell: a colour per analysis cell; quality: the scaled Jacobian")
-      ->check(CLI::IsMember({"cell", "quality"}))
+  render->add_option("--color", cl.render.color,
+                     "cell: a colour per analysis cell; quality: the scaled Jacobian; strategy: hexes, pyramids and tets")
+      ->check(CLI::IsMember({"cell", "quality", "strategy"}))
       ->capture_default_str();
   render->add_option("--view", cl.render.view, "iso, or along the x, y or z axis")
       ->check(CLI::IsMember({"iso", "x", "y", "z"}))
@@ -83,7 +86,10 @@ int run_render(const CommandLine& cl) {
   const fs::path picture = cl.render.picture.empty() ? run / "mesh.png" : fs::path(cl.render.picture);
   io::render_vtu(vtu, picture, render_options(cl.render));
   std::cout << fmt::format("{}: {} picture of {} ({}, view {})\n", picture.string(), cl.render.size, vtu.string(),
-                           cl.render.color == "cell" ? "analysis cells" : "scaled Jacobian", cl.render.view);
+                           cl.render.color == "cell"       ? "analysis cells"
+                           : cl.render.color == "strategy" ? "hexes, pyramids and tets"
+                                                           : "scaled Jacobian",
+                           cl.render.view);
   return 0;
 }
 

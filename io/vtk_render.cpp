@@ -115,6 +115,27 @@ void colour_by_cell(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyData
   mapper->SetColorModeToDirectScalars();
 }
 
+// Colours the surface's cells by the type of the element they bound: hexes, pyramids, tets.
+void colour_by_strategy(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyDataMapper* mapper, const fs::path& vtu) {
+  cell_array(grid, vtu, "element_type");  // refused with the file's name when it is missing
+  vtkDataArray* types = surface->GetCellData()->GetArray("element_type");
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("strategy_colour");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(surface->GetNumberOfCells());
+  for (vtkIdType i = 0; i < surface->GetNumberOfCells(); ++i) {
+    const int type = static_cast<int>(types->GetTuple1(i));
+    const Rgb c = type == VTK_HEXAHEDRON ? Rgb{0.27, 0.51, 0.71}
+                  : type == VTK_PYRAMID  ? Rgb{0.99, 0.55, 0.24}
+                  : type == VTK_TETRA    ? Rgb{0.40, 0.74, 0.39}
+                                         : Rgb{0.6, 0.6, 0.6};
+    for (int k = 0; k < 3; ++k) rgb->SetComponent(i, k, std::round(255 * c[k]));
+  }
+  surface->GetCellData()->SetScalars(rgb);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+}
+
 // ColorBrewer's RdYlBu: red (worst) through pale yellow to blue (1).
 vtkSmartPointer<vtkLookupTable> quality_table(double lo) {
   constexpr std::array<Rgb, 5> kRdYlBu{{{0.843, 0.188, 0.153}, {0.992, 0.682, 0.380}, {1.000, 1.000, 0.749},
@@ -232,6 +253,11 @@ std::string caption(vtkUnstructuredGrid* grid, const fs::path& vtu, RenderColor 
   const vtkIdType n = grid->GetNumberOfCells();
   std::string text = hexes == n ? fmt::format("{} hexes", n) : fmt::format("{} elements ({} hexes)", n, hexes);
   if (ids != nullptr) text += fmt::format(", {} cells", cells.size());
+  if (color == RenderColor::Strategy) {
+    vtkIdType pyramids = 0, tets = 0;
+    for (vtkIdType i = 0; i < n; ++i) pyramids += grid->GetCellType(i) == VTK_PYRAMID, tets += grid->GetCellType(i) == VTK_TETRA;
+    text += fmt::format("; hexes blue, {} pyramids orange, {} tets green", pyramids, tets);
+  }
   if (color == RenderColor::Quality) {
     double r[2];
     cell_array(grid, vtu, "scaled_jacobian")->GetRange(r);
@@ -322,6 +348,7 @@ void render_vtu(const fs::path& vtu, const fs::path& png, const RenderOptions& o
   double lo = 0;
   vtkSmartPointer<vtkScalarBarActor> bar;
   if (o.color == RenderColor::Cell) colour_by_cell(grid, poly, mapper, vtu);
+  else if (o.color == RenderColor::Strategy) colour_by_strategy(grid, poly, mapper, vtu);
   else bar = colour_by_quality(grid, mapper, vtu, o.height, lo);
 
   const double split = bar ? 0.78 : 1.0;  // the colour bar takes the right part

@@ -12,6 +12,9 @@
 ///   RenderColor::Quality  the scaled Jacobian (cell data `scaled_jacobian`) on a colour bar
 ///                         titled "Scaled Jacobian", from red (worst) to blue (1), over
 ///                         [min rounded down to 0.1, 1].
+///   RenderColor::Strategy the element type (cell data `element_type`): hexes blue, pyramids
+///                         orange, tets green (paper §3.5: the hex cells, the pyramid layer
+///                         and the residual cells' tets); anything else grey.
 ///   RenderView            Iso: from (+x, -y, +z) towards the centre, z up; X, Y, Z: along
 ///                         the axis (looking towards -x, +y and -z; z up, or y up for Z).
 ///
@@ -25,7 +28,7 @@
 
 namespace vtm::io {
 
-enum class RenderColor { Cell, Quality };
+enum class RenderColor { Cell, Quality, Strategy };
 enum class RenderView { Iso, X, Y, Z };
 
 struct RenderOptions {
@@ -41,7 +44,7 @@ bool display_available();
 /// Draws the mesh in `vtu` into the PNG file `png` (written atomically).
 /// Pre (ContractError): 16 <= width, height <= 8192.
 /// Throws InputError naming the file if `vtu` is missing, unreadable, empty or lacks the
-/// cell array the colouring needs (cell_id, scaled_jacobian); IoError if no X display is
+/// cell array the colouring needs (cell_id, scaled_jacobian, element_type); IoError if no X display is
 /// available ("... needs an X display ...") or the PNG cannot be written.
 void render_vtu(const std::filesystem::path& vtu, const std::filesystem::path& png, const RenderOptions& options);
 

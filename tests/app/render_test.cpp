@@ -93,3 +93,20 @@ TEST_CASE("app/render: read_picture_info refuses what is not a PNG", "[app][unit
   std::ofstream(text) << "not a picture";
   CHECK_THROWS_AS(io::read_picture_info(text), InputError);
 }
+
+TEST_CASE("app/render: --color strategy draws the hexes, the pyramids and the tets of a hex-dominant part", "[app][slow]") {
+  test::TempDir dir("vtm-render");
+  const fs::path run = dir.path() / "run", png = dir.path() / "strategy.png";
+  REQUIRE(test::run_command(vtmesh("mesh " + q(test::models_dir() / "dome_plate.scad") + " -o " + q(run))).exit_code == 0);
+  const auto r = test::run_command("xvfb-run -a " + vtmesh("render " + q(run) + " --color strategy --size 400x300 -o " + q(png)));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("hexes, pyramids and tets") != std::string::npos);
+  const io::PictureInfo p = io::read_picture_info(png);
+  CHECK(p.width == 400);
+  CHECK(p.height == 300);
+  CHECK(p.colours > 50);  // the blue plate and the green cap under two lights, edges, caption
+  // No run folder: refused.
+  const auto bad = test::run_command("xvfb-run -a " + vtmesh("render " + q(dir.path() / "nope") + " --color strategy"));
+  CHECK(bad.exit_code != 0);
+}
