@@ -83,27 +83,20 @@ std::string cell_strategy(const vt::MeshAttributes& attrs, std::size_t i) {
 
 /// A residual cell's figures for report.json (§3.5): its pyramids and tets and their quality
 /// (pyramids: scaled Jacobian; tets: radius ratio 3 r_in / r_circ and smallest dihedral angle).
-nlohmann::ordered_json residual_quality(const hexmesh::CellMeshes& cm, std::uint32_t property) {
+struct ResidualFigures {
   std::size_t pyramids = 0, tets = 0;
   double pyramid_min = 1, ratio_min = 1, ratio_sum = 0, dihedral_min = 180;
-  for (std::size_t k = 0; k < cm.volume.elements.size(); ++k) {
-    const hexmesh::Element& e = cm.volume.elements[k];
-    if (e.property != property) continue;
-    if (e.type == hexmesh::ElementType::Pyramid5) ++pyramids, pyramid_min = std::min(pyramid_min, cm.scaled_jacobian[k]);
-    if (e.type != hexmesh::ElementType::Tet4) continue;
-    std::array<kernel::Vec3, 4> c;
-    for (int i = 0; i < 4; ++i) {
-      const auto it = std::lower_bound(cm.volume.nodes.begin(), cm.volume.nodes.end(), e.nodes[i],
-                                       [](const hexmesh::Node& n, std::uint32_t id) { return n.id < id; });
-      c[i] = it->point;
-    }
+
+  void add_tet(const std::array<kernel::Vec3, 4>& c) {
     const double r = hexmesh::tet_radius_ratio(c);
     ++tets, ratio_sum += r, ratio_min = std::min(ratio_min, r), dihedral_min = std::min(dihedral_min, hexmesh::tet_min_dihedral(c));
   }
-  return {{"pyramids", pyramids}, {"tets", tets}, {"pyramid_scaled_jacobian_min", pyramids ? pyramid_min : 0.0},
-          {"tet_radius_ratio_min", tets ? ratio_min : 0.0}, {"tet_radius_ratio_mean", tets ? ratio_sum / tets : 0.0},
-          {"tet_min_dihedral_deg", tets ? dihedral_min : 0.0}};
-}
+  nlohmann::ordered_json json() const {
+    return {{"pyramids", pyramids}, {"tets", tets}, {"pyramid_scaled_jacobian_min", pyramids ? pyramid_min : 0.0},
+            {"tet_radius_ratio_min", tets ? ratio_min : 0.0}, {"tet_radius_ratio_mean", tets ? ratio_sum / tets : 0.0},
+            {"tet_min_dihedral_deg", tets ? dihedral_min : 0.0}};
+  }
+};
 
 }  // namespace
 
@@ -123,21 +116,27 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
   report["size"] = {{"used", p.recipe.size}, {"from", cl.size > 0 ? "--size" : p.coarse_default > 0 ? "finer than the default" : "default"}};
   if (p.coarse_default > 0) report["size"].update({{"default", p.coarse_default}, {"too_coarse_for", p.coarse_face}});
   report["reasoners"] = p.decomposition.sequence;
-  std::map<hexmesh::ElementType, std::size_t> count;
+  using hexmesh::ElementType;
+  std::map<ElementType, std::size_t> count;
+  for (const hexmesh::Element& e : cm.volume.elements) ++count[e.type];
+  // One pass for the volumes and the residual cells' figures.
   double volume = 0, hex_volume = 0;
+  std::vector<ResidualFigures> residual(cm.cells.size());
   {
     std::vector<kernel::Vec3> point(cm.volume.nodes.empty() ? 1 : cm.volume.nodes.back().id + 1);
     for (const hexmesh::Node& n : cm.volume.nodes) point[n.id] = n.point;
-    for (const hexmesh::Element& e : cm.volume.elements) {
-      ++count[e.type];
+    for (std::size_t k = 0; k < cm.volume.elements.size(); ++k) {
+      const hexmesh::Element& e = cm.volume.elements[k];
       std::vector<kernel::Vec3> c;
       for (int i = 0; i < hexmesh::node_count(e.type); ++i) c.push_back(point[e.nodes[i]]);
       const double v = hexmesh::signed_volume(e.type, c);
       volume += v;
-      if (e.type == hexmesh::ElementType::Hex8) hex_volume += v;
+      if (e.type == ElementType::Hex8) hex_volume += v;
+      ResidualFigures& f = residual[e.property - 1];
+      if (e.type == ElementType::Pyramid5) ++f.pyramids, f.pyramid_min = std::min(f.pyramid_min, cm.scaled_jacobian[k]);
+      if (e.type == ElementType::Tet4) f.add_tet({c[0], c[1], c[2], c[3]});
     }
   }
-  using hexmesh::ElementType;
   report["elements"] = {{"CHEXA", count[ElementType::Hex8]}, {"CPENTA", count[ElementType::Wedge6]},
                         {"CPYRAM", count[ElementType::Pyramid5]}, {"CTETRA", count[ElementType::Tet4]}};
   // The hex share (§3.5: hex-dominant), by element count and by volume.
@@ -152,7 +151,7 @@ nlohmann::ordered_json mesh_report(const CommandLine& cl, const Pipeline& p, con
     nlohmann::ordered_json c = {{"id", cm.cells[i].value()}, {"name", fmt::format("cell {}", cm.cells[i].value())},
                                 {"strategy", swept ? "sweep" : "residual"}, {"reasoner", swept ? attrs.sweeps[i].reasoner : ""},
                                 {"property_id", i + 1}, {"elements", per[i]}};
-    if (!swept) c["quality"] = residual_quality(cm, static_cast<std::uint32_t>(i + 1));
+    if (!swept) c["quality"] = residual[i].json();
     report["cells"].push_back(std::move(c));
   }
   // The distribution: 20 equal bins over [-1, 1] (the last ten hold every valid hex).
