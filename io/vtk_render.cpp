@@ -93,7 +93,23 @@ vtkDataArray* cell_array(vtkUnstructuredGrid* grid, const fs::path& vtu, const c
   return a;
 }
 
-// Colours the surface's cells by their analysis cell, as RGB scalars drawn directly.
+// Gives every cell of the surface the colour colour_of(i), as RGB scalars drawn directly.
+template <class ColourOf>
+void paint(vtkPolyData* surface, vtkPolyDataMapper* mapper, const char* name, ColourOf colour_of) {
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName(name);
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(surface->GetNumberOfCells());
+  for (vtkIdType i = 0; i < surface->GetNumberOfCells(); ++i) {
+    const Rgb c = colour_of(i);
+    for (int k = 0; k < 3; ++k) rgb->SetComponent(i, k, std::round(255 * c[k]));
+  }
+  surface->GetCellData()->SetScalars(rgb);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+}
+
+// Colours the surface's cells by their analysis cell.
 void colour_by_cell(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyDataMapper* mapper,
                     const fs::path& vtu) {
   vtkDataArray* ids = cell_array(grid, vtu, "cell_id");
@@ -102,38 +118,20 @@ void colour_by_cell(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyData
   std::size_t next = 0;
   for (auto& [id, r] : rank) r = next++;
   vtkDataArray* surface_ids = surface->GetCellData()->GetArray("cell_id");
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("cell_colour");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(surface->GetNumberOfCells());
-  for (vtkIdType i = 0; i < surface->GetNumberOfCells(); ++i) {
-    const Rgb c = cell_colour(rank.at(static_cast<long long>(surface_ids->GetTuple1(i))));
-    for (int k = 0; k < 3; ++k) rgb->SetComponent(i, k, std::round(255 * c[k]));
-  }
-  surface->GetCellData()->SetScalars(rgb);
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
+  paint(surface, mapper, "cell_colour", [&](vtkIdType i) { return cell_colour(rank.at(static_cast<long long>(surface_ids->GetTuple1(i)))); });
 }
 
 // Colours the surface's cells by the type of the element they bound: hexes, pyramids, tets.
 void colour_by_strategy(vtkUnstructuredGrid* grid, vtkPolyData* surface, vtkPolyDataMapper* mapper, const fs::path& vtu) {
   cell_array(grid, vtu, "element_type");  // refused with the file's name when it is missing
   vtkDataArray* types = surface->GetCellData()->GetArray("element_type");
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("strategy_colour");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(surface->GetNumberOfCells());
-  for (vtkIdType i = 0; i < surface->GetNumberOfCells(); ++i) {
+  paint(surface, mapper, "strategy_colour", [&](vtkIdType i) {
     const int type = static_cast<int>(types->GetTuple1(i));
-    const Rgb c = type == VTK_HEXAHEDRON ? Rgb{0.27, 0.51, 0.71}
-                  : type == VTK_PYRAMID  ? Rgb{0.99, 0.55, 0.24}
-                  : type == VTK_TETRA    ? Rgb{0.40, 0.74, 0.39}
-                                         : Rgb{0.6, 0.6, 0.6};
-    for (int k = 0; k < 3; ++k) rgb->SetComponent(i, k, std::round(255 * c[k]));
-  }
-  surface->GetCellData()->SetScalars(rgb);
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
+    return type == VTK_HEXAHEDRON ? Rgb{0.27, 0.51, 0.71}
+           : type == VTK_PYRAMID  ? Rgb{0.99, 0.55, 0.24}
+           : type == VTK_TETRA    ? Rgb{0.40, 0.74, 0.39}
+                                  : Rgb{0.6, 0.6, 0.6};
+  });
 }
 
 // ColorBrewer's RdYlBu: red (worst) through pale yellow to blue (1).
