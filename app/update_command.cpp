@@ -85,10 +85,9 @@ int run_update(const CommandLine& cl) {
   if (!p.decomposition.residual.empty())
     return mesh_afresh(variant, run, stored, p, dc, fmt::format("the variant has {} residual cell(s), which are not updated locally yet",
                                                                 p.decomposition.residual.size()), progress, t0);
-  if (const std::size_t swept = reasoners::load_sweeps(stored.cds).size(), cells = stored_mesh(stored.cds).cell_pid.size();
-      swept < cells)
+  if (const std::size_t residual = reasoners::residual_count(stored.cds); residual > 0)
     return mesh_afresh(variant, run, stored, p, dc, fmt::format("the stored run has {} residual cell(s), which are not updated locally yet",
-                                                                cells - swept), progress, t0);
+                                                                residual), progress, t0);
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
   const double tol = unchanged_tolerance(p.model);

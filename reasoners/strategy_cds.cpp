@@ -37,6 +37,12 @@ void store_strategies(vt::Cds& cds, const Decomposition& d, const std::vector<st
   cds = vt::sorted(std::move(cds));
 }
 
+std::size_t residual_count(const vt::Cds& cds) {
+  return static_cast<std::size_t>(std::count_if(cds.recipe.begin(), cds.recipe.end(), [](const vt::RecipeRow& r) {
+    return r.key == "strategy" && r.value == vt::RecipeValue(std::string("residual"));
+  }));
+}
+
 std::vector<SweepPlan> load_sweeps(const vt::Cds& cds) {
   std::map<vt::EntityId, std::map<std::string, vt::RecipeValue>> rows;
   for (const vt::RecipeRow& r : cds.recipe) rows[r.entity][r.key] = r.value;

@@ -24,4 +24,7 @@ void store_strategies(vt::Cds& cds, const Decomposition& d, const std::vector<st
 /// Throws InputError naming the cell when its rows are incomplete or name no analysis face.
 std::vector<SweepPlan> load_sweeps(const vt::Cds& cds);
 
+/// How many cells the CDS records as residual (store_strategies' "residual" rows).
+std::size_t residual_count(const vt::Cds& cds);
+
 }  // namespace vtm::reasoners
