@@ -55,17 +55,23 @@ bool every_grid_used(const nlohmann::ordered_json& check) {
   return check.contains("nodes") && check["nodes"].get<long>() > 0 && check["nodes"] == check["used_nodes"];
 }
 
-/// `vtmesh mesh` succeeds, vtmesh check passes against the model's surface with every GRID
-/// used, and the minimum scaled Jacobian is at least 0.3.
-void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
-  test::TempDir dir;
-  const Run r = mesh(scad, dir.path() / "run", args);
+/// `vtmesh mesh` into `run` succeeds and vtmesh check passes against the model's surface with
+/// every GRID used. Returns the mesh command's run.
+Run require_valid_mesh(const fs::path& scad, const fs::path& run, const std::string& args = "") {
+  Run r = mesh(scad, run, args);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
-  const auto check = check_run(dir.path() / "run");
+  const auto check = check_run(run);
   INFO(check.output);
   CHECK(check.exit_code == 0);
   CHECK(every_grid_used(check.json));
+  return r;
+}
+
+/// The same, and the minimum scaled Jacobian is at least 0.3.
+void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
+  test::TempDir dir;
+  const Run r = require_valid_mesh(scad, dir.path() / "run", args);
   CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
 }
 
@@ -76,15 +82,9 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass vtmesh check",
     if (!kMeshable.count(cm.name)) continue;
     INFO("model " << cm.name);
     test::TempDir dir;
-    const Run r = mesh(cm.scad, dir.path() / "run");
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
+    const Run r = require_valid_mesh(cm.scad, dir.path() / "run");
     for (const char* f : {"mesh.bdf", "interfaces.bdf", "mesh.vtu", "model.stl", "cds.sqlite", "report.json"})
       CHECK(fs::exists(dir.path() / "run" / f));
-    const auto check = check_run(dir.path() / "run");
-    INFO(check.output);
-    CHECK(check.exit_code == 0);
-    CHECK(every_grid_used(check.json));
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
     CHECK(r.report.at("elements").at("CTETRA").get<int>() == 0);
     CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
@@ -140,13 +140,7 @@ TEST_CASE("app/mesh: the general models mesh hex-dominant, residual cells filled
     ++seen;
     INFO("model " << cm.name);
     test::TempDir dir;
-    const Run r = mesh(cm.scad, dir.path() / "run");
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
-    const auto check = check_run(dir.path() / "run");
-    INFO(check.output);
-    CHECK(check.exit_code == 0);
-    CHECK(every_grid_used(check.json));
+    const Run r = require_valid_mesh(cm.scad, dir.path() / "run");
     const nlohmann::json& e = r.report.at("elements");
     CHECK(e.at("CHEXA").get<int>() > 0);
     CHECK(e.at("CPYRAM").get<int>() > 0);  // every hex quad the residual shares has its pyramid
