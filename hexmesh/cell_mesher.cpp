@@ -29,6 +29,10 @@ namespace {
 
 using kernel::Vec3;
 
+/// The smallest corner sine of a ring's rows or a disk's O-grid preferred to the paver (about
+/// sin 45 degrees: an O-grid's quads at its core's corners have 135-degree corners).
+constexpr double kWellShapedRingSine = 0.7;
+
 struct FaceMesh {
   std::vector<std::uint32_t> nodes;  // node id of each QuadMesh point
   std::vector<std::array<std::uint32_t, 4>> quads;  // node ids
@@ -448,6 +452,20 @@ class Mesher {
       faces_[f] = register_mesh(*mapped);
       return;
     }
+    // An annulus (a tube's end, a washer, a boss's top around its hole) whose rings have as
+    // many nodes each: rows between the rings, an O-grid, when every quad of the rows is well
+    // shaped (corners within 45 degrees of a right angle); the paver leaves such a face with
+    // triangles recombined into kites (scaled Jacobian about 0.5 on a tube's end).
+    if (auto ring = ring_quad(loops, outward.normal, a_.size, kWellShapedRingSine)) {
+      faces_[f] = register_mesh(*ring);
+      return;
+    }
+    // A disk-like face (a shaft's end, a boss's top): its O-grid, likewise when well shaped.
+    if (loops.size() == 1)
+      if (auto disk = disk_quad(loops[0], outward.normal, a_.size, kWellShapedRingSine)) {
+        faces_[f] = register_mesh(*disk);
+        return;
+      }
     // A finer interior sometimes succeeds where the first try leaves a folded quad.
     // The paver's general fallback (the recombination) comes last, after the ring and the
     // fan, so that the faces these mesh keep their meshes.

@@ -129,11 +129,18 @@ bool point_in_triangle_2d(P2 p, P2 a, P2 b, P2 c, double eps) {
   return side(a, b) && side(b, c) && side(c, a);
 }
 
+/// Do segments pq and ab meet (within eps)? Collinear ones meet only where their spans along
+/// the line overlap (two edges of one straight grid line, a quad apart, do not).
 bool segments_cross_2d(P2 p, P2 q, P2 a, P2 b, double eps) {
   const double l1 = std::hypot(q.u - p.u, q.v - p.v), l2 = std::hypot(b.u - a.u, b.v - a.v);
   const double d1 = cross2(a, b, p), d2 = cross2(a, b, q), d3 = cross2(p, q, a), d4 = cross2(p, q, b);
   const double t1 = eps * l2, t2 = eps * l1;
-  return !((d1 > t1 && d2 > t1) || (d1 < -t1 && d2 < -t1) || (d3 > t2 && d4 > t2) || (d3 < -t2 && d4 < -t2));
+  if ((d1 > t1 && d2 > t1) || (d1 < -t1 && d2 < -t1) || (d3 > t2 && d4 > t2) || (d3 < -t2 && d4 < -t2)) return false;
+  const bool collinear = std::abs(d1) <= t1 && std::abs(d2) <= t1 && std::abs(d3) <= t2 && std::abs(d4) <= t2;
+  if (!collinear || l1 == 0) return true;
+  const double du = (q.u - p.u) / l1, dv = (q.v - p.v) / l1;  // a and b along pq, from p
+  const double sa = (a.u - p.u) * du + (a.v - p.v) * dv, sb = (b.u - p.u) * du + (b.v - p.v) * dv;
+  return std::max(std::min(sa, sb), 0.0) <= std::min(std::max(sa, sb), l1) + eps;
 }
 
 /// Does segment pq meet triangle abc (within eps)?

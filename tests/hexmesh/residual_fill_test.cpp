@@ -290,6 +290,21 @@ TEST_CASE("hexmesh/residual_fill: unit cube on a 4 x 4 grid of hex quads", "[hex
   CHECK(worst_ratio > 0.05);
 }
 
+TEST_CASE("hexmesh/residual_fill: the cube turned 45 degrees, grid lines running diagonally", "[hexmesh][residual_fill]") {
+  // Edges on one grid line a quad apart are collinear and their boxes overlap: they do not
+  // meet (an O-grid's core side, dome_plate's cap, was refused as self-intersecting).
+  ResidualBoundary b = unit_cube();
+  const double c = std::sqrt(0.5);
+  for (Node& n : b.nodes) n.point = {c * (n.point.x - n.point.y), c * (n.point.x + n.point.y), n.point.z};
+  ResidualOptions opt;
+  opt.size = 0.25;
+  const auto r = fill_residual(b, opt, ResidualNumbering{5000, 900});
+  INFO((r.has_value() ? std::string() : r.error().message));
+  REQUIRE(r.has_value());
+  CHECK(r.value().pyramids.size() == 16);
+  require_filled(b, r.value(), 1);
+}
+
 TEST_CASE("hexmesh/residual_fill: a 30-degree wedge lowers the apexes that would cross its slope",
           "[hexmesh][residual_fill]") {
   // Bottom z = 0 (hex quads, 4 x 4 over [0,1]^2), slope z = x tan 30 (own quads), sides y = 0

@@ -63,3 +63,55 @@ TEST_CASE("hexmesh/ring_quad: other node counts, one loop or a hole too far asid
   crowded.push_back({3 * std::cos(-3.9), 3 * std::sin(-3.9), 0});
   CHECK(!ring_quad({outer, crowded}, {0, 0, 1}, 1).has_value());
 }
+
+namespace {
+
+/// Sum of the quads' signed areas about +z; with all of them positive and the sum equal to
+/// the polygon's area, the quads tile it once (no fold, no overlap).
+double total_area(const QuadMesh& m) {
+  double a = 0;
+  for (const auto& q : m.quads) a += signed_area(m, q);
+  return a;
+}
+
+double polygon_area(const std::vector<Vec3>& p) {
+  double a = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) a += 0.5 * kernel::cross(p[k], p[(k + 1) % p.size()]).z;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("hexmesh/disk_quad: a 32-gon gets an O-grid of well-shaped quads that tile it once", "[hexmesh][unit]") {
+  for (bool ccw : {true, false}) {
+    INFO("ccw " << ccw);
+    const auto loop = polygon(32, 15, {2, -1, 0}, ccw, 0.3);
+    const Vec3 normal{0, 0, ccw ? 1.0 : -1.0};
+    const auto m = disk_quad(loop, normal, 2.5, 0.7);
+    REQUIRE(m.has_value());
+    CHECK(m->n_boundary == 32);
+    for (std::size_t k = 0; k < 32; ++k) CHECK(m->points[k] == loop[k]);
+    // Core 8 x 8 (half the radius to its corners); from the loop to the core's nodes 7.5 to
+    // 9.7, about 9 on average, at 2.5: 4 rows of 32.
+    CHECK(m->quads.size() == 64 + 4 * 32);
+    for (const auto& q : m->quads) {
+      CHECK(signed_area(*m, q) * normal.z > 0);
+      CHECK(quad_scaled_jacobian({m->points[q[0]], m->points[q[1]], m->points[q[2]], m->points[q[3]]}, normal) >= 0.7);
+    }
+    CHECK(std::abs(total_area(*m)) == Approx(std::abs(polygon_area(loop))).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("hexmesh/disk_quad: odd or short loops, reflex or long thin ones are left to the paver", "[hexmesh][unit]") {
+  CHECK(!disk_quad(polygon(31, 5, {0, 0, 0}, true), {0, 0, 1}, 1, 0.7).has_value());
+  CHECK(!disk_quad(polygon(6, 5, {0, 0, 0}, true), {0, 0, 1}, 1, 0.7).has_value());
+  // An L of 12 nodes: the core's corner meets the reflex corner.
+  const std::vector<Vec3> l = {{0, 0, 0}, {2, 0, 0}, {4, 0, 0}, {6, 0, 0}, {6, 2, 0}, {4, 2, 0},
+                               {2, 2, 0}, {2, 4, 0}, {2, 6, 0}, {0, 6, 0}, {0, 4, 0}, {0, 2, 0}};
+  CHECK(!disk_quad(l, {0, 0, 1}, 1, 0.7).has_value());
+  // A strip 40 long, 1 wide, 40 nodes.
+  std::vector<Vec3> strip;
+  for (int k = 0; k < 20; ++k) strip.push_back({2.0 * k, 0, 0});
+  for (int k = 20; k-- > 0;) strip.push_back({2.0 * k + 1, 1, 0});
+  CHECK(!disk_quad(strip, {0, 0, 1}, 1, 0.7).has_value());
+}
