@@ -12,14 +12,13 @@
 #include "io/bdf.h"
 #include "tests/support/corpus.h"
 #include "tests/support/external_tools.h"
+#include "tests/support/mesh_runs.h"
 #include "tests/support/test_paths.h"
 
 using namespace vtm;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// Models the decomposition claims completely: all hexes.
 const std::set<std::string> kMeshable = {"l_bracket", "t_section",    "u_channel",     "z_section",    "rib",
@@ -29,49 +28,10 @@ const std::set<std::string> kMeshable = {"l_bracket", "t_section",    "u_channel
 /// are pyramids and tets, the rest is swept.
 const std::map<std::string, double> kHexDominant = {{"dome_plate", 0.88}, {"plate_countersunk", 0.5}};
 
-struct Run {
-  int exit_code = -1;
-  std::string output;
-  nlohmann::json report;
-};
-
-Run mesh(const fs::path& model, const fs::path& run, const std::string& args = "") {
-  Run r;
-  const auto res = test::run_command("'" + test::vtmesh_binary().string() + "' mesh " + q(model) + " -o " + q(run) + " " + args);
-  r.exit_code = res.exit_code;
-  r.output = res.output;
-  if (r.exit_code == 0) r.report = nlohmann::json::parse(std::ifstream(run / "report.json"));
-  return r;
-}
-
-test::CheckReport check_run(const fs::path& run) {
-  return test::vtmesh_check(run.parent_path(), q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
-}
-
-/// From the check's JSON: whether every node of the deck is used by an element. A node no hex
-/// uses is a face mesh that the hexes do not follow (the interface deck would then disagree
-/// with the volume mesh).
-bool every_grid_used(const nlohmann::ordered_json& check) {
-  return check.contains("nodes") && check["nodes"].get<long>() > 0 && check["nodes"] == check["used_nodes"];
-}
-
-/// `vtmesh mesh` into `run` succeeds and vtmesh check passes against the model's surface with
-/// every GRID used. Returns the mesh command's run.
-Run require_valid_mesh(const fs::path& scad, const fs::path& run, const std::string& args = "") {
-  Run r = mesh(scad, run, args);
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
-  const auto check = check_run(run);
-  INFO(check.output);
-  CHECK(check.exit_code == 0);
-  CHECK(every_grid_used(check.json));
-  return r;
-}
-
 /// The same, and the minimum scaled Jacobian is at least 0.3.
 void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
   test::TempDir dir;
-  const Run r = require_valid_mesh(scad, dir.path() / "run", args);
+  const test::MeshRun r = test::require_valid_mesh(scad, dir.path() / "run", args);
   CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
 }
 
@@ -82,7 +42,7 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass vtmesh check",
     if (!kMeshable.count(cm.name)) continue;
     INFO("model " << cm.name);
     test::TempDir dir;
-    const Run r = require_valid_mesh(cm.scad, dir.path() / "run");
+    const test::MeshRun r = test::require_valid_mesh(cm.scad, dir.path() / "run");
     for (const char* f : {"mesh.bdf", "interfaces.bdf", "mesh.vtu", "model.stl", "cds.sqlite", "report.json"})
       CHECK(fs::exists(dir.path() / "run" / f));
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
@@ -140,7 +100,7 @@ TEST_CASE("app/mesh: the general models mesh hex-dominant, residual cells filled
     ++seen;
     INFO("model " << cm.name);
     test::TempDir dir;
-    const Run r = require_valid_mesh(cm.scad, dir.path() / "run");
+    const test::MeshRun r = test::require_valid_mesh(cm.scad, dir.path() / "run");
     const nlohmann::json& e = r.report.at("elements");
     CHECK(e.at("CHEXA").get<int>() > 0);
     CHECK(e.at("CPYRAM").get<int>() > 0);  // every hex quad the residual shares has its pyramid
@@ -176,7 +136,7 @@ TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][proper
 
 TEST_CASE("app/mesh: the deck reads back in meshio with the same counts", "[app][unit]") {
   test::TempDir dir;
-  const Run r = mesh(test::models_dir() / "l_bracket.scad", dir.path() / "run");
+  const test::MeshRun r = test::vtmesh_mesh(test::models_dir() / "l_bracket.scad", dir.path() / "run");
   REQUIRE(r.exit_code == 0);
   const auto py = test::run_command(test::python3() + " -c \"import meshio; m = meshio.read('" +
                                     (dir.path() / "run" / "mesh.bdf").string() +
@@ -193,7 +153,7 @@ TEST_CASE("app/mesh: the decks read back in Gmsh with the same counts", "[app][u
     INFO("model " << model);
     test::TempDir dir;
     const fs::path run = dir.path() / "run";
-    const Run r = mesh(test::models_dir() / (std::string(model) + ".scad"), run);
+    const test::MeshRun r = test::vtmesh_mesh(test::models_dir() / (std::string(model) + ".scad"), run);
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     const io::BdfDeck deck = io::read_bdf(run / "mesh.bdf");
@@ -240,12 +200,12 @@ TEST_CASE("app/mesh: a model it refuses leaves the run folder alone, and a dome 
   // An earlier run in RUN (a user's folder would be refused before meshing: run_folder_test).
   test::TempDir models;
   std::ofstream(models.path() / "plate.scad") << "cube([20, 12, 2]);\n";
-  REQUIRE(mesh(models.path() / "plate.scad", run).exit_code == 0);
+  REQUIRE(test::vtmesh_mesh(models.path() / "plate.scad", run).exit_code == 0);
   const std::string previous = test::read_bytes(run / "mesh.bdf");
   // A plate with a dome on it, at a size that would make far too many elements: refused.
   const fs::path dome = models.path() / "dome.scad";
   std::ofstream(dome) << "union() { cube([40, 40, 4]); translate([20, 20, 4]) sphere(r = 8, $fn = 16); }\n";
-  const Run refused = mesh(dome, run, "--size 0.001");
+  const test::MeshRun refused = test::vtmesh_mesh(dome, run, "--size 0.001");
   CHECK(refused.exit_code == 1);
   CHECK_THAT(refused.output, Catch::Contains("dome.scad"));
   CHECK(test::read_bytes(run / "mesh.bdf") == previous);
@@ -253,23 +213,17 @@ TEST_CASE("app/mesh: a model it refuses leaves the run folder alone, and a dome 
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);  // no leftovers
   // At its own size the dome, which no reasoner claims, is a residual cell: tets on the
   // sphere's facets, checked valid against the model's surface (§3.5).
-  const Run r = mesh(dome, run);
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const test::MeshRun r = test::require_valid_mesh(dome, run);
   CHECK(r.report.at("elements").at("CTETRA").get<int>() > 0);
   bool residual = false;
   for (const auto& c : r.report.at("cells")) residual = residual || c.at("strategy") == "residual";
   CHECK(residual);
-  const auto check = check_run(run);
-  INFO(check.output);
-  CHECK(check.exit_code == 0);
-  CHECK(every_grid_used(check.json));
 }
 
 TEST_CASE("app/mesh: a run that passes its self-check records check_s", "[app][unit]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run";
-  REQUIRE(mesh(test::models_dir() / "l_bracket.scad", run).exit_code == 0);
+  REQUIRE(test::vtmesh_mesh(test::models_dir() / "l_bracket.scad", run).exit_code == 0);
   const auto t = nlohmann::json::parse(std::ifstream(run / "timings.json"));
   REQUIRE(t.contains("check_s"));
   CHECK(t.at("check_s").get<double>() > 0);
@@ -286,9 +240,7 @@ TEST_CASE("app/mesh: a part with a residual cell meshes hex-dominant: pyramids o
   std::ofstream(scad) << "union() { cube([60, 40, 5]); translate([20, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], "
                          "[20, 20, 0], [0, 20, 0], [10, 10, 15]], faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], "
                          "[0, 1, 2, 3]]); }\n";
-  const Run r = mesh(scad, dir.path() / "run", "--size 2.5");
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const test::MeshRun r = test::require_valid_mesh(scad, dir.path() / "run", "--size 2.5");
   CHECK_THAT(r.output, Catch::Contains("pyramids and tets (residual cells)"));
   const nlohmann::json& e = r.report.at("elements");
   CHECK(e.at("CHEXA").get<int>() > 0);
@@ -305,11 +257,7 @@ TEST_CASE("app/mesh: a part with a residual cell meshes hex-dominant: pyramids o
   CHECK(quality.at("tets") == e.at("CTETRA"));
   CHECK(quality.at("pyramid_scaled_jacobian_min").get<double>() > 0);
   CHECK(quality.at("tet_radius_ratio_min").get<double>() > 0);
-  const auto check = check_run(dir.path() / "run");
-  INFO(check.output);
-  CHECK(check.exit_code == 0);
-  CHECK(every_grid_used(check.json));
   // The same input again: the same deck, byte for byte.
-  REQUIRE(mesh(scad, dir.path() / "again", "--size 2.5").exit_code == 0);
+  REQUIRE(test::vtmesh_mesh(scad, dir.path() / "again", "--size 2.5").exit_code == 0);
   CHECK(test::read_bytes(dir.path() / "again" / "mesh.bdf") == test::read_bytes(dir.path() / "run" / "mesh.bdf"));
 }
