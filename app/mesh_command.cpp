@@ -336,7 +336,7 @@ int run_mesh(const CommandLine& cl) {
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
   auto meshed = hexmesh::mesh_cells(p.analysis, tr, p.recipe.attributes(p.decomposition));
-  if (!meshed && meshed.error().code == "residual") {
+  if (!meshed && (meshed.error().code == "residual" || meshed.error().code == "tapered")) {
     progress.finish();
     refuse_residual(cl, p, meshed.error());
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "hexmesh/facet_triangles.h"
 #include "hexmesh/fan_quad.h"
@@ -15,6 +16,7 @@
 #include "hexmesh/mapped_quad.h"
 #include "hexmesh/mesh_correspondence.h"
 #include "hexmesh/node_registry.h"
+#include "hexmesh/plane_frame.h"
 #include "hexmesh/quality.h"
 #include "hexmesh/residual_fill.h"
 #include "hexmesh/ring_quad.h"
@@ -28,6 +30,9 @@ namespace vtm::hexmesh {
 namespace {
 
 using kernel::Vec3;
+
+/// The smallest scaled Jacobian of a quad of a tapered sweep's end mapped from its other end.
+constexpr double kMinImageJacobian = 0.1;
 
 /// The smallest corner sine of a ring's rows or a disk's O-grid preferred to the paver (about
 /// sin 45 degrees: an O-grid's quads at its core's corners have 135-degree corners).
@@ -368,16 +373,48 @@ class Mesher {
   }
 
   /// A wall: mapped by TFI between its bottom chain, climbing chains and top chain, or, for a
-  /// wall between two rings (a hole's side), rows interpolated between the rings.
+  /// wall between two rings (a hole's side), rows interpolated between the rings. A wall of a
+  /// tapered sweep (reasoners/sweepable.h) gets rows too, each node on the line from its
+  /// bottom node to its top node at the layer's height: where hexmesh::sweep's blend of the
+  /// cell's two ends puts the layers' nodes.
   void mesh_wall(const vt::SweepAttributes& s, vt::AFaceId w) {
+    if (t_.face(w).loops.size() == 2) return mesh_ring_wall(s, w);
+    const WallSides ws = wall_sides(s, w);
+    const auto& pts = ws.sides;
+    if (!tapered(s)) {
+      MappedQuadOptions opt;
+      opt.corner_tolerance = 1e-6;
+      faces_[w] = register_mesh(mapped_quad(pts, opt));
+      return;
+    }
+    const std::size_t n = pts[0].size() - 1, k = pts[1].size() - 1;
+    const auto hs = heights_between(s, ws.lo, ws.hi);
+    std::vector<std::vector<std::uint32_t>> grid(k + 1, std::vector<std::uint32_t>(n + 1));
+    for (std::size_t j = 0; j <= k; ++j)
+      for (std::size_t i = 0; i <= n; ++i) {
+        const double f = (hs[j] - hs[0]) / (hs[k] - hs[0]);
+        const Vec3 p = j == 0 ? pts[0][i] : j == k ? pts[2][n - i] : i == 0 ? pts[3][k - j] : i == n ? pts[1][j]
+                                                                  : pts[0][i] + f * (pts[2][n - i] - pts[0][i]);
+        grid[j][i] = nodes_.at(p);
+      }
+    FaceMesh fm;
+    for (std::size_t j = 0; j < k; ++j)
+      for (std::size_t i = 0; i < n; ++i) fm.quads.push_back({grid[j][i], grid[j][i + 1], grid[j + 1][i + 1], grid[j + 1][i]});
+    faces_[w] = fm;
+  }
+
+  /// A wall's four node chains (mapped_quad.h's sides: bottom, climbing, top, climbing, the
+  /// loop's way round) and the heights it spans.
+  struct WallSides {
+    std::array<std::vector<Vec3>, 4> sides;
+    double lo = 0, hi = 0;
+  };
+  WallSides wall_sides(const vt::SweepAttributes& s, vt::AFaceId w) const {
     const auto& loops = t_.face(w).loops;
-    double lo = 1e300, hi = -1e300;
-    for (const vt::ALoop& l : loops)
-      for (const auto& oe : l.edges)
-        for (vt::AVertexId v : {t_.edge(oe.edge).start, t_.edge(oe.edge).end})
-          lo = std::min(lo, height(s, t_.vertex(v).point)), hi = std::max(hi, height(s, t_.vertex(v).point));
+    WallSides out;
+    auto [lo, hi] = wall_span(s, w);
+    out.lo = lo, out.hi = hi;
     const std::size_t k = heights_between(s, lo, hi).size() - 1;  // layers the wall spans
-    if (loops.size() == 2) return mesh_ring_wall(s, w, lo, hi);
     VTM_REQUIRE(loops.size() == 1, "mesh_cells: wall face " + std::to_string(w.value()) + " has " +
                                        std::to_string(loops.size()) + " loops");
     auto es = loops[0].edges;
@@ -401,26 +438,34 @@ class Mesher {
       VTM_REQUIRE(side < 4, "mesh_cells: wall face " + std::to_string(w.value()) + " is not four-sided along the sweep");
       sides[static_cast<std::size_t>(side)].push_back(es[i]);
     }
-    std::array<std::vector<Vec3>, 4> pts;
-    for (std::size_t i = 0; i < 4; ++i) pts[i] = chain(sides[i]);
-    VTM_REQUIRE(pts[1].size() == k + 1 && pts[3].size() == k + 1,
+    for (std::size_t i = 0; i < 4; ++i) out.sides[i] = chain(sides[i]);
+    VTM_REQUIRE(out.sides[1].size() == k + 1 && out.sides[3].size() == k + 1,
                 "mesh_cells: wall face " + std::to_string(w.value()) + " climbs in another number of layers than its cell");
-    MappedQuadOptions opt;
-    opt.corner_tolerance = 1e-6;
-    faces_[w] = register_mesh(mapped_quad(pts, opt));
+    return out;
   }
 
-  void mesh_ring_wall(const vt::SweepAttributes& s, vt::AFaceId w, double lo, double hi) {
-    const auto hs = heights_between(s, lo, hi);
-    const std::size_t k = hs.size() - 1;
+  /// The lowest and highest heights of a wall's vertices along s.
+  std::pair<double, double> wall_span(const vt::SweepAttributes& s, vt::AFaceId w) const {
+    double lo = 1e300, hi = -1e300;
+    for (const vt::ALoop& l : t_.face(w).loops)
+      for (const auto& oe : l.edges)
+        for (vt::AVertexId v : {t_.edge(oe.edge).start, t_.edge(oe.edge).end})
+          lo = std::min(lo, height(s, t_.vertex(v).point)), hi = std::max(hi, height(s, t_.vertex(v).point));
+    return {lo, hi};
+  }
+
+  /// A ring wall's two rings, the lower first, the upper reversed (the loops of a tube run
+  /// opposite ways) and rotated so that its node k is the one across from the lower's node k.
+  std::pair<std::vector<Vec3>, std::vector<Vec3>> wall_rings(const vt::SweepAttributes& s, vt::AFaceId w) const {
     const auto& loops = t_.face(w).loops;
     std::vector<Vec3> r0 = chain(loops[0].edges), r1 = chain(loops[1].edges);
     r0.pop_back();
     r1.pop_back();
     if (height(s, r0[0]) > height(s, r1[0])) std::swap(r0, r1);
     VTM_REQUIRE(r0.size() == r1.size(), "mesh_cells: the rings of wall face " + std::to_string(w.value()) + " differ");
-    std::reverse(r1.begin(), r1.end());  // the loops of a tube run opposite ways
-    // Align the top ring with the bottom one: its node above r0[0].
+    std::reverse(r1.begin(), r1.end());
+    // Align the top ring with the bottom one: its node above r0[0] (nearest across the sweep:
+    // for a cone's rings too, whose nodes at one angle are nearest).
     std::size_t shift = 0;
     double best = 1e300;
     for (std::size_t i = 0; i < r1.size(); ++i) {
@@ -429,6 +474,14 @@ class Mesher {
       if (off < best) best = off, shift = i;
     }
     std::rotate(r1.begin(), r1.begin() + static_cast<std::ptrdiff_t>(shift), r1.end());
+    return {std::move(r0), std::move(r1)};
+  }
+
+  void mesh_ring_wall(const vt::SweepAttributes& s, vt::AFaceId w) {
+    const auto [lo, hi] = wall_span(s, w);
+    const auto hs = heights_between(s, lo, hi);
+    const std::size_t k = hs.size() - 1;
+    const auto [r0, r1] = wall_rings(s, w);
     const std::size_t n = r0.size();
     FaceMesh fm;
     std::vector<std::vector<std::uint32_t>> rows(k + 1);
@@ -439,6 +492,34 @@ class Mesher {
       for (std::size_t i = 0; i < n; ++i)
         fm.quads.push_back({rows[j][i], rows[j][(i + 1) % n], rows[j + 1][(i + 1) % n], rows[j + 1][i]});
     faces_[w] = fm;
+  }
+
+  /// Whether s is a tapered sweep (reasoners/sweepable.h): a wall of it does not contain its
+  /// direction, so its target is not its source moved but the source's image through the
+  /// walls.
+  bool tapered(const vt::SweepAttributes& s) const {
+    return std::any_of(s.walls.begin(), s.walls.end(),
+                       [&](vt::AFaceId w) { return !kernel::contains_direction(t_.face(w).surface, s.direction); });
+  }
+
+  /// The node pairs (source end, target end) that the walls of tapered sweep s join: along
+  /// each wall from its bottom chain to its top chain (every wall of a tapered sweep spans it
+  /// whole, reasoners/sweepable.h).
+  std::map<std::uint32_t, std::uint32_t> wall_columns(const vt::SweepAttributes& s) {
+    std::map<std::uint32_t, std::uint32_t> out;
+    for (vt::AFaceId w : s.walls) {
+      const auto [lo, hi] = wall_span(s, w);
+      if (std::abs(lo) > tol_ || std::abs(hi - s.length) > tol_) continue;
+      if (t_.face(w).loops.size() == 2) {
+        const auto [r0, r1] = wall_rings(s, w);
+        for (std::size_t i = 0; i < r0.size(); ++i) out[nodes_.at(r0[i])] = nodes_.at(r1[i]);
+      } else {
+        const auto ws = wall_sides(s, w);
+        const std::size_t n = ws.sides[0].size() - 1;
+        for (std::size_t i = 0; i <= n; ++i) out[nodes_.at(ws.sides[0][i])] = nodes_.at(ws.sides[2][n - i]);
+      }
+    }
+    return out;
   }
 
   void mesh_paved(vt::AFaceId f) {
@@ -548,7 +629,10 @@ class Mesher {
         const vt::SweepAttributes& s = *sp;
         const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
         const Vec3 shift = s.length * s.direction;
-        if (!src && tgt) {
+        if (tapered(s) && src != tgt) {  // the other end is the image of the meshed one
+          image_through_walls(s, src);
+          changed = true;
+        } else if (!src && tgt) {
           if (copy_fits(s.target, s.source, -1.0 * shift)) copy_across(s.target, s.source, -1.0 * shift), translated_.insert(s.cell);
           else mesh_apart(s.target, s.source, -1.0 * shift), translated_.erase(s.cell);  // swept onto the target's own mesh (target_points)
           changed = true;
@@ -564,8 +648,9 @@ class Mesher {
       const auto next = std::find_if(chosen_.begin(), chosen_.end(), [&](const auto* s) { return !faces_.count(s->source); });
       if (next == chosen_.end()) break;
       mesh_paved((*next)->source);
-      // A source paved on its own sweeps by translation unless its target was meshed apart.
-      if (!faces_.count((*next)->target)) translated_.insert((*next)->cell);
+      // A source paved on its own sweeps by translation unless its target was meshed apart
+      // (or is the image of a tapered sweep, on the next round).
+      if (!faces_.count((*next)->target) && !tapered(**next)) translated_.insert((*next)->cell);
     }
     // A target left to the sweep whose edges do not carry the source's nodes moved (see
     // copy_fits) is meshed on its own; the sweep blends onto it.
@@ -574,6 +659,108 @@ class Mesher {
         mesh_apart(s->source, s->target, s->length * s->direction);
         translated_.erase(s->cell);
       }
+  }
+
+  /// The other end of tapered sweep s meshed as the image of the end meshed already (the
+  /// source if from_source): the same quads, the boundary nodes going to the nodes the walls
+  /// join them to (wall_columns), an inner node p to A(p) + the inverse-distance blend of what
+  /// A misses on the boundary, A the affine map of the end's plane that fits the boundary's
+  /// pairs best (least squares: exact for a frustum's similar ends, so its inside is the
+  /// source scaled). The pairs are kept for the sweep (images_). Throws Unpaved (code
+  /// "tapered") when the image has a quad folded or turned over.
+  void image_through_walls(const vt::SweepAttributes& s, bool from_source) {
+    const vt::AFaceId from = from_source ? s.source : s.target, to = from_source ? s.target : s.source;
+    std::map<std::uint32_t, std::uint32_t> image;  // from's node -> to's node
+    for (const auto& [a, b] : wall_columns(s)) from_source ? image[a] = b : image[b] = a;
+    const auto* plane = std::get_if<kernel::Plane>(&t_.face(from).surface);
+    VTM_REQUIRE(plane, "mesh_cells: the ends of tapered cell " + std::to_string(s.cell.value()) + " are not planar");
+    const detail::Frame fr = detail::make_frame(*plane);
+    const auto& pts = nodes_.points();
+    // Least squares q = c + u U + v V over the boundary pairs: the 3 x 3 normal equations.
+    std::array<std::array<double, 3>, 3> m{};
+    std::array<Vec3, 3> rhs{};
+    std::vector<std::pair<Vec3, Vec3>> pairs;  // from's boundary point, to's
+    for (const auto& q : faces_.at(from).quads)
+      for (std::uint32_t id : q)
+        if (const auto it = image.find(id); it != image.end()) pairs.emplace_back(pts[id - 1], pts[it->second - 1]);
+    std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.first.x, a.first.y, a.first.z) < std::tie(b.first.x, b.first.y, b.first.z);
+    });
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (const auto& [p, q] : pairs) {
+      const auto uv = fr.to_2d(p);
+      const std::array<double, 3> r{1, uv[0], uv[1]};
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] += r[i] * r[j];
+        rhs[i] = rhs[i] + r[i] * q;
+      }
+    }
+    const std::array<Vec3, 3> fit = solve3(m, rhs);
+    auto affine = [&](Vec3 p) {
+      const auto uv = fr.to_2d(p);
+      return fit[0] + uv[0] * fit[1] + uv[1] * fit[2];
+    };
+    std::vector<std::pair<Vec3, Vec3>> misses;  // boundary point, what the fit misses there
+    for (const auto& [p, q] : pairs) misses.emplace_back(p, q - affine(p));
+    FaceMesh fm;
+    for (const auto& q : faces_.at(from).quads) {
+      std::array<std::uint32_t, 4> r{};
+      for (int c = 0; c < 4; ++c) {
+        auto [it, fresh] = image.try_emplace(q[c], 0);
+        if (fresh) {
+          const Vec3 p = pts[q[c] - 1];
+          Vec3 blend;
+          double weight = 0;
+          for (const auto& [at, d] : misses) {
+            const double w = 1 / std::max(kernel::dot(p - at, p - at), tol_ * tol_);
+            blend = blend + w * d, weight += w;
+          }
+          it->second = nodes_.at(affine(p) + (weight > 0 ? blend / weight : Vec3{}));
+        }
+        r[c] = it->second;
+      }
+      fm.quads.push_back(r);
+    }
+    // Every quad of the image turns the way its original does, convex.
+    const auto& p2 = nodes_.points();
+    for (std::size_t i = 0; i < fm.quads.size(); ++i) {
+      const auto& a = faces_.at(from).quads[i];
+      const auto& b = fm.quads[i];
+      auto corners = [&](const std::array<std::uint32_t, 4>& q) {
+        return std::array<Vec3, 4>{p2[q[0] - 1], p2[q[1] - 1], p2[q[2] - 1], p2[q[3] - 1]};
+      };
+      const Vec3 na = kernel::cross(p2[a[2] - 1] - p2[a[0] - 1], p2[a[3] - 1] - p2[a[1] - 1]);
+      const Vec3 n = kernel::dot(na, fr.n) >= 0 ? fr.n : -1.0 * fr.n;
+      if (!(quad_scaled_jacobian(corners(b), n) > kMinImageJacobian))
+        throw Unpaved{{"tapered",
+                       "cell " + std::to_string(s.cell.value()) + " (a tapered sweep): face " + std::to_string(from.value()) +
+                           "'s mesh mapped through the walls onto face " + std::to_string(to.value()) +
+                           " folds at quad " + std::to_string(i) + " (the ends differ too much for one sweep)",
+                       {std::to_string(to.value())}}};
+    }
+    faces_[to] = fm;
+    std::map<std::uint32_t, std::uint32_t>& onto = images_[s.cell];
+    for (const auto& [a, b] : image) from_source ? onto[a] = b : onto[b] = a;
+  }
+
+  /// x solving m x = rhs (3 x 3, vector right-hand sides) by Gaussian elimination with
+  /// partial pivoting. Pre: m not singular (the boundary of a face spans its plane).
+  static std::array<Vec3, 3> solve3(std::array<std::array<double, 3>, 3> m, std::array<Vec3, 3> rhs) {
+    for (int c = 0; c < 3; ++c) {
+      int piv = c;
+      for (int r = c + 1; r < 3; ++r)
+        if (std::abs(m[r][c]) > std::abs(m[piv][c])) piv = r;
+      VTM_REQUIRE(std::abs(m[piv][c]) > 0, "mesh_cells: a tapered end's boundary does not span its plane");
+      std::swap(m[c], m[piv]);
+      std::swap(rhs[c], rhs[piv]);
+      for (int r = 0; r < 3; ++r) {
+        if (r == c) continue;
+        const double f = m[r][c] / m[c][c];
+        for (int k = 0; k < 3; ++k) m[r][k] -= f * m[c][k];
+        rhs[r] = rhs[r] - f * rhs[c];
+      }
+    }
+    return {rhs[0] / m[0][0], rhs[1] / m[1][1], rhs[2] / m[2][2]};
   }
 
   /// Whether every node of the edges of face `to` is a node of face `from`'s mesh moved by
@@ -673,7 +860,14 @@ class Mesher {
                                                  const std::vector<std::uint32_t>& ids) {
     const auto it = faces_.find(s.target);
     if (translated_.count(s.cell) || it == faces_.end()) return std::nullopt;
-    std::map<std::uint32_t, std::uint32_t> seeds;
+    if (const auto im = images_.find(s.cell); im != images_.end()) {  // a tapered sweep's image
+      std::vector<Vec3> out;
+      for (std::uint32_t id : ids) out.push_back(nodes_.points()[im->second.at(id) - 1]);
+      return out;
+    }
+    // Seeds: the nodes of the source's edges on the target's; in a tapered sweep, what its
+    // walls join.
+    std::map<std::uint32_t, std::uint32_t> seeds = tapered(s) ? wall_columns(s) : std::map<std::uint32_t, std::uint32_t>{};
     for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) {
       const auto from = edge_points(tw.edge), to = edge_points(tw.image);
       VTM_REQUIRE(from.size() == to.size(), "mesh_cells: cell " + std::to_string(s.cell.value()) + ": edge " +
@@ -911,6 +1105,7 @@ class Mesher {
   std::map<vt::AFaceId, std::vector<std::array<std::uint32_t, 3>>> triangles_;  // faces of residual cells only
   std::map<vt::AEdgeId, std::vector<double>> climbing_;
   std::set<vt::ABodyId> translated_;  // cells whose target is their source moved (a copy)
+  std::map<vt::ABodyId, std::map<std::uint32_t, std::uint32_t>> images_;  // tapered: source node -> target node
 };
 
 }  // namespace

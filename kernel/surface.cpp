@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "kernel/surface.h"
 
+#include <cmath>
+
 namespace vtm::kernel {
 
 std::string surface_kind(const Surface& s) {
@@ -83,6 +85,12 @@ Vec3 surface_normal(const Surface& s, Vec3 p) {
     return normalized(p - core);
   }
   return {};
+}
+
+bool contains_direction(const Surface& s, Vec3 d) {
+  if (const auto* p = std::get_if<Plane>(&s)) return std::abs(dot(p->normal, d)) < 1e-7;
+  if (const auto* c = std::get_if<Cylinder>(&s)) return norm(cross(c->axis, d)) < 1e-7;
+  return false;
 }
 
 }  // namespace vtm::kernel

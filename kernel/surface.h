@@ -50,6 +50,10 @@ using Surface = std::variant<Plane, Cylinder, Cone, Sphere, Torus, FreeForm>;
 /// "plane", "cylinder", "cone", "sphere", "torus" or "freeform".
 std::string surface_kind(const Surface& s);
 
+/// Whether the surface contains every line along d: a plane parallel to d, a cylinder whose
+/// axis is d (the walls of a sweep by translation along d). Pre: d unit.
+bool contains_direction(const Surface& s, Vec3 d);
+
 }  // namespace vtm::kernel
 
 namespace vtm::kernel {

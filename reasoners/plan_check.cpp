@@ -8,6 +8,7 @@
 #include "kernel/error.h"
 #include "kernel/polyline.h"
 #include "reasoners/sheet_geometry.h"
+#include "reasoners/sweepable.h"
 
 namespace vtm::reasoners {
 namespace {
@@ -52,7 +53,11 @@ double distance_to_edges(const vt::AnalysisTopology& t, const std::vector<vt::AE
 class Checker {
  public:
   Checker(const vt::AnalysisTopology& t, const SweepPlan& s, double tol)
-      : t_(t), s_(s), tol_(tol), origin_(t.vertex(t.edge(t.face(s.source).loops.at(0).edges.at(0).edge).start).point) {}
+      : t_(t),
+        s_(s),
+        tol_(tol),
+        origin_(t.vertex(t.edge(t.face(s.source).loops.at(0).edges.at(0).edge).start).point),
+        tapered_(is_tapered(t, s)) {}
 
   std::optional<PlanDefect> run() const {
     if (auto d = flat(s_.source, "source", 0)) return d;
@@ -62,8 +67,10 @@ class Checker {
                                    std::to_string(t_.face(s_.source).loops.size()) + " loops, target face " +
                                    std::to_string(s_.target.value()) + " " + std::to_string(t_.face(s_.target).loops.size()));
     const Vec3 shift = s_.length * s_.direction;
-    if (auto d = covered(s_.source, "source", s_.target, "target", shift)) return d;
-    if (auto d = covered(s_.target, "target", s_.source, "source", -1.0 * shift)) return d;
+    if (!tapered_) {
+      if (auto d = covered(s_.source, "source", s_.target, "target", shift)) return d;
+      if (auto d = covered(s_.target, "target", s_.source, "source", -1.0 * shift)) return d;
+    }
     for (vt::AFaceId w : s_.walls)
       if (auto d = wall(w)) return d;
     if (auto d = slit(s_.source, "source")) return d;
@@ -98,12 +105,19 @@ class Checker {
     return std::nullopt;
   }
 
-  /// Every edge of wall w level or climbing straight along the direction.
+  /// Every edge of wall w level or climbing straight along the direction; in a tapered
+  /// sweep, climbing straight from its start to its end (a cone's or a slanted plane's line).
   std::optional<PlanDefect> wall(vt::AFaceId w) const {
-    for (vt::AEdgeId e : edges_of(t_, w))
-      if (const double off = off_course(t_.edge(e).polyline, s_.direction, tol_); off > tol_)
+    for (vt::AEdgeId e : edges_of(t_, w)) {
+      const auto& poly = t_.edge(e).polyline;
+      if (tapered_ && off_course(poly, s_.direction, tol_) == 0) continue;  // level
+      const Vec3 chord = poly.back() - poly.front();
+      const Vec3 course = tapered_ && kernel::norm(chord) > 0 ? chord / kernel::norm(chord) : s_.direction;
+      if (const double off = off_course(poly, course, tol_); off > tol_)
         return defect(w, face_name("wall", w) + ": edge " + std::to_string(e.value()) +
-                             " is neither level nor along the sweep (it leaves the line along it by " + number(off) + ")");
+                             " is neither level nor " + (tapered_ ? "straight" : "along the sweep") +
+                             " (it leaves the line along it by " + number(off) + ")");
+    }
     return std::nullopt;
   }
 
@@ -132,6 +146,7 @@ class Checker {
   const SweepPlan& s_;
   double tol_;
   Vec3 origin_;
+  bool tapered_;  // reasoners/sweepable.h: the target is the source's image through the walls
 };
 
 }  // namespace

@@ -12,6 +12,9 @@
 ///    along the direction (all its points on the line through its start along it): a wall
 ///    four-sided along the sweep with slanted or curved sides would take nodes that the
 ///    moved source nodes miss (a folded sweep, or faces that do not share nodes).
+/// A tapered plan (reasoners/sweepable.h is_tapered: its target is the source's image
+/// through the walls, not the source moved) skips the second test, and its climbing edges
+/// need only be straight (a cone's or a slanted plane's line from source to target).
 /// The reasoners check the walls' surfaces and the order of their sides
 /// (reasoners/sweepable.h walls_contain); this adds the geometry of the edges.
 /// reasoners/decompose.h leaves a cell whose plan fails residual, with the defect as a note.

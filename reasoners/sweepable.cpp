@@ -21,18 +21,20 @@ std::optional<SweepPlan> try_source(const vt::AnalysisTopology& t, const vt::Tra
                                     vt::AFaceId source, double tol) {
   const auto* ps = std::get_if<kernel::Plane>(&t.face(source).surface);
   if (!ps) return std::nullopt;
-  const Vec3 ns = tr.face_normal(source, ps->origin);
+  const Vec3 ns = outward_normal(t, tr, source, cell, ps->origin);  // as the cell sees it: an interface
   std::optional<SweepPlan> best;
   for (const vt::AOrientedFace& of : t.body(cell).faces) {
     const auto* pt = std::get_if<kernel::Plane>(&t.face(of.face).surface);
     if (of.face == source || !pt) continue;
-    const Vec3 nt = tr.face_normal(of.face, pt->origin);
+    const Vec3 nt = outward_normal(t, tr, of.face, cell, pt->origin);  // face's normal is its first cell's
     const double d = kernel::dot(ns, ps->origin - pt->origin);
     if (kernel::dot(ns, nt) > -1 + kParallel || d <= tol) continue;
-    if (std::abs(tr.face_area(source) - tr.face_area(of.face)) > 1e-6 * tr.face_area(source)) continue;
     SweepPlan plan{cell, source, of.face, {}, -ns, d, "sweepable"};
     for (const vt::AOrientedFace& w : t.body(cell).faces)
       if (w.face != source && w.face != of.face) plan.walls.push_back(w.face);
+    // A translation moves the source onto a target of its area; a tapered sweep need not.
+    if (!is_tapered(t, plan) && std::abs(tr.face_area(source) - tr.face_area(of.face)) > 1e-6 * tr.face_area(source))
+      continue;
     // Prefer source and target on the model's boundary: an interface face is a mapped wall of
     // its neighbour, and a swept source need not be mappable.
     auto boundary = [&](const SweepPlan& q) { return !t.face(q.source).cells[1].valid() && !t.face(q.target).cells[1].valid(); };
@@ -45,10 +47,19 @@ std::optional<SweepPlan> try_source(const vt::AnalysisTopology& t, const vt::Tra
 
 }  // namespace
 
-bool contains_direction(const kernel::Surface& s, Vec3 d) {
-  if (const auto* p = std::get_if<kernel::Plane>(&s)) return std::abs(kernel::dot(p->normal, d)) < 1e-7;
-  if (const auto* c = std::get_if<kernel::Cylinder>(&s)) return kernel::norm(kernel::cross(c->axis, d)) < 1e-7;
+bool tapers_along(const kernel::Surface& s, Vec3 d) {
+  if (const auto* p = std::get_if<kernel::Plane>(&s)) {
+    const double c = std::abs(kernel::dot(p->normal, d));
+    return c >= 1e-7 && c <= std::sin(kMaxTaperRadians);
+  }
+  if (const auto* c = std::get_if<kernel::Cone>(&s))
+    return kernel::norm(kernel::cross(c->axis, d)) < 1e-7 && c->half_angle > 0 && c->half_angle <= kMaxTaperRadians;
   return false;
+}
+
+bool is_tapered(const vt::AnalysisTopology& t, const SweepPlan& plan) {
+  return std::any_of(plan.walls.begin(), plan.walls.end(),
+                     [&](vt::AFaceId w) { return !contains_direction(t.face(w).surface, plan.direction); });
 }
 
 namespace {
@@ -65,6 +76,10 @@ bool four_sided_along(const vt::AnalysisTopology& t, vt::AFaceId w, const SweepP
     for (const auto& oe : l.edges)
       for (vt::AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end}) lo = std::min(lo, h(v)), hi = std::max(hi, h(v));
   if (!(hi - lo > tol)) return false;
+  // A tapered wall runs from the source to the target: the layers between take their nodes
+  // from the blend of the two ends (hexmesh/sweep.h), which meets the wall's rows only there.
+  if (!contains_direction(t.face(w).surface, plan.direction) && (std::abs(lo) > tol || std::abs(hi - plan.length) > tol))
+    return false;
   // -1 bottom, +1 top, 0 climbing, 2 level in between (not mappable)
   auto level = [&](const vt::AOrientedEdge& oe) {
     const double a = h(t.edge(oe.edge).start), b = h(t.edge(oe.edge).end);
@@ -102,7 +117,9 @@ bool four_sided_along(const vt::AnalysisTopology& t, vt::AFaceId w, const SweepP
 
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan) {
   for (vt::AFaceId w : plan.walls)
-    if (!contains_direction(t.face(w).surface, plan.direction) || !four_sided_along(t, w, plan)) return false;
+    if (!(contains_direction(t.face(w).surface, plan.direction) || tapers_along(t.face(w).surface, plan.direction)) ||
+        !four_sided_along(t, w, plan))
+      return false;
   return true;
 }
 

@@ -4,7 +4,9 @@
 /// one-to-one sweep when two of its planar faces are opposite and equal (source and target)
 /// and every other face is a wall along the sweep direction: a plane containing it or a
 /// cylinder whose axis is parallel to it. Corner and junction blocks left between thin
-/// sheets, and boss columns, are such cells.
+/// sheets, and boss columns, are such cells. Tapered sweeps too: the two faces opposite but
+/// not equal, every wall from one to the other, some of them slanted planes or cones about
+/// the direction (a boss with a draft, a frustum, the slab of a countersink's cone).
 #pragma once
 
 #include <optional>
@@ -15,13 +17,29 @@
 
 namespace vtm::reasoners {
 
-/// Whether the surface contains every line along d: a plane parallel to d, a cylinder whose
-/// axis is d. Pre: d unit.
-bool contains_direction(const kernel::Surface& s, kernel::Vec3 d);
+using kernel::contains_direction;  // the walls of a sweep by translation (kernel/surface.h)
 
-/// Whether every wall of the plan contains the sweep direction and is mappable along it: one
-/// loop running bottom, climbing, top, climbing (a level edge at the wall's lowest or highest
-/// height), or a ring at each end (the walls hexmesh::mesh_cells maps).
+/// The steepest wall a tapered sweep follows: 45 degrees off the sweep direction (a 90-degree
+/// countersink's cone), and half a degree more for a cutting tool made a little wider than
+/// the hole it cuts (models/README.md: tools reach past the faces they cut). Steeper walls
+/// skew the hexes next to them beyond what a sweep should make (paper §4.4: "angles give
+/// skewed elements").
+inline constexpr double kMaxTaperRadians = 45.5 * 3.14159265358979323846 / 180;
+
+/// Whether the surface is a wall a sweep along d can follow while its section grows or
+/// shrinks (a tapered sweep): a cone whose axis is d, or a plane slanted to d, each at most
+/// kMaxTaperRadians off d; a wall that contains d is not tapered. Pre: d unit.
+bool tapers_along(const kernel::Surface& s, kernel::Vec3 d);
+
+/// Whether the plan is tapered: one of its walls tapers along the sweep instead of containing
+/// its direction. Its target is then not its source moved but the source's image through the
+/// walls (hexmesh::mesh_cells maps it so).
+bool is_tapered(const vt::AnalysisTopology& t, const SweepPlan& plan);
+
+/// Whether every wall of the plan is mappable along the sweep: it contains the direction, or
+/// tapers along it from the source's height to the target's; and it has one loop running
+/// bottom, climbing, top, climbing (a level edge at the wall's lowest or highest height), or
+/// a ring at each end (the walls hexmesh::mesh_cells maps).
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan);
 
 /// Claims every alive cell of t that has no strategy yet and is sweepable (appends to

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Issue 10's acceptance parts end to end through the CLI: twelve general parts (not in models/),
+// Issue 10's acceptance parts end to end through the CLI: fifteen general parts (not in models/),
 // each meshed by `vtmesh mesh` and accepted by `vtmesh check --ref` against its own surface
 // with every GRID used, no inverted element and no hex-tet interface without a pyramid; its
 // share of the volume in hexes at least the part's floor; its residual cells (pyramids and
@@ -7,8 +7,6 @@
 // of the region no reasoner has a strategy for.
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include <numbers>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -22,10 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// OpenSCAD's circles here are regular 32-gons ($fn = 32) through the circle's points.
-double ngon_area(double r) { return 16 * std::sin(std::numbers::pi / 16) * r * r; }
-double ngon_frustum(double r1, double r2, double h) { return ngon_area(1) * h / 3 * (r1 * r1 + r1 * r2 + r2 * r2); }
-
 struct Part {
   const char* name;
   const char* scad;
@@ -35,19 +29,11 @@ struct Part {
 };
 
 /// The parts, their floors and bounds. The floors of bosses_both, fillet_bracket, rib_boss (0.90),
-/// truss (0.95) and shaft (0.70) are issue 10's; the others are the shares measured at 76aaab9
-/// rounded down a little (cone_boss 0.852, countersunk 0.629, sphere 0, the rest 1.0). The
-/// residual bounds are the counts measured there: 0 where every cell has a strategy.
+/// truss (0.95) and shaft (0.70) are issue 10's; the others are the shares measured (at 76aaab9,
+/// and since the tapered sweeps of reasoners/sweepable.h: the cone boss, the countersinks, the
+/// drafted boss and the tapered tube all hexes) rounded down a little. The residual bounds are
+/// the counts measured: 0 where every cell has a strategy.
 std::vector<Part> parts() {
-  // cone_boss: the thin-sheet reasoner sweeps the plate; the frustum above it (radius 9.75 at
-  // the plate's top z = 5, 7 at z = 16) and the column of the plate under it are residual.
-  const double cone_residual = ngon_frustum(9.75, 7, 11) + ngon_area(9.75) * 5;
-  const double cone_share = cone_residual / (80 * 60 * 5 + ngon_frustum(9.75, 7, 11));
-  // countersunk: the layers reasoner cuts the block at the cone's start z = 5.001 and sweeps
-  // the part below; the slab above it, less the countersink, stays residual (the cone's radius
-  // at the top face z = 8 is 3 + 3.001 * 2.999 / 3).
-  const double sink = ngon_frustum(3, 3 + 3.001 * 2.999 / 3, 2.999);
-  const double countersunk_share = (60 * 40 * 2.999 - sink) / (60 * 40 * 8 - ngon_area(3) * 5.001 - sink);
   return {
       {"bosses_both", R"(// plate 120x80x5 with two bosses on top and two below
 $fn=32;
@@ -112,7 +98,7 @@ difference(){
   translate([30,20,8-3+0.001]) cylinder(d1=6,d2=12+0.002,h=3);
 }
 )",
-       0.62, 1, countersunk_share},
+       0.99, 0, 0},
       {"shaft", R"(// stepped shaft: cylinders d=20, 14 and 8 stacked along z
 $fn=32;
 union(){ cylinder(d=20,h=30); translate([0,0,29]) cylinder(d=14,h=41); translate([0,0,69]) cylinder(d=8,h=21);}
@@ -134,7 +120,23 @@ $fn=32; difference(){ cylinder(r=12,h=40); translate([0,0,-1]) cylinder(r=8,h=42
       {"cone_boss", R"(// plate with a drafted boss (cone frustum)
 $fn=32; union(){ cube([80,60,5]); translate([40,30,4]) cylinder(r1=10,r2=7,h=12); }
 )",
-       0.85, 1, cone_share},
+       0.99, 0, 0},
+      {"draft_boss", R"(// plate with a square boss drafted to 0.7 of its foot (slanted planar walls)
+union(){ cube([80,60,5]); translate([40,30,4]) linear_extrude(height=12, scale=0.7) square([20,16], center=true); }
+)",
+       0.99, 0, 0},
+      {"tapered_tube", R"(// tube tapered outside (r 14 to 11), straight inside (r 7)
+$fn=32; difference(){ cylinder(r1=14, r2=11, h=30); translate([0,0,-1]) cylinder(r=7,h=32);}
+)",
+       0.99, 0, 0},
+      {"csk_two", R"(// bar 80x30x10 with two holes d=8 countersunk to d=16
+$fn=24;
+difference(){
+  cube([80,30,10]);
+  for (x=[20,60]) { translate([x,15,-1]) cylinder(d=8,h=12); translate([x,15,10-4+0.001]) cylinder(d1=8,d2=16+0.002,h=4); }
+}
+)",
+       0.99, 0, 0},
       {"flange_pipe", R"(// pipe with a flange: revolved-type part
 $fn=32; difference(){ union(){ cylinder(r=10,h=50); cylinder(r=20,h=6);} translate([0,0,-1]) cylinder(r=6,h=52);}
 )",

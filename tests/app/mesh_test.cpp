@@ -21,18 +21,29 @@ namespace fs = std::filesystem;
 namespace {
 
 /// Models the decomposition claims completely: all hexes.
-const std::set<std::string> kMeshable = {"l_bracket", "t_section",    "u_channel",     "z_section",    "rib",
-                                         "plate_bosses", "box_stiffened", "angle_gusset", "stepped_shaft"};
+const std::set<std::string> kMeshable = {"l_bracket",     "t_section",    "u_channel",     "z_section",
+                                         "rib",           "plate_bosses", "box_stiffened", "angle_gusset",
+                                         "stepped_shaft", "plate_countersunk"};
 /// The general parts with residual cells (paper §3.5), and the share of their volume in hexes
-/// at the defaults, at least (measured: 0.888 and 0.506): the cap and the countersinks' slab
-/// are pyramids and tets, the rest is swept.
-const std::map<std::string, double> kHexDominant = {{"dome_plate", 0.88}, {"plate_countersunk", 0.5}};
+/// at the defaults, at least (measured: 0.888): the cap is pyramids and tets, the rest swept.
+const std::map<std::string, double> kHexDominant = {{"dome_plate", 0.88}};
+/// The smallest minimum scaled Jacobian a model's mesh may have (0.3 unless listed): a
+/// countersink's 45-degree cone slants the columns of its tapered sweep (reasoners/sweepable.h)
+/// by 45 degrees next to it, and the columns beside them lean less and less: measured 0.237 at
+/// the defaults, 0.173 with the smallest hole under the widest sink (hole_d 4, a cone from
+/// radius 2 to 6).
+const std::map<std::string, double> kMinJacobian = {{"plate_countersunk", 0.15}};
 
-/// The same, and the minimum scaled Jacobian is at least 0.3.
+double jacobian_floor(const std::string& model) {
+  const auto it = kMinJacobian.find(model);
+  return it == kMinJacobian.end() ? 0.3 : it->second;
+}
+
+/// The same, and the minimum scaled Jacobian is at least the model's floor (kMinJacobian).
 void require_checked_mesh(const fs::path& scad, const std::string& args = "") {
   test::TempDir dir;
   const test::MeshRun r = test::require_valid_mesh(scad, dir.path() / "run", args);
-  CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+  CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= jacobian_floor(scad.stem().string()));
 }
 
 }  // namespace
@@ -47,7 +58,7 @@ TEST_CASE("app/mesh: the thin-walled models mesh all-hex and pass vtmesh check",
       CHECK(fs::exists(dir.path() / "run" / f));
     CHECK(r.report.at("elements").at("CHEXA").get<int>() > 0);
     CHECK(r.report.at("elements").at("CTETRA").get<int>() == 0);
-    CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= 0.3);
+    CHECK(r.report.at("quality").at("scaled_jacobian_min").get<double>() >= jacobian_floor(cm.name));
     std::size_t binned = 0;
     for (const auto& n : r.report.at("quality").at("scaled_jacobian_histogram").at("counts")) binned += n.get<std::size_t>();
     CHECK(binned == r.report.at("elements").at("CHEXA").get<std::size_t>());
@@ -114,7 +125,7 @@ TEST_CASE("app/mesh: the general models mesh hex-dominant, residual cells filled
     }
     CHECK(residual >= 1);
   }
-  CHECK(seen == 2);
+  CHECK(seen == 1);
 }
 
 TEST_CASE("app/mesh: meshes stay valid over the parameter ranges", "[app][property]") {

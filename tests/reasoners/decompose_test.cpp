@@ -22,14 +22,15 @@ using namespace vtm::reasoners;
 
 namespace {
 
-/// Every plan: source and target opposite and equal, walls along the direction, the cell's
-/// faces exactly source + target + walls.
+/// Every plan: source and target opposite and equal (unless the sweep is tapered: its walls
+/// slant or are cones, and its ends differ), walls along the direction, the cell's faces
+/// exactly source + target + walls.
 void check_plans(const kernel::Model& m, const vt::AnalysisTopology& t, const Decomposition& d) {
   const vt::Translator tr(m, t);
   for (const SweepPlan& s : d.sweeps) {
     INFO("cell " << s.cell.value() << " (" << s.reasoner << ")");
     CHECK(t.body(s.cell).alive);
-    CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-6));
+    if (!is_tapered(t, s)) CHECK(tr.face_area(s.source) == Approx(tr.face_area(s.target)).epsilon(1e-6));
     CHECK(walls_contain(t, s));
     CHECK(s.length > 0);
     CHECK(t.body(s.cell).faces.size() == s.walls.size() + 2);
