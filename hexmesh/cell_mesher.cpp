@@ -695,6 +695,11 @@ class Mesher {
         rhs[i] = rhs[i] + r[i] * q;
       }
     }
+    for (const auto& loop : face_loops(from))  // (the reasoner makes every wall run end to end)
+      for (const Vec3& p : loop)
+        VTM_REQUIRE(image.count(nodes_.at(p)), "mesh_cells: tapered cell " + std::to_string(s.cell.value()) +
+                                                   ": a boundary node of face " + std::to_string(from.value()) +
+                                                   " is on no wall from end to end");
     const std::array<Vec3, 3> fit = solve3(m, rhs);
     auto affine = [&](Vec3 p) {
       const auto uv = fr.to_2d(p);

@@ -76,10 +76,10 @@ bool four_sided_along(const vt::AnalysisTopology& t, vt::AFaceId w, const SweepP
     for (const auto& oe : l.edges)
       for (vt::AVertexId v : {t.edge(oe.edge).start, t.edge(oe.edge).end}) lo = std::min(lo, h(v)), hi = std::max(hi, h(v));
   if (!(hi - lo > tol)) return false;
-  // A tapered wall runs from the source to the target: the layers between take their nodes
-  // from the blend of the two ends (hexmesh/sweep.h), which meets the wall's rows only there.
-  if (!contains_direction(t.face(w).surface, plan.direction) && (std::abs(lo) > tol || std::abs(hi - plan.length) > tol))
-    return false;
+  // Every wall of a tapered sweep runs from the source to the target: the layers between take
+  // their nodes from the blend of the two ends (hexmesh/sweep.h), which meets the walls' rows,
+  // and the walls carry the source's boundary nodes onto the target's.
+  if (is_tapered(t, plan) && (std::abs(lo) > tol || std::abs(hi - plan.length) > tol)) return false;
   // -1 bottom, +1 top, 0 climbing, 2 level in between (not mappable)
   auto level = [&](const vt::AOrientedEdge& oe) {
     const double a = h(t.edge(oe.edge).start), b = h(t.edge(oe.edge).end);

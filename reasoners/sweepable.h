@@ -37,7 +37,7 @@ bool tapers_along(const kernel::Surface& s, kernel::Vec3 d);
 bool is_tapered(const vt::AnalysisTopology& t, const SweepPlan& plan);
 
 /// Whether every wall of the plan is mappable along the sweep: it contains the direction, or
-/// tapers along it from the source's height to the target's; and it has one loop running
+/// tapers along it (then every wall runs from the source's height to the target's); and it has one loop running
 /// bottom, climbing, top, climbing (a level edge at the wall's lowest or highest height), or
 /// a ring at each end (the walls hexmesh::mesh_cells maps).
 bool walls_contain(const vt::AnalysisTopology& t, const SweepPlan& plan);
