@@ -101,9 +101,15 @@ vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::Cu
         }
     return true;
   };
+  // A sheet on a face between two cells touches both (a level through a boss's foot runs
+  // along the walls the plate's sheet cut round the boss's column): the one it separates.
+  vt::ABodyId first;
   for (vt::ABodyId c : t.bodies())
-    if (holds(c)) return c;
-  return {};
+    if (holds(c)) {
+      if (t.separates(c, sheet)) return c;
+      if (!first.valid()) first = c;
+    }
+  return first;
 }
 
 SheetCuts cut_sheets(vt::AnalysisTopology& t, const std::vector<std::vector<vt::CutPiece>>& groups) {

@@ -40,7 +40,9 @@ bool bounds(const vt::AnalysisTopology& t, vt::AFaceId f, vt::ABodyId c);
 std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceId f, kernel::Vec3 d);
 
 /// The alive cell, lowest id first, whose faces use every edge of a cutting sheet that is not
-/// an orphan (orphans run through the cell's inside); invalid if none.
+/// an orphan (orphans run through the cell's inside) and that the sheet separates; if none
+/// it separates, the first whose faces use them; invalid if none. (A sheet whose edges lie
+/// on faces between two cells touches both.)
 vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet);
 
 /// What cut_sheets did: the bodies its splits made (both sides of each, in order), and why

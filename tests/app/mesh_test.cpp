@@ -245,8 +245,9 @@ TEST_CASE("app/mesh: a run that passes its self-check records check_s", "[app][u
 TEST_CASE("app/mesh: a part with a residual cell meshes hex-dominant: pyramids on its hex quads, tets inside (§3.5)",
           "[app][unit]") {
   test::TempDir dir;
-  // A square pyramid on a plate: the plate is a thin sheet; the pyramid and the column of the
-  // plate under it are a residual cell no reasoner claims.
+  // A square pyramid on a plate: the plate is a thin sheet, the column of the plate under the
+  // pyramid is cut off at the plate's top and swept; the pyramid is a residual cell no
+  // reasoner claims (a sweep ends on a face, not at an apex).
   const fs::path scad = dir.path() / "plate_pyramid.scad";
   std::ofstream(scad) << "union() { cube([60, 40, 5]); translate([20, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], "
                          "[20, 20, 0], [0, 20, 0], [10, 10, 15]], faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], "
@@ -257,13 +258,14 @@ TEST_CASE("app/mesh: a part with a residual cell meshes hex-dominant: pyramids o
   CHECK(e.at("CHEXA").get<int>() > 0);
   CHECK(e.at("CPYRAM").get<int>() > 0);
   CHECK(e.at("CTETRA").get<int>() > 0);
-  // The plate's sheet less the column under the pyramid is hexes: 10000 of 14000 mm3.
-  CHECK(r.report.at("hex_share").at("by_volume").get<double>() == Approx(10000.0 / 14000).epsilon(1e-9));
+  // The plate is hexes, the pyramid not: 12000 of 14000 mm3.
+  CHECK(r.report.at("hex_share").at("by_volume").get<double>() == Approx(12000.0 / 14000).epsilon(1e-9));
   const nlohmann::json& cells = r.report.at("cells");
-  REQUIRE(cells.size() == 2);
+  REQUIRE(cells.size() == 3);
   CHECK(cells[0].at("strategy") == "sweep");
-  CHECK(cells[1].at("strategy") == "residual");
-  const nlohmann::json& quality = cells[1].at("quality");
+  CHECK(cells[1].at("strategy") == "sweep");
+  CHECK(cells[2].at("strategy") == "residual");
+  const nlohmann::json& quality = cells[2].at("quality");
   CHECK(quality.at("pyramids") == e.at("CPYRAM"));
   CHECK(quality.at("tets") == e.at("CTETRA"));
   CHECK(quality.at("pyramid_scaled_jacobian_min").get<double>() > 0);

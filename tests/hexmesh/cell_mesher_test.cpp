@@ -417,8 +417,9 @@ double mesh_volume(const hexmesh::Mesh& m) {
   return volume;
 }
 
-// A square pyramid (base 20 x 20, height 15) on a 60 x 40 x 5 plate: the plate's sheet is
-// swept, the pyramid and the column under it are left residual.
+// A square pyramid (base 20 x 20, height 15) on a 60 x 40 x 5 plate: the plate's sheet and the
+// column under the pyramid (cut at the plate's top by the layers reasoner) are swept, the
+// pyramid is left residual.
 constexpr const char* kPlatePyramidCsg = R"(union() {
   cube(size = [60, 40, 5], center = false);
   multmatrix([[1, 0, 0, 20], [0, 1, 0, 10], [0, 0, 1, 5], [0, 0, 0, 1]]) {
@@ -432,12 +433,13 @@ constexpr const char* kPlatePyramidCsg = R"(union() {
 TEST_CASE("hexmesh/cell_mesher: a residual cell gets pyramids on its hex quads and tets inside (§3.5)", "[hexmesh][unit]") {
   const Meshed m = decomposed(kernel::build_model(kPlatePyramidCsg, "plate_pyramid.csg").model, 2.5);
   REQUIRE(m.attributes.residual.size() == 1);
-  REQUIRE(m.attributes.sweeps.size() == 1);
+  REQUIRE(m.attributes.sweeps.size() == 2);
   const vt::Translator tr(m.model, m.t);
   const auto meshed = hexmesh::mesh_cells(m.t, tr, m.attributes);
   REQUIRE(meshed.has_value());
   const hexmesh::CellMeshes& cm = meshed.value();
-  REQUIRE(cm.cells == std::vector<vt::ABodyId>{m.attributes.sweeps[0].cell, m.attributes.residual[0]});
+  REQUIRE(cm.cells == std::vector<vt::ABodyId>{m.attributes.sweeps[0].cell, m.attributes.sweeps[1].cell,
+                                               m.attributes.residual[0]});
   // One pyramid on every quad of the faces the residual shares with the swept cell.
   std::size_t shared_quads = 0;
   const vt::ABody& residual = m.t.body(m.attributes.residual[0]);
@@ -447,7 +449,7 @@ TEST_CASE("hexmesh/cell_mesher: a residual cell gets pyramids on its hex quads a
   std::map<hexmesh::ElementType, std::size_t> count;
   for (const hexmesh::Element& e : cm.volume.elements) {
     ++count[e.type];
-    CHECK(e.property == (e.type == hexmesh::ElementType::Hex8 ? 1u : 2u));
+    CHECK((e.type == hexmesh::ElementType::Hex8) == (e.property <= 2u));
   }
   CHECK(shared_quads > 0);
   CHECK(count[hexmesh::ElementType::Pyramid5] == shared_quads);
