@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Issue 10's acceptance parts end to end through the CLI: fifteen general parts (not in models/),
+// Issue 10's acceptance parts end to end through the CLI: sixteen general parts (not in models/),
 // each meshed by `vtmesh mesh` and accepted by `vtmesh check --ref` against its own surface
 // with every GRID used, no inverted element and no hex-tet interface without a pyramid; its
 // share of the volume in hexes at least the part's floor; its residual cells (pyramids and
@@ -127,6 +127,21 @@ union(){ cube([80,60,5]); translate([40,30,4]) linear_extrude(height=12, scale=0
        0.99, 0, 0},
       {"tapered_tube", R"(// tube tapered outside (r 14 to 11), straight inside (r 7)
 $fn=32; difference(){ cylinder(r1=14, r2=11, h=30); translate([0,0,-1]) cylinder(r=7,h=32);}
+)",
+       0.99, 0, 0},
+      {"warren_truss", R"(// Warren truss in the x-z plane: chords and diagonals 6x6, clipped to the truss's box
+b=6; L=240; H=60; n=4; p=L/n; d=sqrt((p/2)*(p/2)+H*H); a=atan2(H,p/2);
+intersection(){
+  union(){
+    cube([L,b,b]);
+    translate([0,0,H]) cube([L,b,b]);
+    for (i=[0:n-1]) {
+      translate([i*p+b/2,-1,b/2]) rotate([0,-a,0]) translate([-b,0,-b/2]) cube([d+2*b,b+2,b]);
+      translate([i*p+p-b/2,-1,b/2]) rotate([0,-(180-a),0]) translate([-b,0,-b/2]) cube([d+2*b,b+2,b]);
+    }
+  }
+  cube([L,b,H+b]);
+}
 )",
        0.99, 0, 0},
       {"csk_two", R"(// bar 80x30x10 with two holes d=8 countersunk to d=16
