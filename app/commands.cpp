@@ -119,14 +119,14 @@ void add_commands(CLI::App& app, CommandLine& cl) {
   inspect->callback([&cl] { cl.command = "inspect"; });
   auto* decompose = app.add_subcommand("decompose", "decompose into hex-meshable cells and solve the meshing recipe");
   add_model_options(decompose, cl, true);
-  decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence, run alone (known: thin-sheet, sweepable, prism, layers, columns; default thin-sheet,sweepable,prism,layers, then columns- and layers-first where cells are left residual)");
+  decompose->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence, run alone (known: thin-sheet, sweepable, prism, layers, columns, long-slender; default thin-sheet,sweepable,prism,layers,long-slender, then columns- and layers-first where cells are left residual)");
   add_size_option(decompose, cl);
   decompose->add_flag("--faces", cl.faces, "list every face of every cell: its role, area, centroid and the cell across it");
   decompose->callback([&cl] { cl.command = "decompose"; });
   auto* mesh = app.add_subcommand("mesh", "decompose and mesh the model all-hex; write the run folder");
   add_model_options(mesh, cl, true);
   mesh->add_option("-o", cl.run, "the run folder (written whole, or left as it was)")->required();
-  mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence, run alone (known: thin-sheet, sweepable, prism, layers, columns; default thin-sheet,sweepable,prism,layers, then columns- and layers-first where cells are left residual)");
+  mesh->add_option("--reasoners", cl.reasoners, "comma-separated reasoner sequence, run alone (known: thin-sheet, sweepable, prism, layers, columns, long-slender; default thin-sheet,sweepable,prism,layers,long-slender, then columns- and layers-first where cells are left residual)");
   add_size_option(mesh, cl);
   mesh->add_option("--keep-invalid", cl.keep_invalid,
                    "if the mesh fails its self-check, write it into this run folder (still exit 4)");

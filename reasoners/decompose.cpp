@@ -11,6 +11,7 @@
 #include "kernel/polyline.h"
 #include "reasoners/cell_sides.h"
 #include "reasoners/layers.h"
+#include "reasoners/long_slender.h"
 #include "reasoners/plan_check.h"
 #include "reasoners/sheet_geometry.h"
 #include "reasoners/sweepable.h"
@@ -105,7 +106,7 @@ void drop_inconsistent(const kernel::Model& design, const vt::AnalysisTopology& 
 
 }  // namespace
 
-std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers", "columns"}; }
+std::vector<std::string> available_reasoners() { return {"thin-sheet", "sweepable", "prism", "layers", "columns", "long-slender"}; }
 
 namespace {
 
@@ -117,6 +118,7 @@ void run_reasoners(const kernel::Model& design, vt::AnalysisTopology& t, const s
     if (r == "prism") run_prism(design, t, out);
     if (r == "layers") run_layers(design, t, out);
     if (r == "columns") run_layers(design, t, out, LayersOptions{true});
+    if (r == "long-slender") run_long_slender(design, t, out);
   }
 }
 

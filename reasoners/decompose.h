@@ -16,20 +16,20 @@
 
 namespace vtm::reasoners {
 
-/// The reasoners known to this build: "thin-sheet", "sweepable", "prism", "layers" and
+/// The reasoners known to this build: "thin-sheet", "sweepable", "prism", "layers",
 /// "columns" (the layers reasoner with the projection imprint and the column cut of its slabs,
-/// layers.h).
+/// layers.h) and "long-slender" (long_slender.h).
 std::vector<std::string> available_reasoners();
 
 struct DecomposeOptions {
-  std::vector<std::string> sequence = {"thin-sheet", "sweepable", "prism", "layers"};
+  std::vector<std::string> sequence = {"thin-sheet", "sweepable", "prism", "layers", "long-slender"};
   /// Run from the start, one after the other, while the best decomposition so far leaves
   /// residual cells; one is kept when it leaves fewer (a part that is 2.5D as a whole
   /// decomposes best in columns first, most thin-walled parts best in sheets first, and the
   /// layers' own prism pairs are the last resort). Empty: none (a sequence the user chose is
   /// run alone).
-  std::vector<std::vector<std::string>> fallbacks = {{"columns", "thin-sheet", "sweepable", "prism"},
-                                                     {"layers", "thin-sheet", "sweepable", "prism"}};
+  std::vector<std::vector<std::string>> fallbacks = {{"columns", "thin-sheet", "sweepable", "prism", "long-slender"},
+                                                     {"layers", "thin-sheet", "sweepable", "prism", "long-slender"}};
   ThinSheetOptions thin_sheet;
 };
 

@@ -447,9 +447,6 @@ std::optional<std::pair<Vec3, double>> capped_level(const AnalysisTopology& t, c
   return best;
 }
 
-namespace {
-
-/// Step 2: cuts `cell` at height z. Post: every piece split the cell holding it.
 void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell, Vec3 d, double z, double tol) {
   while (auto c = crossing_edge(t, cell, d, z, tol)) {
     const auto& poly = t.edge(c->first).polyline;
@@ -475,8 +472,6 @@ void cut_at_level(AnalysisTopology& t, const kernel::Model& design, ABodyId cell
   if (cuts.homeless) throw Refusal("a level piece lies in no cell");
   if (cuts.leftover) throw Refusal("the level pieces do not separate the cell");
 }
-
-}  // namespace
 
 namespace {
 

@@ -59,6 +59,14 @@ std::optional<kernel::Vec3> layer_direction(const vt::AnalysisTopology& t, const
 std::optional<std::pair<kernel::Vec3, double>> capped_level(const vt::AnalysisTopology& t, const vt::Translator& tr,
                                                             vt::ABodyId cell);
 
+/// Step 2: cuts `cell` at height z along unit d (z = dot(p, d) of the level's points): every
+/// edge crossing the level split there, every wall (a face containing d) crossing it cut,
+/// and the section's pieces split the cell holding them (split_body). Throws Refusal (t is
+/// then partly cut: the caller restores it) when an edge crosses the level at its end, a
+/// face that is no wall crosses it, or the pieces do not separate the cell.
+void cut_at_level(vt::AnalysisTopology& t, const kernel::Model& design, vt::ABodyId cell, kernel::Vec3 d, double z,
+                  double tol);
+
 struct LayersOptions {
   /// Steps 2d and 3a (projection_imprint.h, columns.h) before the prism pairs: the "columns"
   /// reasoner. Off: the slabs go to the prism pairs directly (the "layers" reasoner).

@@ -134,7 +134,7 @@ TEST_CASE("app/cli: decompose claims every cell of the L-bracket and names bad r
   REQUIRE(test::run_command(vtmesh("decompose " + quoted(model) + " --cds " + quoted(cds) + " >/dev/null")).exit_code == 0);
   const vt::Cds back = io::read_cds(cds);
   CHECK_FALSE(back.vt_relation.empty());
-  CHECK(back.reasoners == std::vector<std::string>{"thin-sheet", "sweepable", "prism", "layers"});
+  CHECK(back.reasoners == std::vector<std::string>{"thin-sheet", "sweepable", "prism", "layers", "long-slender"});
   const auto bad = test::run_command(vtmesh("decompose " + quoted(model) + " --reasoners thin-sheet,medial-axis"));
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.output, Catch::Contains("medial-axis") && Catch::Contains("known: thin-sheet, sweepable, prism, layers"));

@@ -248,7 +248,7 @@ union() {
   INFO(fallback.output);
   REQUIRE(fallback.exit_code == 0);
   const auto report = nlohmann::json::parse(test::read_bytes(run / "report.json"));
-  CHECK(report["reasoners"] == nlohmann::json({"columns", "thin-sheet", "sweepable", "prism"}));
+  CHECK(report["reasoners"] == nlohmann::json({"columns", "thin-sheet", "sweepable", "prism", "long-slender"}));
   const auto check = test::run_command(q(test::vtmesh_binary()) + " check " + q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
   INFO(check.output);
   CHECK(check.exit_code == 0);
