@@ -19,6 +19,14 @@
 namespace vtm::app {
 namespace {
 
+/// The faces of the decomposition's residual cells, counted per cell: how much of the part
+/// is left to pyramids and tets (a swept cell merged into a residual superset adds its walls).
+std::size_t residual_faces(const Pipeline& p) {
+  std::size_t n = 0;
+  for (vt::ABodyId c : p.decomposition.residual) n += p.analysis.body(c).faces.size();
+  return n;
+}
+
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
   for (const std::string& w : words) out += (out.empty() ? "" : ",") + w;
@@ -64,30 +72,34 @@ int run_update(const CommandLine& cl) {
   CarriedDecomposition carried =
       cl.update.full ? CarriedDecomposition{false, false, "--full"} : carry_decomposition(stored.cds, before, design, p);
   bool decomposed = carried.carried;
-  if (carried.partial) {
+  if (carried.partial || (carried.carried && !p.decomposition.residual.empty())) {
     // A feature added or removed: the carried cells may keep cuts the change made pointless
     // (a removed slot's level through the plate). A fresh decomposition of fewer cells wins.
+    // A carried decomposition with residual cells: its supersets of invalid cells may leave
+    // more of the part to tets than a fresh decomposition would (a swept column merged with
+    // the dome on it, whose cap the layers reasoner would cut off alone). A fresh one with no
+    // more residual cells and fewer residual faces wins.
     Pipeline fresh = p;
     decompose_built(fresh, &progress);
-    if (fresh.decomposition.residual.empty() && fresh.decomposition.sweeps.size() < p.decomposition.sweeps.size()) {
+    const std::size_t rc = p.decomposition.residual.size(), rf = fresh.decomposition.residual.size();
+    if (fresh.decomposition.residual.empty() && rc == 0 && fresh.decomposition.sweeps.size() < p.decomposition.sweeps.size()) {
       carried = {false, false, fmt::format("the carried decomposition has {} cells, a fresh one {}", p.decomposition.sweeps.size(),
                                            fresh.decomposition.sweeps.size())};
+      p = std::move(fresh);
+    } else if (rc > 0 && rf <= rc && residual_faces(fresh) < residual_faces(p)) {
+      carried = {false, false, fmt::format("the carried decomposition leaves {} residual cell(s) of {} faces, a fresh one {} of {}", rc,
+                                           residual_faces(p), rf, residual_faces(fresh))};
       p = std::move(fresh);
     }
   }
   if (!decomposed) decompose_built(p, &progress);
   if (cl.update.full) return mesh_afresh(variant, run, stored, p, dc, "--full", progress, t0);
-  // Residual cells (pyramids and tets, §3.5) are not re-meshed locally yet: a variant or a
-  // stored run with any is meshed afresh, with the stored run's sequence and size; unless
-  // the source is the stored run's (with its options, the mesh would be the stored one).
+  // The variant of a part with residual cells (pyramids and tets, §3.5) from the stored run's
+  // source: with its options, the mesh would be the stored one (its residual fill included).
   if (!p.decomposition.residual.empty() && p.source.source_hash == stored.cds.source_hash)
     return report_no_change(variant, stored, progress);
-  if (!p.decomposition.residual.empty())
-    return mesh_afresh(variant, run, stored, p, dc, fmt::format("the variant has {} residual cell(s), which are not updated locally yet",
-                                                                p.decomposition.residual.size()), progress, t0);
-  if (const std::size_t residual = reasoners::residual_count(stored.cds); residual > 0)
-    return mesh_afresh(variant, run, stored, p, dc, fmt::format("the stored run has {} residual cell(s), which are not updated locally yet",
-                                                                residual), progress, t0);
+  // Residual cells are updated locally like swept ones (app/update_local.cpp: a residual cell
+  // touching a re-meshed cell is re-meshed with it; the others keep their pyramids and tets).
   // §4.1: the variant's entities that are stored ones: by index when its decomposition
   // continues the stored one, else by geometry (a feature added or removed elsewhere).
   const double tol = unchanged_tolerance(p.model);

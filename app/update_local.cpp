@@ -58,6 +58,13 @@ struct Plan {
   std::set<vt::ABodyId> remesh;
 
   bool kept(vt::ABodyId cell) const { return !remesh.count(cell); }
+  /// The variant's cells in the order of a whole mesh: the sweeps', then the residual ones.
+  std::vector<vt::ABodyId> cells() const {
+    std::vector<vt::ABodyId> out;
+    for (const auto& s : p.decomposition.sweeps) out.push_back(s.cell);
+    out.insert(out.end(), p.decomposition.residual.begin(), p.decomposition.residual.end());
+    return out;
+  }
   /// The stored property id of a kept cell's face, or of a variant face that is a stored face.
   std::optional<std::uint32_t> stored_face_pid(vt::AFaceId f) const {
     const auto s = lookup(c.faces, f);
@@ -65,23 +72,61 @@ struct Plan {
   }
 };
 
+/// Residual cells (§3.5) join the re-meshed region when they touch it: every residual cell that
+/// shares a vertex with a re-meshed cell is re-meshed, until none is left. Why: a kept cell's
+/// mesh is frozen through the quads of its faces in interfaces.bdf; a residual cell's faces
+/// that are not shared with hex cells carry triangles, which no deck keeps as a face mesh.
+/// Two neighbouring residual cells are therefore re-meshed or kept together, and a residual
+/// cell beside a re-meshed hex cell is re-meshed too: its triangles on the boundary end at
+/// edges the hex cell's faces share, whose nodes only a frozen quad face would fix. A residual
+/// cell touching no re-meshed cell keeps its pyramids and tets like any kept cell. Returns the
+/// cells that joined.
+std::vector<vt::ABodyId> join_residual(Plan& plan) {
+  const vt::AnalysisTopology& t = plan.p.analysis;
+  std::vector<vt::ABodyId> joined;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::set<vt::AVertexId> touched;
+    for (vt::ABodyId c : plan.remesh)
+      for (vt::AVertexId v : vertices_of(t, c)) touched.insert(v);
+    for (vt::ABodyId r : plan.p.decomposition.residual) {
+      if (!plan.kept(r)) continue;
+      const auto vs = vertices_of(t, r);
+      if (std::none_of(vs.begin(), vs.end(), [&](vt::AVertexId v) { return touched.count(v) > 0; })) continue;
+      plan.remesh.insert(r);
+      joined.push_back(r);
+      changed = true;
+    }
+  }
+  return joined;
+}
+
+/// The edges' stored divisions of a kept cell, fixed in the recipe (§5.1).
+void fix_divisions(const Plan& plan, vt::ABodyId cell, reasoners::RecipeOptions& ropt) {
+  const Pipeline& p = plan.p;
+  for (const auto& of : p.analysis.body(cell).faces)
+    for (const auto& l : p.analysis.face(of.face).loops)
+      for (const auto& oe : l.edges) {
+        const auto e = lookup(plan.c.edges, oe.edge);
+        const auto n = e ? lookup(plan.sm.divisions, *e) : std::nullopt;
+        if (!n) throw NotLocal{fmt::format("edge {} of kept cell {} has no stored divisions", oe.edge.value(), cell.value())};
+        ropt.fixed_divisions[oe.edge] = *n;
+      }
+}
+
 /// §5.1: the recipe with the kept cells' values fixed; the region grows by the kept cells a
 /// conflict names (and the cells of the edges it names) until it is solved.
 reasoners::Recipe local_recipe(const CommandLine& variant, Plan& plan, Progress& progress) {
   const Pipeline& p = plan.p;
   for (;;) {
+    join_residual(plan);
     reasoners::RecipeOptions ropt;
     ropt.size = variant.size;
+    for (vt::ABodyId r : p.decomposition.residual)
+      if (plan.kept(r)) fix_divisions(plan, r, ropt);  // a kept residual cell: its edges as stored
     for (const auto& s : p.decomposition.sweeps) {
       if (!plan.kept(s.cell)) continue;
-      for (const auto& of : p.analysis.body(s.cell).faces)
-        for (const auto& l : p.analysis.face(of.face).loops)
-          for (const auto& oe : l.edges) {
-            const auto e = lookup(plan.c.edges, oe.edge);
-            const auto n = e ? lookup(plan.sm.divisions, *e) : std::nullopt;
-            if (!n) throw NotLocal{fmt::format("edge {} of kept cell {} has no stored divisions", oe.edge.value(), s.cell.value())};
-            ropt.fixed_divisions[oe.edge] = *n;
-          }
+      fix_divisions(plan, s.cell, ropt);
       auto bands = lookup(plan.sm.bands, plan.c.cells.at(s.cell));
       if (!bands) throw NotLocal{fmt::format("kept cell {} has no stored bands", s.cell.value())};
       for (vt::Band& b : *bands) b.cell = s.cell;
@@ -151,8 +196,8 @@ Frozen frozen_faces(const Plan& plan, const io::BdfDeck& volume, const io::BdfDe
   if (out.numbering.frozen.size() != nodes.size()) throw NotLocal{"interfaces.bdf uses nodes that mesh.bdf lacks"};
   out.numbering.first_node = plan.sm.max_node + 1;
   out.numbering.first_element = plan.sm.max_element + 1;
-  for (const auto& s : p.decomposition.sweeps)
-    if (!plan.kept(s.cell)) out.selection.cells.push_back(s.cell);
+  for (vt::ABodyId cell : plan.cells())  // the re-meshed sweeps', then residual cells (hexmesh::MeshSelection)
+    if (!plan.kept(cell)) out.selection.cells.push_back(cell);
   return out;
 }
 
@@ -204,21 +249,23 @@ Pids assign_pids(const Plan& plan, const hexmesh::CellMeshes& meshed) {
   for (const auto& [c, pid] : plan.sm.cell_pid) out.replaced_cells.insert(pid);
   for (const auto& [f, pid] : plan.sm.face_pid) out.replaced_faces.insert(pid);
   std::uint32_t next_cell = plan.sm.max_cell_pid + 1, next_face = plan.sm.max_face_pid + 1;
-  for (const auto& s : p.decomposition.sweeps) {
-    const auto stored = lookup(plan.c.cells, s.cell);
+  const std::vector<vt::ABodyId> cells = plan.cells();
+  for (vt::ABodyId cell : cells) {
+    const auto stored = lookup(plan.c.cells, cell);
     const auto pid = stored ? lookup(plan.sm.cell_pid, *stored) : std::nullopt;
-    if (plan.kept(s.cell)) {
-      out.cell[s.cell] = pid.value();
+    if (plan.kept(cell)) {
+      if (!pid) throw NotLocal{fmt::format("kept cell {} has no stored collector", cell.value())};
+      out.cell[cell] = *pid;
       out.replaced_cells.erase(*pid);
-      for (const auto& of : p.analysis.body(s.cell).faces)
+      for (const auto& of : p.analysis.body(cell).faces)
         if (const auto fp = plan.stored_face_pid(of.face)) out.face[of.face] = *fp, out.replaced_faces.erase(*fp);
     }
   }
-  for (const auto& s : p.decomposition.sweeps) {
-    if (plan.kept(s.cell)) continue;
-    const auto stored = lookup(plan.c.cells, s.cell);
+  for (vt::ABodyId cell : cells) {
+    if (plan.kept(cell)) continue;
+    const auto stored = lookup(plan.c.cells, cell);
     const auto pid = plan.c.by_index && stored ? lookup(plan.sm.cell_pid, *stored) : std::nullopt;
-    out.cell[s.cell] = pid ? *pid : next_cell++;
+    out.cell[cell] = pid ? *pid : next_cell++;
   }
   for (const auto& [f, quads] : meshed.faces) {
     const auto pid = plan.c.by_index ? plan.stored_face_pid(f) : std::nullopt;
@@ -233,10 +280,17 @@ io::BdfSpliceStats splice_volume(const StoredRun& stored, io::RunFolder& run, co
   io::BdfSplice sp;
   sp.drop_emptied_properties = true;  // a stored cell that is no cell of the variant
   sp.replaced_pids = pids.replaced_cells;
+  // The re-meshed cells' collectors, their comments as vtmesh mesh writes them (the residual
+  // cells' CPYRAM and CTETRA cards go with their collector like the sweeps' CHEXA).
   for (const auto& s : attrs.sweeps)
     if (std::find(cm.cells.begin(), cm.cells.end(), s.cell) != cm.cells.end()) {
       sp.replaced_pids.insert(pids.cell.at(s.cell));
       sp.properties.push_back({pids.cell.at(s.cell), "PSOLID", fmt::format("cell {} ({})", s.cell.value(), s.reasoner)});
+    }
+  for (vt::ABodyId r : attrs.residual)
+    if (std::find(cm.cells.begin(), cm.cells.end(), r) != cm.cells.end()) {
+      sp.replaced_pids.insert(pids.cell.at(r));
+      sp.properties.push_back({pids.cell.at(r), "PSOLID", fmt::format("cell {} (residual)", r.value())});
     }
   for (const hexmesh::Node& n : cm.volume.nodes)
     if (n.id >= fz.numbering.first_node) sp.replacement.nodes.push_back(n);
@@ -288,12 +342,15 @@ Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& old_faces, const 
                  const vt::MeshAttributes& attrs) {
   Whole w;
   std::map<std::uint32_t, std::uint32_t> dense_of;
-  for (const auto& s : attrs.sweeps) {
-    const std::uint32_t pid = pids.cell.at(s.cell);
+  std::vector<vt::ABodyId> cells;  // mesh_report's order: the sweeps, then the residual cells
+  for (const auto& s : attrs.sweeps) cells.push_back(s.cell);
+  cells.insert(cells.end(), attrs.residual.begin(), attrs.residual.end());
+  for (vt::ABodyId cell : cells) {
+    const std::uint32_t pid = pids.cell.at(cell);
     dense_of[pid] = static_cast<std::uint32_t>(w.dense.cells.size() + 1);
-    w.dense.cells.push_back(s.cell);
+    w.dense.cells.push_back(cell);
     w.pid.push_back(pid);
-    w.cell_owners[pid] = s.cell.value();
+    w.cell_owners[pid] = cell.value();
   }
   for (const auto& [f, pid] : pids.face) w.face_owners[pid] = f.value();
   w.dense.volume = volume.mesh;
@@ -314,9 +371,9 @@ Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& old_faces, const 
   std::vector<kernel::Vec3> point(max_node + 1);  // read_bdf guarantees every element node exists
   for (const hexmesh::Node& n : w.dense.volume.nodes) point[n.id] = n.point;
   for (const hexmesh::Element& e : w.dense.volume.elements) {
-    std::array<kernel::Vec3, 8> c;
-    for (int k = 0; k < 8; ++k) c[k] = point[e.nodes[k]];
-    w.dense.scaled_jacobian.push_back(hexmesh::hex_scaled_jacobian(c));
+    std::vector<kernel::Vec3> c;
+    for (int k = 0; k < hexmesh::node_count(e.type); ++k) c.push_back(point[e.nodes[k]]);
+    w.dense.scaled_jacobian.push_back(hexmesh::scaled_jacobian(e.type, c));
   }
   return w;
 }
@@ -325,7 +382,7 @@ Whole whole_mesh(const io::BdfDeck& volume, const io::BdfDeck& old_faces, const 
 
 int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p,
                 const vt::DesignClassification& dc, const std::string& why, Progress& progress,
-                std::chrono::steady_clock::time_point t0) {
+                std::chrono::steady_clock::time_point t0, bool fresh_decomposition) {
   solve_recipe(variant, p, &progress);
   progress.stage(fmt::format("meshing all {} cells afresh", p.decomposition.sweeps.size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
@@ -337,6 +394,15 @@ int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun&
   numbering.first_node = sm.max_node + 1;
   numbering.first_element = sm.max_element + 1;
   auto meshed = hexmesh::mesh_cells(p.analysis, tr, attrs, numbering);
+  if (!meshed && meshed.error().code == "residual" && !fresh_decomposition) {
+    // A residual superset the carried decomposition made (invalid cells merged, §4.4) that
+    // the filler refuses: the variant decomposed afresh, as `vtmesh mesh` would.
+    decompose_built(p, &progress);
+    return mesh_afresh(variant, run, stored, p, dc,
+                       why + "; the carried decomposition's residual cell cannot be filled (" + meshed.error().message +
+                           "), so the variant is decomposed afresh",
+                       progress, t0, true);
+  }
   if (!meshed) throw InputError(variant.model + ": meshing the variant: " + meshed.error().message);
   vt::Cds base = stored.cds;  // §4.2: the design entities keep their ids
   vt::update_design(base, p.model, dc);
@@ -397,7 +463,7 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
                              variant.run, cells);
   }
   p.recipe_s = seconds_since(t_recipe0);
-  progress.stage(fmt::format("re-meshing {} of {} cells", plan.remesh.size(), p.decomposition.sweeps.size()));
+  progress.stage(fmt::format("re-meshing {} of {} cells", plan.remesh.size(), plan.cells().size()));
   const auto t_mesh0 = std::chrono::steady_clock::now();
   const vt::Translator tr(p.model, p.analysis);
   const vt::MeshAttributes attrs = p.recipe.attributes(p.decomposition);
@@ -472,8 +538,8 @@ int write_local(const CommandLine& variant, io::RunFolder& run, const StoredRun&
     std::cout << report["update"].dump(2) << "\n";
     return 0;
   }
-  std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} hexes kept, {} removed, {} added\n", variant.model,
-                           variant.run, meshed.value().cells.size(), p.decomposition.sweeps.size(), stats.kept_elements,
+  std::cout << fmt::format("{}: updated {}: {} of {} cells re-meshed; {} elements kept, {} removed, {} added\n", variant.model,
+                           variant.run, meshed.value().cells.size(), plan.cells().size(), stats.kept_elements,
                            stats.removed_elements, stats.added_elements);
   return 0;
 }
@@ -514,13 +580,15 @@ int update_locally(const CommandLine& variant, io::RunFolder& run, const StoredR
                    std::chrono::steady_clock::time_point t0) {
   const double tol = unchanged_tolerance(p.model);
   const StoredMesh sm = stored_mesh(stored.cds);
-  auto fates = cell_fates(before, reasoners::load_sweeps(stored.cds), p.analysis, p.decomposition, c, tol);
+  const std::vector<reasoners::SweepPlan> stored_sweeps = reasoners::load_sweeps(stored.cds);
+  auto fates = cell_fates(before, stored_sweeps, p.analysis, p.decomposition, c, tol);
   mark_recipe_drift(variant, p, c, sm, fates);
+  add_residual_fates(before, stored_sweeps, p.analysis, p.decomposition, c, tol, fates);
   const nlohmann::ordered_json classification = classification_json(dc, &fates, &c, sm.cell_pid.size());
   Plan plan{p, c, sm, classification, dc, {}};
   for (const CellFate& f : fates)
     if (!f.kept()) plan.remesh.insert(f.cell);
-  const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size();
+  const bool same_cells = c.by_index && sm.cell_pid.size() == p.decomposition.sweeps.size() + p.decomposition.residual.size();
   if (plan.remesh.empty() && same_cells && p.source.source_hash == stored.cds.source_hash)
     return report_no_change(variant, stored, progress);
   const StoredDecks decks = read_decks(stored);  // once: every try of the region reads them

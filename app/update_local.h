@@ -46,9 +46,12 @@ int report_no_change(const CommandLine& variant, const StoredRun& stored, Progre
 
 /// The variant meshed afresh with RUN's files kept in previous/ and `why` in report.json
 /// (the fallback of an update, and --full). Pre: p decomposed, its recipe not solved.
-/// Its CDS keeps the ids of the design entities `dc` matched (vt::update_design).
+/// Its CDS keeps the ids of the design entities `dc` matched (vt::update_design). When a
+/// residual cell of p's decomposition cannot be filled and `fresh_decomposition` is false (p's
+/// decomposition may be the carried one, with supersets of invalid cells), the variant is
+/// decomposed afresh and meshed once more, `why` saying so.
 int mesh_afresh(const CommandLine& variant, io::RunFolder& run, const StoredRun& stored, Pipeline& p,
                 const vt::DesignClassification& dc, const std::string& why, Progress& progress,
-                std::chrono::steady_clock::time_point t0);
+                std::chrono::steady_clock::time_point t0, bool fresh_decomposition = false);
 
 }  // namespace vtm::app

@@ -55,6 +55,9 @@ bool close(kernel::Vec3 a, kernel::Vec3 b, double tol) { return kernel::distance
 
 using kernel::same_polyline;
 
+std::string edge_moved(const AnalysisTopology& stored, const AnalysisTopology& fresh, vt::ABodyId cell, const Correspondence& c,
+                       double tol);
+
 /// Why cell s of the variant has another mesh than the stored one ("" if it has the same).
 std::string moved(const AnalysisTopology& stored, const AnalysisTopology& fresh, const reasoners::SweepPlan& s,
                   const reasoners::SweepPlan* before, const Correspondence& c, double tol) {
@@ -70,7 +73,13 @@ std::string moved(const AnalysisTopology& stored, const AnalysisTopology& fresh,
       before->reasoner != s.reasoner)
     return "its sweep has other faces";
   if (!close(before->direction, s.direction, 1e-9) || std::abs(before->length - s.length) > tol) return "its sweep moved";
-  for (const vt::AOrientedFace& of : fresh.body(s.cell).faces)
+  return edge_moved(stored, fresh, s.cell, c, tol);
+}
+
+/// Why a cell's edges are not the stored ones ("" when each is a stored edge, not moved).
+std::string edge_moved(const AnalysisTopology& stored, const AnalysisTopology& fresh, vt::ABodyId cell, const Correspondence& c,
+                       double tol) {
+  for (const vt::AOrientedFace& of : fresh.body(cell).faces)
     for (const vt::ALoop& l : fresh.face(of.face).loops)
       for (const vt::AOrientedEdge& oe : l.edges) {
         const auto it = c.edges.find(oe.edge);
@@ -248,6 +257,33 @@ std::vector<CellFate> cell_fates(const AnalysisTopology& stored, const std::vect
   return out;
 }
 
+void add_residual_fates(const AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,
+                        const AnalysisTopology& fresh, const reasoners::Decomposition& decomposition, const Correspondence& c,
+                        double tol, std::vector<CellFate>& fates) {
+  std::set<vt::ABodyId> swept;
+  for (const auto& s : stored_sweeps) swept.insert(s.cell);
+  for (vt::ABodyId r : decomposition.residual) {
+    const auto cell = c.cells.find(r);
+    if (cell == c.cells.end()) {
+      fates.push_back({r, "it is a new cell"});
+      continue;
+    }
+    if (swept.count(cell->second)) {
+      fates.push_back({r, residual_now});
+      continue;
+    }
+    std::vector<vt::AFaceId> faces, before;
+    for (const vt::AOrientedFace& of : fresh.body(r).faces) {
+      const auto f = c.faces.find(of.face);
+      faces.push_back(f == c.faces.end() ? vt::AFaceId() : f->second);
+    }
+    for (const vt::AOrientedFace& of : stored.body(cell->second).faces) before.push_back(of.face);
+    std::sort(faces.begin(), faces.end());
+    std::sort(before.begin(), before.end());
+    fates.push_back({r, faces != before ? "its faces are other faces" : edge_moved(stored, fresh, r, c, tol)});
+  }
+}
+
 /// §4.1, "inferred through ... the meshing constraints": a cell whose geometry is unchanged but
 /// whose mesh the variant's own recipe would make otherwise is re-meshed too, so that the
 /// update stays close to a fresh mesh of the variant: when its bands there have other heights
@@ -316,7 +352,7 @@ nlohmann::ordered_json classification_json(const vt::DesignClassification& dc, c
   for (const CellFate& f : *fates) {
     if (f.kept()) ++kept;
     else if (!c->cells.count(f.cell)) ++fresh;
-    else if (f.remesh_because == "its sweep has other faces") ++invalid;
+    else if (f.remesh_because == "its sweep has other faces" || f.remesh_because == residual_now) ++invalid;
     else if (f.remesh_because.rfind("the variant's recipe", 0) == 0) ++recipe;
     else ++modified;
   }

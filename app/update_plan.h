@@ -110,13 +110,27 @@ std::vector<CellFate> cell_fates(const vt::AnalysisTopology& stored, const std::
                                  const vt::AnalysisTopology& fresh, const reasoners::Decomposition& decomposition,
                                  const Correspondence& c, double tol);
 
+/// The reason of a cell that was swept in the stored run and is residual in the variant (its
+/// sweep no longer holds and no reasoner claims its superset: Figure 11): an invalid cell.
+inline constexpr const char* residual_now = "it was swept and is residual now";
+
+/// The fates of the variant's residual cells (§3.5), appended to `fates` in the order of
+/// decomposition.residual: a residual cell keeps its mesh when it is a stored residual cell
+/// (`c`) bounded by the stored cell's faces, none of its edges moved farther than `tol`; else
+/// it is re-meshed: new, a stored swept cell now residual (residual_now), other faces, or an
+/// edge new or moved. (Whether a kept one must be re-meshed with a re-meshed neighbour is the
+/// update's plan: app/update_local.cpp.)
+void add_residual_fates(const vt::AnalysisTopology& stored, const std::vector<reasoners::SweepPlan>& stored_sweeps,
+                        const vt::AnalysisTopology& fresh, const reasoners::Decomposition& decomposition, const Correspondence& c,
+                        double tol, std::vector<CellFate>& fates);
+
 /// §4.1, "inferred through ... the meshing constraints": a cell whose geometry is unchanged but
 /// whose mesh the variant's own recipe would make otherwise is re-meshed too, so that the
 /// update stays close to a fresh mesh of the variant: when its bands there have other heights
 /// (a level a removed feature had put through it), or its layers or the divisions round its
 /// source differ by more than a tenth (a thinner wall elsewhere asks for more layers through
 /// a sheet it shares a band with). The variant's recipe is solved without fixed values at the
-/// stored size; if it cannot be, nothing is marked.
+/// stored size; if it cannot be, nothing is marked. Pre: `fates` are cell_fates' (sweeps only).
 void mark_recipe_drift(const CommandLine& variant, const Pipeline& p, const Correspondence& c, const StoredMesh& sm,
                        std::vector<CellFate>& fates);
 

@@ -72,9 +72,11 @@ class Mesher {
     const bool all = wanted.empty();
     for (const auto& s : a_.sweeps)
       if (all || wanted.erase(s.cell)) chosen_.push_back(&s);
+    for (vt::ABodyId c : a_.residual)
+      if (all || wanted.erase(c)) chosen_residual_.push_back(c);
     VTM_REQUIRE(wanted.empty(), "mesh_cells: selected cell " +
                                     (wanted.empty() ? std::string() : std::to_string(wanted.begin()->value())) +
-                                    " is not swept by the recipe");
+                                    " is neither swept by the recipe nor residual");
   }
 
   /// The frozen faces (§5.3) as meshed faces over the frozen nodes' registry ids (1..f), and
@@ -282,8 +284,7 @@ class Mesher {
       out.volume.elements.reserve(hexes);
       out.scaled_jacobian.reserve(hexes);
       for (std::size_t c = 0; c < chosen_.size(); ++c) sweep_cell(*chosen_[c], static_cast<std::uint32_t>(c + 1), out);
-      if (selection_.cells.empty())  // residual cells are meshed with the whole model only
-        for (vt::ABodyId c : a_.residual) fill_cell(c, static_cast<std::uint32_t>(out.cells.size() + 1), out);
+      for (vt::ABodyId c : chosen_residual_) fill_cell(c, static_cast<std::uint32_t>(out.cells.size() + 1), out);
       for (const auto& [f, fm] : faces_)
         if (!frozen_faces_.count(f)) out.faces.push_back({f, fm.quads});
       renumber(out);
@@ -614,9 +615,8 @@ class Mesher {
     // A target shared with another sweep's end, or with a residual cell (which takes its
     // quads for pyramids), is meshed before the sweep: a copy of the source where it fits.
     std::set<vt::AFaceId> residual_faces;
-    if (selection_.cells.empty())
-      for (vt::ABodyId c : a_.residual)
-        for (const vt::AOrientedFace& of : t_.body(c).faces) residual_faces.insert(of.face);
+    for (vt::ABodyId c : chosen_residual_)
+      for (const vt::AOrientedFace& of : t_.body(c).faces) residual_faces.insert(of.face);
     auto shared = [&](const vt::SweepAttributes& s, vt::AFaceId f) {
       if (residual_faces.count(f)) return true;
       for (const auto& o : a_.sweeps)
@@ -976,6 +976,13 @@ class Mesher {
         }
         continue;
       }
+      // (A face shared with a swept cell that is not meshed now must be given frozen: its
+      // quads are in the kept mesh; triangles there would not meet them.)
+      for (vt::ABodyId other : t_.face(of.face).cells)
+        if (other.valid() && other != cell && std::none_of(a_.residual.begin(), a_.residual.end(), [&](vt::ABodyId r) { return r == other; }))
+          throw Unpaved{{"residual", where + ": face " + std::to_string(of.face.value()) + " is shared with swept cell " +
+                                         std::to_string(other.value()) + ", which is neither meshed now nor given frozen",
+                         {std::to_string(cell.value())}}};
       auto tri = triangles_.find(of.face);
       if (tri == triangles_.end()) tri = triangles_.emplace(of.face, triangulate(of.face, where)).first;
       for (std::array<std::uint32_t, 3> t : tri->second) {
@@ -1104,6 +1111,7 @@ class Mesher {
   const MeshNumbering& numbering_;
   const MeshSelection& selection_;
   std::vector<const vt::SweepAttributes*> chosen_;  // the sweeps of the selected cells
+  std::vector<vt::ABodyId> chosen_residual_;        // the selected residual cells, in the order of a_.residual
   std::set<vt::AFaceId> frozen_faces_;
   std::map<vt::AEdgeId, std::vector<Vec3>> frozen_edges_;  // the frozen nodes on a frozen face's edge
   std::map<vt::AFaceId, FaceMesh> faces_;

@@ -19,8 +19,11 @@
 /// Residual cells (no sweep, §3.5), last: the quads they share with hex cells get pyramids,
 /// their other faces are triangulated (hexmesh/triangle_face.h), and TetGen fills the rest
 /// (hexmesh/residual_fill.h); their elements are Pyramid5 and Tet4, their collectors after the
-/// sweeps'. Limitations: residual cells are meshed only with the whole model (a selection
-/// leaves them out); a residual cell with a curved face of its own is refused.
+/// sweeps'. A selection may name residual cells (the re-mesh of an update): their faces shared
+/// with frozen faces take pyramids on the frozen quads, those shared with re-meshed hex cells
+/// are meshed first, as in the whole model. Limitation: a face between a selected residual cell
+/// and a residual cell not selected cannot be frozen (its triangles are in no deck): the caller
+/// selects neighbouring residual cells together.
 #pragma once
 
 #include <vector>
@@ -48,7 +51,8 @@ struct FrozenFace {
 };
 
 /// What mesh_cells meshes (the re-mesh of an update, the paper §5.3).
-///   cells   the cells to mesh, each the cell of one sweep of the attributes; empty: every one
+///   cells   the cells to mesh, each the cell of one sweep of the attributes or one of its
+///           residual cells; empty: every one
 ///   frozen  face meshes kept as they are: the interfaces with the cells that are not re-meshed
 /// The default (everything, nothing frozen) is the mesh of the whole model.
 struct MeshSelection {
@@ -90,11 +94,12 @@ struct MeshNumbering {
 /// morphed between them). Then only the walls, sources and targets of the selected cells
 /// that are not frozen are meshed (a frozen source or target counts as meshed: it is copied
 /// or morphed from, never meshed again), and only the selected cells are swept.
-///   CellMeshes::cells   the selected cells in the order of a.sweeps (its size: the cells
-///                       meshed); a cell's hexes have property = its index there + 1, which
+///   CellMeshes::cells   the selected cells in the order of a.sweeps, then the selected
+///                       residual cells in the order of a.residual (its size: the cells
+///                       meshed); a cell's elements have property = its index there + 1, which
 ///                       the caller maps to its own collectors
 ///   CellMeshes::faces   the faces meshed now (never a frozen one), ascending face id
-/// Pre: every selected cell is the cell of a sweep of `a`, none twice; a frozen face is a face
+/// Pre: every selected cell is the cell of a sweep of `a` or one of a.residual, none twice; a frozen face is a face
 ///      of t, none twice, its quads' ids are ids of numbering.frozen; every edge of a frozen
 ///      face carries its divisions + 1 frozen nodes, from its start to its end (else
 ///      ContractError naming the face and the edge: the caller's recipe must keep them).

@@ -350,11 +350,12 @@ Expected<Decomposition> continue_decomposition(const kernel::Model& design, cons
     run_reasoners(design, t, options.sequence, options, out);
   }
   settle(design, t, out, trusted);
-  if (!out.residual.empty()) {
-    std::string why = "cell " + std::to_string(out.residual.front().value()) + " is left without a strategy";
-    if (!out.notes.empty()) why += " (" + out.notes.back() + ")";
-    return Diagnostic{"not_carried", why, {}};
-  }
+  // A cell no reasoner claims stays residual (§3.5: pyramids and tets fill it), as in a fresh
+  // decomposition; the note says which and why (the note before it: the cell whose carried
+  // plan no longer held, merged with its unclaimed neighbours and decomposed again).
+  const std::string last = out.notes.size() > carried.skipped.size() ? " (" + out.notes.back() + ")" : std::string();
+  for (vt::ABodyId b : out.residual)
+    out.notes.push_back("cell " + std::to_string(b.value()) + " is left residual: no reasoner claims it" + last);
   return out;
 }
 

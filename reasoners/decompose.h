@@ -52,10 +52,12 @@ Decomposition decompose(const kernel::Model& design, vt::AnalysisTopology& t, co
 /// supersets again (the claimed cells are left as they are). Then every plan is settled as
 /// decompose() settles its own (sweep ends matched, new and moved plans checked, overlaps).
 /// Notes: the operations the carry skipped, the cells decomposed again and why, and the
-/// reasoners' own notes. A cell left without a strategy gives a Diagnostic (code
-/// "not_carried") naming it; the caller then decomposes the variant afresh.
+/// reasoners' own notes. A cell no reasoner claims stays residual (out.residual, meshed with
+/// pyramids and tets as in a fresh decomposition), with a note naming it and the note before
+/// it (why its superset was decomposed again).
 /// Pre: carried = vt::carry_forward(before, design, ...); `stored` the plans made on `before`.
-/// Post: out.sweeps sorted by cell, one per alive cell of carried.topology; out.residual empty.
+/// Post: out.sweeps sorted by cell, and out.residual: one of them per alive cell of
+/// carried.topology.
 Expected<Decomposition> continue_decomposition(const kernel::Model& design, const vt::AnalysisTopology& before,
                                                vt::CarriedTopology& carried, const std::vector<SweepPlan>& stored,
                                                const DecomposeOptions& options);

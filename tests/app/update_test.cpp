@@ -382,7 +382,7 @@ TEST_CASE("app/update: an analysis-only change (Figure 5(e)): the gusset's size 
   require_near_fresh(dir, run, "angle_gusset", "-D gusset_size=31");
 }
 
-TEST_CASE("app/update: a part with a residual cell: no change changes nothing, and a change meshes it afresh and says why",
+TEST_CASE("app/update: a part with a residual cell: no change changes nothing, and a change re-meshes the residual cell locally",
           "[app][update]") {
   test::TempDir dir;
   const fs::path run = dir.path() / "run", scad = dir.path() / "plate_pyramid.scad";
@@ -396,14 +396,103 @@ TEST_CASE("app/update: a part with a residual cell: no change changes nothing, a
   REQUIRE(same.exit_code == 0);
   CHECK(same.output.find("no change") != std::string::npos);
   CHECK(snapshot(run) == before);
-  // A taller pyramid: the residual cell is not updated locally yet, so the variant is meshed
-  // afresh (every id above the stored ones), and report.json says why.
+  // A taller pyramid: the residual cell is re-meshed on the plate's frozen quads (its pyramids
+  // stand on them), the plate's cells keep their hexes card for card.
   const auto taller = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D apex=18"));
   INFO(taller.output);
   REQUIRE(taller.exit_code == 0);
-  const nlohmann::json u = read_json(run / "report.json").at("update");
-  CHECK(u.at("fallback") == "the variant has 1 residual cell(s), which are not updated locally yet");
-  CHECK(u.at("elements_kept") == 0);
-  CHECK(read_json(run / "report.json").at("elements").at("CTETRA").get<int>() > 0);
-  require_valid_update(run);
+  const nlohmann::json report = read_json(run / "report.json");
+  const nlohmann::json& u = report.at("update");
+  INFO(u.dump(2));
+  CHECK(u.at("fallback").is_null());
+  require_local_update(run, report["cells"].size() - 1);
+  std::set<std::int64_t> remeshed(u["remeshed_cells"].begin(), u["remeshed_cells"].end());
+  std::size_t residual = 0;
+  for (const auto& c : report["cells"])
+    if (c["strategy"] == "residual") {
+      ++residual;
+      CHECK(remeshed.count(c["id"].get<std::int64_t>()));
+    }
+  CHECK(residual == 1);
+  CHECK(u.at("elements_kept").get<std::size_t>() > 0);
+  CHECK(report.at("elements").at("CTETRA").get<int>() > 0);
+  CHECK(report.at("elements").at("CPYRAM").get<int>() > 0);
+}
+
+namespace {
+
+/// The ids of report.json's residual cells, and of the cells the update re-meshed.
+std::set<std::int64_t> residual_cells(const nlohmann::json& report) {
+  std::set<std::int64_t> out;
+  for (const auto& c : report["cells"])
+    if (c["strategy"] == "residual") out.insert(c["id"].get<std::int64_t>());
+  return out;
+}
+std::set<std::int64_t> remeshed_cells(const nlohmann::json& report) {
+  const auto& r = report["update"]["remeshed_cells"];
+  return {r.begin(), r.end()};
+}
+
+}  // namespace
+
+TEST_CASE("app/update: dome_plate's length or dome radius changed: updated in place, every cell re-meshed because every cell moved",
+          "[app][update]") {
+  // The dome stands centred on the plate: a longer plate moves it (and the column under it),
+  // a larger radius moves its foot on the plate. Every cell of the variant moved, so the rule
+  // re-meshes all three, the dome's residual cell included, in place (no fallback), with every
+  // new id above the stored ones.
+  for (const char* defines : {"-D length=90", "-D dome_r=20"}) {
+    INFO(defines);
+    test::TempDir dir;
+    const fs::path run = mesh_then_update(dir, "dome_plate", defines);
+    const nlohmann::json report = read_json(run / "report.json");
+    const auto& u = report["update"];
+    INFO(u.dump(2));
+    CHECK(u["fallback"].is_null());
+    require_valid_update(run);
+    const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
+    REQUIRE(residual.size() == 1);
+    CHECK(remeshed.count(*residual.begin()));
+    CHECK(remeshed.size() == report["cells"].size());
+    CHECK(u["classification"]["cells"]["original"] == 0);
+    CHECK(u["elements_kept"] == 0);
+    CHECK(report["elements"]["CTETRA"].get<int>() > 0);
+    CHECK(report["elements"]["CPYRAM"].get<int>() > 0);
+    require_near_fresh(dir, run, "dome_plate", defines);
+  }
+}
+
+TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, the plate beside it kept card for card",
+          "[app][update]") {
+  // A box boss on a plate (one sweep through the boss and the plate's column under it). Its top
+  // shrunk to 3 of 10 (walls 54 degrees off the sweep, steeper than a tapered sweep takes) the
+  // cell is invalid, no reasoner claims the boss and its column: one residual cell, re-meshed
+  // with pyramids on the plate's frozen quads; the plate's cell keeps every card.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run", scad = dir.path() / "boss.scad";
+  std::ofstream(scad) << "top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) polyhedron(points = [[-10, -10, 0], "
+                         "[10, -10, 0], [10, 10, 0], [-10, 10, 0], [-top, -top, 5], [top, -top, 5], [top, top, 5], [-top, top, 5]], "
+                         "faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], [1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]]); }\n";
+  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
+  const nlohmann::json stored = read_json(run / "report.json");
+  REQUIRE(residual_cells(stored).empty());
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D top=3"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json report = read_json(run / "report.json");
+  const auto& u = report["update"];
+  INFO(u.dump(2));
+  require_local_update(run, 1);
+  const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
+  REQUIRE(residual.size() == 1);
+  CHECK(remeshed == residual);  // the residual cell alone re-meshed
+  // The kept cells' elements: every element of the stored plate cell (thin-sheet), kept.
+  std::size_t plate = 0;
+  for (const auto& c : stored["cells"])
+    if (c["reasoner"] == "thin-sheet") plate += c["elements"].get<std::size_t>();
+  CHECK(plate > 0);
+  CHECK(u["elements_kept"].get<std::size_t>() == plate);
+  CHECK(u["classification"]["cells"]["original"] == 1);
+  CHECK(report["elements"]["CPYRAM"].get<int>() > 0);  // on the plate's frozen quads
+  CHECK(report["elements"]["CTETRA"].get<int>() > 0);
 }
