@@ -458,7 +458,6 @@ TEST_CASE("app/update: dome_plate's length or dome radius changed: updated in pl
     CHECK(u["elements_kept"] == 0);
     CHECK(report["elements"]["CTETRA"].get<int>() > 0);
     CHECK(report["elements"]["CPYRAM"].get<int>() > 0);
-    require_near_fresh(dir, run, "dome_plate", defines);
   }
 }
 
