@@ -495,3 +495,31 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
   CHECK(report["elements"]["CPYRAM"].get<int>() > 0);  // on the plate's frozen quads
   CHECK(report["elements"]["CTETRA"].get<int>() > 0);
 }
+
+TEST_CASE("app/update: a residual cell away from the change keeps its pyramids and tets card for card", "[app][update]") {
+  // A stepped plate: a pyramid (a residual cell with the thin section's column under it) on
+  // the thin section, a hole through the thick one. The hole's diameter re-meshes the thick
+  // section's cell; the thin section is kept, and the residual cell, which touches no
+  // re-meshed cell, keeps its elements like any kept cell.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run", scad = dir.path() / "stepped_pyramid.scad";
+  std::ofstream(scad) << "hole_d = 8;\ndifference() { union() { cube([50, 40, 5]); translate([50, 0, 0]) cube([50, 40, 10]); "
+                         "translate([10, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, 15]], "
+                         "faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2, 3]]); }\n"
+                         "translate([80, 20, -1]) cylinder(d = hole_d, h = 12, $fn = 24); }\n";
+  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
+  const nlohmann::json stored = read_json(run / "report.json");
+  REQUIRE(residual_cells(stored).size() == 1);
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D hole_d=10"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json report = read_json(run / "report.json");
+  INFO(report["update"].dump(2));
+  require_local_update(run, 1);  // the kept collectors, the residual one included, byte for byte
+  const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
+  REQUIRE(residual.size() == 1);
+  CHECK(!remeshed.count(*residual.begin()));
+  CHECK(report["elements"]["CTETRA"] == stored["elements"]["CTETRA"]);
+  CHECK(report["elements"]["CPYRAM"] == stored["elements"]["CPYRAM"]);
+  CHECK(report["update"]["classification"]["cells"]["original"] == 2);
+}
