@@ -465,8 +465,9 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
           "[app][update]") {
   // A box boss on a plate (one sweep through the boss and the plate's column under it). Its top
   // shrunk to 3 of 10 (walls 54 degrees off the sweep, steeper than a tapered sweep takes) the
-  // cell is invalid, no reasoner claims the boss and its column: one residual cell, re-meshed
-  // with pyramids on the plate's frozen quads; the plate's cell keeps every card.
+  // cell is invalid: decomposed again, its column is cut off at the plate's top and swept, the
+  // boss is one residual cell, meshed with pyramids on the column's quads; the plate's cell
+  // keeps every card.
   test::TempDir dir;
   const fs::path run = dir.path() / "run", scad = dir.path() / "boss.scad";
   std::ofstream(scad) << "top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) polyhedron(points = [[-10, -10, 0], "
@@ -481,10 +482,11 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
   const nlohmann::json report = read_json(run / "report.json");
   const auto& u = report["update"];
   INFO(u.dump(2));
-  require_local_update(run, 1);
+  require_local_update(run, 2);
   const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
   REQUIRE(residual.size() == 1);
-  CHECK(remeshed == residual);  // the residual cell alone re-meshed
+  CHECK(remeshed.size() == 2);  // the residual boss and the column under it, nothing else
+  CHECK(remeshed.count(*residual.begin()));
   // The kept cells' elements: every element of the stored plate cell (thin-sheet), kept.
   std::size_t plate = 0;
   for (const auto& c : stored["cells"])
@@ -497,10 +499,10 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
 }
 
 TEST_CASE("app/update: a residual cell away from the change keeps its pyramids and tets card for card", "[app][update]") {
-  // A stepped plate: a pyramid (a residual cell with the thin section's column under it) on
-  // the thin section, a hole through the thick one. The hole's diameter re-meshes the thick
-  // section's cell; the thin section is kept, and the residual cell, which touches no
-  // re-meshed cell, keeps its elements like any kept cell.
+  // A stepped plate: a pyramid (a residual cell on the thin section's column, swept) on the
+  // thin section, a hole through the thick one. The hole's diameter re-meshes the thick
+  // section's cell; the thin section and the column are kept, and the residual cell, which
+  // touches no re-meshed cell, keeps its elements like any kept cell.
   test::TempDir dir;
   const fs::path run = dir.path() / "run", scad = dir.path() / "stepped_pyramid.scad";
   std::ofstream(scad) << "hole_d = 8;\ndifference() { union() { cube([50, 40, 5]); translate([50, 0, 0]) cube([50, 40, 10]); "
@@ -521,5 +523,5 @@ TEST_CASE("app/update: a residual cell away from the change keeps its pyramids a
   CHECK(!remeshed.count(*residual.begin()));
   CHECK(report["elements"]["CTETRA"] == stored["elements"]["CTETRA"]);
   CHECK(report["elements"]["CPYRAM"] == stored["elements"]["CPYRAM"]);
-  CHECK(report["update"]["classification"]["cells"]["original"] == 2);
+  CHECK(report["update"]["classification"]["cells"]["original"] == 3);
 }
