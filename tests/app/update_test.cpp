@@ -498,6 +498,44 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
   CHECK(report["elements"]["CTETRA"].get<int>() > 0);
 }
 
+TEST_CASE("app/update: Figure 11 with two opposite bosses: both made unsweepable, the plate beside them kept card for card",
+          "[app][update]") {
+  // The paper's Figure 11: a box boss on each face of a plate, one above the other, are one
+  // sweep with the plate's column between them. Both tops shrunk to 3 of 10 (walls 54 degrees
+  // off the sweep) the cell is invalid: decomposed again, the column is swept and each boss is
+  // a residual cell on it; the plate's cell keeps every card.
+  test::TempDir dir;
+  const fs::path run = dir.path() / "run", scad = dir.path() / "two_bosses.scad";
+  const std::string boss = "polyhedron(points = [[-10, -10, 0], [10, -10, 0], [10, 10, 0], [-10, 10, 0], [-top, -top, 5], "
+                           "[top, -top, 5], [top, top, 5], [-top, top, 5]], faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], "
+                           "[1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]]);";
+  std::ofstream(scad) << "top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) " << boss
+                      << " translate([30, 20, 0]) mirror([0, 0, 1]) " << boss << " }\n";
+  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
+  const nlohmann::json stored = read_json(run / "report.json");
+  REQUIRE(residual_cells(stored).empty());
+  REQUIRE(stored["cells"].size() == 2);  // the plate, and the column through both bosses
+  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D top=3"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json report = read_json(run / "report.json");
+  const auto& u = report["update"];
+  INFO(u.dump(2));
+  require_local_update(run, 3);
+  const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
+  CHECK(residual.size() == 2);
+  CHECK(remeshed.size() == 3);  // the two bosses and the column between them
+  for (auto c : residual) CHECK(remeshed.count(c));
+  std::size_t plate = 0;
+  for (const auto& c : stored["cells"])
+    if (c["reasoner"] == "thin-sheet") plate += c["elements"].get<std::size_t>();
+  CHECK(plate > 0);
+  CHECK(u["elements_kept"].get<std::size_t>() == plate);
+  CHECK(u["classification"]["cells"]["original"] == 1);
+  CHECK(u["classification"]["cells"]["deprecated"] == 1);  // the invalid column through both
+  CHECK(report["elements"]["CPYRAM"].get<int>() > 0);
+}
+
 TEST_CASE("app/update: a residual cell away from the change keeps its pyramids and tets card for card", "[app][update]") {
   // A stepped plate: a pyramid (a residual cell on the thin section's column, swept) on the
   // thin section, a hole through the thick one. The hole's diameter re-meshes the thick
