@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/support/external_tools.h"
+#include "tests/support/mesh_runs.h"
 #include "tests/support/test_paths.h"
 
 using namespace vtm;
@@ -21,18 +22,14 @@ namespace {
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-/// `vtmesh mesh` exits 0 and `vtmesh check --ref` passes on its deck.
+/// `vtmesh mesh` exits 0 and `vtmesh check --ref` passes on its deck with every GRID used
+/// (tests/support/mesh_runs.h).
 void require_valid(const std::string& name, const std::string& source) {
   INFO("part " << name << ":\n" << source);
   test::TempDir dir;
-  const fs::path scad = dir.path() / (name + ".scad"), run = dir.path() / "run";
+  const fs::path scad = dir.path() / (name + ".scad");
   std::ofstream(scad) << source;
-  const auto mesh = test::run_command(q(test::vtmesh_binary()) + " mesh " + q(scad) + " -o " + q(run));
-  INFO(mesh.output);
-  REQUIRE(mesh.exit_code == 0);
-  const auto check = test::vtmesh_check(dir.path(), q(run / "mesh.bdf") + " --ref " + q(run / "model.stl"));
-  INFO(check.output);
-  CHECK(check.exit_code == 0);
+  test::require_valid_mesh(scad, dir.path() / "run");
 }
 
 }  // namespace
