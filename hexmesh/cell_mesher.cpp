@@ -727,14 +727,13 @@ class Mesher {
       fm.quads.push_back(r);
     }
     // Every quad of the image turns the way its original does, convex.
-    const auto& p2 = nodes_.points();
     for (std::size_t i = 0; i < fm.quads.size(); ++i) {
       const auto& a = faces_.at(from).quads[i];
       const auto& b = fm.quads[i];
       auto corners = [&](const std::array<std::uint32_t, 4>& q) {
-        return std::array<Vec3, 4>{p2[q[0] - 1], p2[q[1] - 1], p2[q[2] - 1], p2[q[3] - 1]};
+        return std::array<Vec3, 4>{pts[q[0] - 1], pts[q[1] - 1], pts[q[2] - 1], pts[q[3] - 1]};
       };
-      const Vec3 na = kernel::cross(p2[a[2] - 1] - p2[a[0] - 1], p2[a[3] - 1] - p2[a[1] - 1]);
+      const Vec3 na = kernel::cross(pts[a[2] - 1] - pts[a[0] - 1], pts[a[3] - 1] - pts[a[1] - 1]);
       const Vec3 n = kernel::dot(na, fr.n) >= 0 ? fr.n : -1.0 * fr.n;
       if (!(quad_scaled_jacobian(corners(b), n) > kMinImageJacobian))
         throw Unpaved{{"tapered",

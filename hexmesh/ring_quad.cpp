@@ -1,32 +1,22 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "hexmesh/ring_quad.h"
 
-#include "hexmesh/mapped_quad.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "hexmesh/mapped_quad.h"
+#include "hexmesh/quality.h"
 
 namespace vtm::hexmesh {
 namespace {
 
 using kernel::Vec3;
 
-/// The smallest sine of the quad's corners about n (negative at a reflex or inverted corner).
-double corner_sine(const std::array<Vec3, 4>& q, Vec3 n) {
-  double worst = 1;
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 a = q[(i + 3) % 4] - q[i], b = q[(i + 1) % 4] - q[i];
-    const double scale = kernel::norm(a) * kernel::norm(b);
-    worst = std::min(worst, scale > 0 ? kernel::dot(kernel::cross(b, a), n) / scale : 0.0);
-  }
-  return worst;
-}
-
-/// The worst corner sine of m's quads about n.
+/// The worst corner sine of m's quads about n (their scaled Jacobians, hexmesh/quality.h).
 double worst_corner(const QuadMesh& m, Vec3 n) {
   double worst = 1;
   for (const auto& q : m.quads)
-    worst = std::min(worst, corner_sine({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]}, n));
+    worst = std::min(worst, quad_scaled_jacobian({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]}, n));
   return worst;
 }
 
@@ -78,7 +68,7 @@ std::optional<QuadMesh> disk_quad_at(const std::vector<Vec3>& loop, Vec3 normal,
   for (const auto& r : core.quads) m.quads.push_back({from_core(r[0]), from_core(r[1]), from_core(r[2]), from_core(r[3])});
   // The ring's rows face the normal; the core faces it when the loop runs counter-clockwise.
   const auto& first = m.quads[ring_quads];
-  if (corner_sine({m.points[first[0]], m.points[first[1]], m.points[first[2]], m.points[first[3]]}, normal) < 0)
+  if (quad_scaled_jacobian({m.points[first[0]], m.points[first[1]], m.points[first[2]], m.points[first[3]]}, normal) < 0)
     for (std::size_t i = ring_quads; i < m.quads.size(); ++i) std::swap(m.quads[i][1], m.quads[i][3]);
   return m;
 }
@@ -135,10 +125,10 @@ std::optional<QuadMesh> ring_quad(const std::vector<std::vector<Vec3>>& loops, V
   auto corners = [&](const std::array<std::uint32_t, 4>& q) {
     return std::array<Vec3, 4>{m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]};
   };
-  if (corner_sine(corners(m.quads[0]), normal) < 0)
+  if (quad_scaled_jacobian(corners(m.quads[0]), normal) < 0)
     for (auto& q : m.quads) std::swap(q[1], q[3]);
   for (const auto& q : m.quads)
-    if (!(corner_sine(corners(q), normal) > min_corner_sine)) return std::nullopt;
+    if (!(quad_scaled_jacobian(corners(q), normal) > min_corner_sine)) return std::nullopt;
   return m;
 }
 
