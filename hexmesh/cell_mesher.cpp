@@ -382,7 +382,7 @@ class Mesher {
     if (t_.face(w).loops.size() == 2) return mesh_ring_wall(s, w);
     const WallSides ws = wall_sides(s, w);
     const auto& pts = ws.sides;
-    if (!tapered(s)) {
+    if (!vt::is_tapered(t_, s)) {
       MappedQuadOptions opt;
       opt.corner_tolerance = 1e-6;
       faces_[w] = register_mesh(mapped_quad(pts, opt));
@@ -495,13 +495,6 @@ class Mesher {
     faces_[w] = fm;
   }
 
-  /// Whether s is a tapered sweep (reasoners/sweepable.h): a wall of it does not contain its
-  /// direction, so its target is not its source moved but the source's image through the
-  /// walls.
-  bool tapered(const vt::SweepAttributes& s) const {
-    return std::any_of(s.walls.begin(), s.walls.end(),
-                       [&](vt::AFaceId w) { return !kernel::contains_direction(t_.face(w).surface, s.direction); });
-  }
 
   /// The node pairs (source end, target end) that the walls of tapered sweep s join: along
   /// each wall from its bottom chain to its top chain (every wall of a tapered sweep spans it
@@ -629,7 +622,7 @@ class Mesher {
         const vt::SweepAttributes& s = *sp;
         const bool src = faces_.count(s.source) > 0, tgt = faces_.count(s.target) > 0;
         const Vec3 shift = s.length * s.direction;
-        if (tapered(s) && src != tgt) {  // the other end is the image of the meshed one
+        if (vt::is_tapered(t_, s) && src != tgt) {  // the other end is the image of the meshed one
           image_through_walls(s, src);
           changed = true;
         } else if (!src && tgt) {
@@ -650,7 +643,7 @@ class Mesher {
       mesh_paved((*next)->source);
       // A source paved on its own sweeps by translation unless its target was meshed apart
       // (or is the image of a tapered sweep, on the next round).
-      if (!faces_.count((*next)->target) && !tapered(**next)) translated_.insert((*next)->cell);
+      if (!faces_.count((*next)->target) && !vt::is_tapered(t_, **next)) translated_.insert((*next)->cell);
     }
     // A target left to the sweep whose edges do not carry the source's nodes moved (see
     // copy_fits) is meshed on its own; the sweep blends onto it.
@@ -871,7 +864,7 @@ class Mesher {
     }
     // Seeds: the nodes of the source's edges on the target's; in a tapered sweep, what its
     // walls join.
-    std::map<std::uint32_t, std::uint32_t> seeds = tapered(s) ? wall_columns(s) : std::map<std::uint32_t, std::uint32_t>{};
+    std::map<std::uint32_t, std::uint32_t> seeds = vt::is_tapered(t_, s) ? wall_columns(s) : std::map<std::uint32_t, std::uint32_t>{};
     for (const auto& tw : tr_.translated_edges(s.source, s.target, s.length * s.direction, tol_)) {
       const auto from = edge_points(tw.edge), to = edge_points(tw.image);
       VTM_REQUIRE(from.size() == to.size(), "mesh_cells: cell " + std::to_string(s.cell.value()) + ": edge " +

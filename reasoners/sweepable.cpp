@@ -57,11 +57,6 @@ bool tapers_along(const kernel::Surface& s, Vec3 d) {
   return false;
 }
 
-bool is_tapered(const vt::AnalysisTopology& t, const SweepPlan& plan) {
-  return std::any_of(plan.walls.begin(), plan.walls.end(),
-                     [&](vt::AFaceId w) { return !contains_direction(t.face(w).surface, plan.direction); });
-}
-
 namespace {
 
 /// Whether the mesher can map wall w along the sweep (hexmesh/cell_mesher.h): one loop that

@@ -31,10 +31,7 @@ inline constexpr double kMaxTaperRadians = 45.5 * 3.14159265358979323846 / 180;
 /// kMaxTaperRadians off d; a wall that contains d is not tapered. Pre: d unit.
 bool tapers_along(const kernel::Surface& s, kernel::Vec3 d);
 
-/// Whether the plan is tapered: one of its walls tapers along the sweep instead of containing
-/// its direction. Its target is then not its source moved but the source's image through the
-/// walls (hexmesh::mesh_cells maps it so).
-bool is_tapered(const vt::AnalysisTopology& t, const SweepPlan& plan);
+using vt::is_tapered;  // a wall tapers instead of containing the direction (vt/mesh_attributes.h)
 
 /// Whether every wall of the plan is mappable along the sweep: it contains the direction, or
 /// tapers along it (then every wall runs from the source's height to the target's); and it has one loop running

@@ -4,9 +4,11 @@
 /// meshing recipe (§3.4: edge divisions, layers, paved faces).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "kernel/surface.h"
 #include "kernel/vec3.h"
 #include "vt/analysis_topology.h"
 
@@ -22,6 +24,14 @@ struct SweepAttributes {
   std::string reasoner;        // "thin-sheet" or "sweepable"
   friend bool operator==(const SweepAttributes&, const SweepAttributes&) = default;
 };
+
+/// Whether the sweep is tapered: a wall of it does not contain its direction (a cone about it,
+/// a plane slanted to it; reasoners/sweepable.h), so its target is not its source moved but
+/// the source's image through the walls (hexmesh::mesh_cells maps it so).
+inline bool is_tapered(const AnalysisTopology& t, const SweepAttributes& s) {
+  return std::any_of(s.walls.begin(), s.walls.end(),
+                     [&](AFaceId w) { return !kernel::contains_direction(t.face(w).surface, s.direction); });
+}
 
 /// A band of a swept cell: layers between two heights along its direction.
 struct Band {
