@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "kernel/planar_geometry.h"
 #include "kernel/union_find.h"
@@ -38,10 +39,7 @@ struct Levels {
 
 Levels levels_of(const AnalysisTopology& t, ABodyId cell, Vec3 d, double tol) {
   Levels out;
-  for (const vt::AOrientedFace& of : t.body(cell).faces) {
-    const auto [a, b] = extent_along(t, of.face, d);
-    out.z0 = std::min(out.z0, a), out.z1 = std::max(out.z1, b);
-  }
+  std::tie(out.z0, out.z1) = cell_extent_along(t, cell, d);
   for (const vt::AOrientedFace& of : t.body(cell).faces) {
     if (!is_level(t, of.face, d)) continue;
     const double z = height(t, of.face, d);

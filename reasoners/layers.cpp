@@ -56,11 +56,7 @@ bool edges_follow(const AnalysisTopology& t, AFaceId f, Vec3 d, double tol) {
 std::optional<Vec3> plane_direction(const AnalysisTopology& t, AFaceId f) {
   const auto* p = std::get_if<kernel::Plane>(&t.face(f).surface);
   if (!p) return std::nullopt;
-  Vec3 d = p->normal;
-  const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
-                     : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
-                                                                                       : d.z;
-  return big < 0 ? -d : d;
+  return canonical_direction(p->normal);
 }
 
 /// A face's extent along d: its facets' for a design face (a cap's top is on no edge of it),
@@ -104,13 +100,10 @@ namespace {
 
 /// The heights of the cell's level faces strictly inside its height range, ascending.
 std::vector<double> interior_levels(const AnalysisTopology& t, ABodyId cell, Vec3 d, double tol) {
-  double lo = 1e300, hi = -1e300;
+  const auto [lo, hi] = cell_extent_along(t, cell, d);
   std::vector<double> levels;
-  for (AFaceId f : faces_of_cell(t, cell)) {
-    const auto [a, b] = extent_along(t, f, d);
-    lo = std::min(lo, a), hi = std::max(hi, b);
-    if (is_level(t, f, d)) levels.push_back(a);
-  }
+  for (AFaceId f : faces_of_cell(t, cell))
+    if (is_level(t, f, d)) levels.push_back(extent_along(t, f, d).first);
   std::sort(levels.begin(), levels.end());
   std::vector<double> out;
   for (double z : levels)

@@ -34,9 +34,7 @@ std::vector<Vec3> cylinder_axes(const vt::AnalysisTopology& t, ABodyId cell) {
   for (const vt::AOrientedFace& of : t.body(cell).faces) {
     const auto* c = std::get_if<kernel::Cylinder>(&t.face(of.face).surface);
     if (!c) continue;
-    Vec3 a = kernel::normalized(c->axis);
-    const double big = std::abs(a.x) >= std::abs(a.y) && std::abs(a.x) >= std::abs(a.z) ? a.x : std::abs(a.y) >= std::abs(a.z) ? a.y : a.z;
-    if (big < 0) a = -1.0 * a;
+    const Vec3 a = canonical_direction(kernel::normalized(c->axis));
     if (std::none_of(out.begin(), out.end(), [&](Vec3 b) { return kernel::norm(kernel::cross(a, b)) < 1e-9; })) out.push_back(a);
   }
   return out;
@@ -91,11 +89,7 @@ ABodyId piece_holding(const vt::AnalysisTopology& t, std::size_t before, Vec3 a,
   for (std::size_t b = before; b < t.body_count(); ++b) {
     const ABodyId c(static_cast<std::uint32_t>(b));
     if (!t.body(c).alive) continue;
-    double lo = 1e300, hi = -1e300;
-    for (const vt::AOrientedFace& of : t.body(c).faces) {
-      const auto [flo, fhi] = extent_along(t, of.face, a);
-      lo = std::min(lo, flo), hi = std::max(hi, fhi);
-    }
+    const auto [lo, hi] = cell_extent_along(t, c, a);
     if (lo < h - tol && hi > h + tol) return c;
   }
   return {};

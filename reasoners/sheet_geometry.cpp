@@ -88,6 +88,22 @@ std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceI
   return {lo, hi};
 }
 
+std::pair<double, double> cell_extent_along(const vt::AnalysisTopology& t, vt::ABodyId c, Vec3 d) {
+  double lo = 1e300, hi = -1e300;
+  for (const vt::AOrientedFace& of : t.body(c).faces) {
+    const auto [a, b] = extent_along(t, of.face, d);
+    lo = std::min(lo, a), hi = std::max(hi, b);
+  }
+  return {lo, hi};
+}
+
+Vec3 canonical_direction(Vec3 d) {
+  const double big = std::abs(d.x) >= std::abs(d.y) && std::abs(d.x) >= std::abs(d.z) ? d.x
+                     : std::abs(d.y) >= std::abs(d.z)                                  ? d.y
+                                                                                       : d.z;
+  return big < 0 ? -d : d;
+}
+
 vt::ABodyId cell_holding(const vt::AnalysisTopology& t, const std::vector<vt::CutPiece>& sheet) {
   auto holds = [&](vt::ABodyId c) {
     for (const vt::CutPiece& piece : sheet)

@@ -39,6 +39,13 @@ bool bounds(const vt::AnalysisTopology& t, vt::AFaceId f, vt::ABodyId c);
 /// The range [min, max] of dot(q, d) over the points q of face f's boundary polylines.
 std::pair<double, double> extent_along(const vt::AnalysisTopology& t, vt::AFaceId f, kernel::Vec3 d);
 
+/// The same over every face of cell c.
+std::pair<double, double> cell_extent_along(const vt::AnalysisTopology& t, vt::ABodyId c, kernel::Vec3 d);
+
+/// d or -d, whichever has its largest component positive: one direction for both (layers and
+/// sweeps along d and -d are the same).
+kernel::Vec3 canonical_direction(kernel::Vec3 d);
+
 /// The alive cell, lowest id first, whose faces use every edge of a cutting sheet that is not
 /// an orphan (orphans run through the cell's inside) and that the sheet separates; if none
 /// it separates, the first whose faces use them; invalid if none. (A sheet whose edges lie
