@@ -461,6 +461,46 @@ TEST_CASE("app/update: dome_plate's length or dome radius changed: updated in pl
   }
 }
 
+namespace {
+
+/// A part written by the test, meshed at --size 2.5 into DIR/run: the run, the model and the
+/// run's report.json as stored.
+struct PartRun {
+  fs::path run, scad;
+  nlohmann::json stored;
+};
+PartRun mesh_part(const test::TempDir& dir, const std::string& name, const std::string& source) {
+  PartRun p{dir.path() / "run", dir.path() / (name + ".scad"), {}};
+  std::ofstream(p.scad) << source;
+  REQUIRE(test::run_command(vtmesh("mesh " + quoted(p.scad) + " --size 2.5 -o " + quoted(p.run))).exit_code == 0);
+  p.stored = read_json(p.run / "report.json");
+  return p;
+}
+
+/// `vtmesh update RUN MODEL <defines>` succeeds; the updated report.json.
+nlohmann::json update_part(const PartRun& p, const std::string& defines) {
+  const auto r = test::run_command(vtmesh("update " + quoted(p.run) + " " + quoted(p.scad) + " " + defines));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return read_json(p.run / "report.json");
+}
+
+/// The elements of the stored run's thin-sheet cells (the plate beside a boss).
+std::size_t thin_sheet_elements(const nlohmann::json& stored) {
+  std::size_t n = 0;
+  for (const auto& c : stored["cells"])
+    if (c["reasoner"] == "thin-sheet") n += c["elements"].get<std::size_t>();
+  return n;
+}
+
+/// A box boss 20 x 20 at its foot, 5 high, its top `top` across (an OpenSCAD variable).
+constexpr const char* kBoxBoss =
+    "polyhedron(points = [[-10, -10, 0], [10, -10, 0], [10, 10, 0], [-10, 10, 0], [-top, -top, 5], [top, -top, 5], "
+    "[top, top, 5], [-top, top, 5]], faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], [1, 5, 6, 2], [2, 6, 7, 3], "
+    "[3, 7, 4, 0]]);";
+
+}  // namespace
+
 TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, the plate beside it kept card for card",
           "[app][update]") {
   // A box boss on a plate (one sweep through the boss and the plate's column under it). Its top
@@ -469,28 +509,19 @@ TEST_CASE("app/update: Figure 11, a swept boss made unsweepable turns residual, 
   // boss is one residual cell, meshed with pyramids on the column's quads; the plate's cell
   // keeps every card.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run", scad = dir.path() / "boss.scad";
-  std::ofstream(scad) << "top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) polyhedron(points = [[-10, -10, 0], "
-                         "[10, -10, 0], [10, 10, 0], [-10, 10, 0], [-top, -top, 5], [top, -top, 5], [top, top, 5], [-top, top, 5]], "
-                         "faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], [1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]]); }\n";
-  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
-  const nlohmann::json stored = read_json(run / "report.json");
-  REQUIRE(residual_cells(stored).empty());
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D top=3"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
-  const nlohmann::json report = read_json(run / "report.json");
+  const PartRun p = mesh_part(dir, "boss", std::string("top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) ") +
+                                               kBoxBoss + " }\n");
+  REQUIRE(residual_cells(p.stored).empty());
+  const nlohmann::json report = update_part(p, "-D top=3");
   const auto& u = report["update"];
   INFO(u.dump(2));
-  require_local_update(run, 2);
+  require_local_update(p.run, 2);
   const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
   REQUIRE(residual.size() == 1);
   CHECK(remeshed.size() == 2);  // the residual boss and the column under it, nothing else
   CHECK(remeshed.count(*residual.begin()));
   // The kept cells' elements: every element of the stored plate cell (thin-sheet), kept.
-  std::size_t plate = 0;
-  for (const auto& c : stored["cells"])
-    if (c["reasoner"] == "thin-sheet") plate += c["elements"].get<std::size_t>();
+  const std::size_t plate = thin_sheet_elements(p.stored);
   CHECK(plate > 0);
   CHECK(u["elements_kept"].get<std::size_t>() == plate);
   CHECK(u["classification"]["cells"]["original"] == 1);
@@ -505,30 +536,19 @@ TEST_CASE("app/update: Figure 11 with two opposite bosses: both made unsweepable
   // off the sweep) the cell is invalid: decomposed again, the column is swept and each boss is
   // a residual cell on it; the plate's cell keeps every card.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run", scad = dir.path() / "two_bosses.scad";
-  const std::string boss = "polyhedron(points = [[-10, -10, 0], [10, -10, 0], [10, 10, 0], [-10, 10, 0], [-top, -top, 5], "
-                           "[top, -top, 5], [top, top, 5], [-top, top, 5]], faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], "
-                           "[1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]]);";
-  std::ofstream(scad) << "top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) " << boss
-                      << " translate([30, 20, 0]) mirror([0, 0, 1]) " << boss << " }\n";
-  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
-  const nlohmann::json stored = read_json(run / "report.json");
-  REQUIRE(residual_cells(stored).empty());
-  REQUIRE(stored["cells"].size() == 2);  // the plate, and the column through both bosses
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D top=3"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
-  const nlohmann::json report = read_json(run / "report.json");
+  const PartRun p = mesh_part(dir, "two_bosses", std::string("top = 10;\nunion() { cube([60, 40, 5]); translate([30, 20, 5]) ") +
+                                                     kBoxBoss + " translate([30, 20, 0]) mirror([0, 0, 1]) " + kBoxBoss + " }\n");
+  REQUIRE(residual_cells(p.stored).empty());
+  REQUIRE(p.stored["cells"].size() == 2);  // the plate, and the column through both bosses
+  const nlohmann::json report = update_part(p, "-D top=3");
   const auto& u = report["update"];
   INFO(u.dump(2));
-  require_local_update(run, 3);
+  require_local_update(p.run, 3);
   const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
   CHECK(residual.size() == 2);
   CHECK(remeshed.size() == 3);  // the two bosses and the column between them
   for (auto c : residual) CHECK(remeshed.count(c));
-  std::size_t plate = 0;
-  for (const auto& c : stored["cells"])
-    if (c["reasoner"] == "thin-sheet") plate += c["elements"].get<std::size_t>();
+  const std::size_t plate = thin_sheet_elements(p.stored);
   CHECK(plate > 0);
   CHECK(u["elements_kept"].get<std::size_t>() == plate);
   CHECK(u["classification"]["cells"]["original"] == 1);
@@ -542,20 +562,17 @@ TEST_CASE("app/update: a residual cell away from the change keeps its pyramids a
   // section's cell; the thin section and the column are kept, and the residual cell, which
   // touches no re-meshed cell, keeps its elements like any kept cell.
   test::TempDir dir;
-  const fs::path run = dir.path() / "run", scad = dir.path() / "stepped_pyramid.scad";
-  std::ofstream(scad) << "hole_d = 8;\ndifference() { union() { cube([50, 40, 5]); translate([50, 0, 0]) cube([50, 40, 10]); "
-                         "translate([10, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, 15]], "
-                         "faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2, 3]]); }\n"
-                         "translate([80, 20, -1]) cylinder(d = hole_d, h = 12, $fn = 24); }\n";
-  REQUIRE(test::run_command(vtmesh("mesh " + quoted(scad) + " --size 2.5 -o " + quoted(run))).exit_code == 0);
-  const nlohmann::json stored = read_json(run / "report.json");
+  const PartRun p =
+      mesh_part(dir, "stepped_pyramid",
+                "hole_d = 8;\ndifference() { union() { cube([50, 40, 5]); translate([50, 0, 0]) cube([50, 40, 10]); "
+                "translate([10, 10, 5]) polyhedron(points = [[0, 0, 0], [20, 0, 0], [20, 20, 0], [0, 20, 0], [10, 10, 15]], "
+                "faces = [[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2, 3]]); }\n"
+                "translate([80, 20, -1]) cylinder(d = hole_d, h = 12, $fn = 24); }\n");
+  const nlohmann::json& stored = p.stored;
   REQUIRE(residual_cells(stored).size() == 1);
-  const auto r = test::run_command(vtmesh("update " + quoted(run) + " " + quoted(scad) + " -D hole_d=10"));
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
-  const nlohmann::json report = read_json(run / "report.json");
+  const nlohmann::json report = update_part(p, "-D hole_d=10");
   INFO(report["update"].dump(2));
-  require_local_update(run, 1);  // the kept collectors, the residual one included, byte for byte
+  require_local_update(p.run, 1);  // the kept collectors, the residual one included, byte for byte
   const auto residual = residual_cells(report), remeshed = remeshed_cells(report);
   REQUIRE(residual.size() == 1);
   CHECK(!remeshed.count(*residual.begin()));
