@@ -44,7 +44,6 @@ std::vector<Vec3> cylinder_axes(const vt::AnalysisTopology& t, ABodyId cell) {
 /// beside it needs a cap.
 std::optional<SlenderRun> slender_run(const vt::AnalysisTopology& t, ABodyId cell, Vec3 a, double tol) {
   std::vector<std::pair<double, double>> ends;  // extents along a
-  double wide = 0;
   std::vector<Vec3> wall_points;
   for (const vt::AOrientedFace& of : t.body(cell).faces) {
     if (contains_direction(t.face(of.face).surface, a)) {
@@ -64,7 +63,7 @@ std::optional<SlenderRun> slender_run(const vt::AnalysisTopology& t, ABodyId cel
     ulo = std::min(ulo, kernel::dot(d, fr.u)), uhi = std::max(uhi, kernel::dot(d, fr.u));
     vlo = std::min(vlo, kernel::dot(d, fr.v)), vhi = std::max(vhi, kernel::dot(d, fr.v));
   }
-  wide = std::max(uhi - ulo, vhi - vlo);
+  const double wide = std::max(uhi - ulo, vhi - vlo);
   if (!(wide > tol)) return std::nullopt;
   // The ends' extents merged; the longest gap between two of them.
   std::sort(ends.begin(), ends.end());
@@ -76,8 +75,7 @@ std::optional<SlenderRun> slender_run(const vt::AnalysisTopology& t, ABodyId cel
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const double g0 = merged[k].second, g1 = merged[k + 1].first;
     if (best && g1 - g0 <= best->g1 - best->g0) continue;
-    SlenderRun r{a, g0, g1, wide, merged[k].second - merged[k].first > tol, merged[k + 1].second - merged[k + 1].first > tol};
-    best = r;
+    best = SlenderRun{a, g0, g1, wide, merged[k].second - merged[k].first > tol, merged[k + 1].second - merged[k + 1].first > tol};
   }
   if (!best || best->g1 - best->g0 < kMinSlenderness * wide || (!best->cap0 && !best->cap1)) return std::nullopt;
   return best;
